@@ -1,0 +1,135 @@
+cmake_minimum_required(VERSION 3.25)
+project(csrbfcodec VERSION 0.1.0 DESCRIPTION "CSRBF implicit-surface point-set codec" LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# Module objects go into both the static and the shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(CSRBF_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(CSRBF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CSRBF_BUILD_TOOLS "Build csrbf-enc, csrbf-dec, csrbf-info, csrbf-bench" ON)
+option(CSRBF_BUILD_BENCHMARKS "Build Google Benchmark throughput benchmarks" ON)
+option(CSRBF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(CSRBF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Determinism (spec §5.1): the decoder must rebuild the encoder's floats bit for
+# bit, so no contraction of a*b+c into FMA and no fast-math anywhere.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+if(CSRBF_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CSRBF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+include(GNUInstallDirs)
+
+# Public headers live in each module's include/ folder and install as
+# include/csrbf/*.h.
+set(CSRBF_PUBLIC_INCLUDE_DIRS
+  ${PROJECT_SOURCE_DIR}/format/include
+  ${PROJECT_SOURCE_DIR}/codec/include
+  ${PROJECT_SOURCE_DIR}/fit/implicit/include
+  ${PROJECT_SOURCE_DIR}/fit/include)
+
+# csrbf_add_module(<name> DIR <folder> [LINK <targets>...] [DECODER])
+# One OBJECT library from every .cc in <folder> (not recursive). DECODER marks
+# the module as part of the decoder-only library. Modules are listed in
+# dependency order so the combined libraries link in that order.
+function(csrbf_add_module name)
+  cmake_parse_arguments(M "DECODER" "DIR" "LINK" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${M_DIR}/*.cc)
+  if(NOT srcs)  # a module not written yet still configures
+    set(srcs ${PROJECT_BINARY_DIR}/empty_module_${name}.cc)
+    file(WRITE ${srcs} "// placeholder: ${M_DIR} has no sources yet\n")
+  endif()
+  add_library(${name} OBJECT ${srcs})
+  target_include_directories(${name} PUBLIC
+    "$<BUILD_INTERFACE:${CSRBF_PUBLIC_INCLUDE_DIRS}>"
+    PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${M_LINK})
+  set_property(GLOBAL APPEND PROPERTY CSRBF_ALL_MODULES ${name})
+  if(M_DECODER)
+    set_property(GLOBAL APPEND PROPERTY CSRBF_DECODER_MODULES ${name})
+  endif()
+endfunction()
+
+add_subdirectory(format)
+add_subdirectory(codec)
+add_subdirectory(fit)
+
+# The installed libraries: libcsrbfcodec.a, libcsrbfcodec.so, and the
+# decoder-only libcsrbfcodec_dec.a (no fitter, no Eigen at link time).
+get_property(CSRBF_ALL_MODULES GLOBAL PROPERTY CSRBF_ALL_MODULES)
+get_property(CSRBF_DECODER_MODULES GLOBAL PROPERTY CSRBF_DECODER_MODULES)
+set(all_objects "")
+foreach(m IN LISTS CSRBF_ALL_MODULES)
+  list(APPEND all_objects $<TARGET_OBJECTS:${m}>)
+endforeach()
+set(dec_objects "")
+foreach(m IN LISTS CSRBF_DECODER_MODULES)
+  list(APPEND dec_objects $<TARGET_OBJECTS:${m}>)
+endforeach()
+
+add_library(csrbfcodec STATIC ${all_objects})
+add_library(csrbfcodec_shared SHARED ${all_objects})
+set_target_properties(csrbfcodec_shared PROPERTIES OUTPUT_NAME csrbfcodec
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+add_library(csrbfcodec_dec STATIC ${dec_objects})
+foreach(t csrbfcodec csrbfcodec_shared csrbfcodec_dec)
+  target_include_directories(${t} PUBLIC
+    "$<BUILD_INTERFACE:${CSRBF_PUBLIC_INCLUDE_DIRS}>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  target_compile_features(${t} PUBLIC cxx_std_20)
+endforeach()
+# zstd is the only compiled dependency; header-only Eigen and nanoflann are
+# used inside .cc files and never appear in public headers.
+target_link_libraries(csrbfcodec PUBLIC "$<BUILD_INTERFACE:PkgConfig::ZSTD>" "$<INSTALL_INTERFACE:zstd>")
+target_link_libraries(csrbfcodec_shared PRIVATE PkgConfig::ZSTD)
+target_link_libraries(csrbfcodec_dec PUBLIC "$<BUILD_INTERFACE:PkgConfig::ZSTD>" "$<INSTALL_INTERFACE:zstd>")
+add_library(csrbfcodec::csrbfcodec ALIAS csrbfcodec)
+
+if(CSRBF_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CSRBF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CSRBF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+# --- install: headers, libraries, tools, CMake package, pkg-config file ---
+foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
+  install(DIRECTORY ${d}/csrbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(TARGETS csrbfcodec csrbfcodec_shared csrbfcodec_dec EXPORT csrbfcodecTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT csrbfcodecTargets NAMESPACE csrbfcodec::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/csrbfcodec)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(scripts/csrbfcodecConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/csrbfcodecConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/csrbfcodec)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/csrbfcodecConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/csrbfcodecConfig.cmake
+  ${PROJECT_BINARY_DIR}/csrbfcodecConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/csrbfcodec)
+configure_file(scripts/csrbfcodec.pc.in ${PROJECT_BINARY_DIR}/csrbfcodec.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/csrbfcodec.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,5 @@
+# Entropy coding (spec §6-§10). One object library per folder so that each can
+# be built and tested on its own; the top level combines them.
+csrbf_add_module(csrbf_entropy DIR codec/entropy DECODER)
+csrbf_add_module(csrbf_geom DIR codec/geom DECODER)
+csrbf_add_module(csrbf_coef DIR codec/coef DECODER LINK PkgConfig::ZSTD)

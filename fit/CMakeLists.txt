@@ -1,0 +1,6 @@
+# fit/implicit: what decode-only applications need (kernels, off-surface
+# rebuild, evaluation of f and grad f, PSNR). The rest of fit/ is encoder side.
+csrbf_add_module(csrbf_implicit DIR fit/implicit DECODER)
+csrbf_add_module(csrbf_fit_io DIR fit/io LINK Eigen3::Eigen nanoflann::nanoflann)
+csrbf_add_module(csrbf_fit_curvature DIR fit/curvature LINK Eigen3::Eigen nanoflann::nanoflann)
+csrbf_add_module(csrbf_fit_solve DIR fit/solve LINK Eigen3::Eigen nanoflann::nanoflann)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs everything libcsrbfcodec needs to build, test and benchmark on Debian 12.
+# Idempotent: packages already present are left alone, so the README commands and
+# .ci/run can both call it on every run.
+#
+# Optional: CSRBF_WITH_VTK=1 also installs libvtk9-dev (large) for the decimation
+# baselines of csrbf-bench; the build enables that part only when VTK is found.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev       # sparse solvers, small dense algebra (fit/)
+  libzstd-dev zstd    # fast lossless coefficient mode; baseline in benchmarks
+  libnanoflann-dev    # kd-tree radius and kNN searches (fit/)
+  libgtest-dev libgmock-dev   # unit tests
+  libbenchmark-dev    # throughput benchmarks
+  libdraco-dev draco  # the point-cloud baseline the benchmarks compare against
+  clang-14 libclang-rt-14-dev  # libFuzzer targets and sanitizer builds
+  xz-utils p7zip-full # general-purpose baselines for the coefficient benchmark
+)
+if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"
