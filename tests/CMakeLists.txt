@@ -21,8 +21,17 @@ function(csrbf_add_test_suite name)
 endfunction()
 
 csrbf_add_test_suite(format_tests DIR format MODULES csrbf_format)
+# Entropy coder, positions, normals (spec §6-§9).
 csrbf_add_test_suite(codec_tests DIR codec
-  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef LINK PkgConfig::ZSTD)
-csrbf_add_test_suite(fit_tests DIR fit
-  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_curvature csrbf_fit_solve
+  MODULES csrbf_format csrbf_entropy csrbf_geom)
+# Coefficient coders (spec §10).
+csrbf_add_test_suite(coef_tests DIR coef
+  MODULES csrbf_format csrbf_entropy csrbf_coef LINK PkgConfig::ZSTD)
+# PLY, normals, kernels, evaluator, PSNR, solver.
+csrbf_add_test_suite(fit_core_tests DIR fit_core
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_solve
+  LINK Eigen3::Eigen nanoflann::nanoflann)
+# MPU curvature, support size, subsampler.
+csrbf_add_test_suite(fit_curvature_tests DIR fit_curvature
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_curvature csrbf_fit_subsample
   LINK Eigen3::Eigen nanoflann::nanoflann)
