@@ -35,3 +35,8 @@ csrbf_add_test_suite(fit_core_tests DIR fit_core
 csrbf_add_test_suite(fit_curvature_tests DIR fit_curvature
   MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_curvature csrbf_fit_subsample
   LINK Eigen3::Eigen nanoflann::nanoflann)
+
+# The installed package works for a user: find_package and pkg-config.
+add_test(NAME install_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_package PROPERTIES TIMEOUT 600)

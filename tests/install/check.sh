@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the build tree into a temporary prefix, then builds and runs a
+# consumer through find_package(csrbfcodec) and through pkg-config.
+set -euo pipefail
+build=$1
+src=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$src" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/consumer" >/dev/null
+"$work/consumer/consumer"
+PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig:$work/prefix/lib/x86_64-linux-gnu/pkgconfig" \
+  c++ -std=c++20 "$src/consumer.cc" -o "$work/pc_consumer" \
+  $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig:$work/prefix/lib/x86_64-linux-gnu/pkgconfig" pkg-config --cflags --libs --static csrbfcodec)
+"$work/pc_consumer"
+for t in csrbf-enc csrbf-dec csrbf-info; do
+  if [ -e "$build/tools/$t" ] && [ ! -x "$work/prefix/bin/$t" ]; then echo "missing installed tool $t"; exit 1; fi
+done
+echo "install check: ok"
