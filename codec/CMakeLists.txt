@@ -3,3 +3,6 @@
 csrbf_add_module(csrbf_entropy DIR codec/entropy DECODER)
 csrbf_add_module(csrbf_geom DIR codec/geom DECODER)
 csrbf_add_module(csrbf_coef DIR codec/coef DECODER LINK PkgConfig::ZSTD)
+# Whole-file decoder (decoder-only library) and encoder (needs fit/).
+csrbf_add_module(csrbf_decode DIR codec/decode DECODER)
+csrbf_add_module(csrbf_encode DIR codec/encode LINK Eigen3::Eigen nanoflann::nanoflann)

@@ -5,3 +5,5 @@ csrbf_add_module(csrbf_fit_io DIR fit/io LINK Eigen3::Eigen nanoflann::nanoflann
 csrbf_add_module(csrbf_fit_curvature DIR fit/curvature LINK Eigen3::Eigen nanoflann::nanoflann)
 csrbf_add_module(csrbf_fit_subsample DIR fit/subsample LINK Eigen3::Eigen nanoflann::nanoflann)
 csrbf_add_module(csrbf_fit_solve DIR fit/solve LINK Eigen3::Eigen nanoflann::nanoflann)
+# Mesh extraction of the decoded zero set (decoder side).
+csrbf_add_module(csrbf_mesh DIR fit/mesh DECODER)

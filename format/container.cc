@@ -155,7 +155,7 @@ Result<ContainerEvent> ContainerReader::Next() {
   if (state_ == State::kPreamble) {
     // spec §2.1: reject a wrong magic as soon as the first differing byte arrives.
     size_t n = std::min(avail, kMagic.size());
-    if (std::memcmp(p, kMagic.data(), n) != 0)
+    if (n > 0 && std::memcmp(p, kMagic.data(), n) != 0)  // p may be null when n == 0
       return Fail(Status(ErrorCode::kBadMagic, "not a .csrbf file (bad magic)", at));
     if (avail < kPreambleSize) return NeedMore("the preamble");
     uint16_t major = uint16_t(p[8] | p[9] << 8);

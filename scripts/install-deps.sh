@@ -17,6 +17,8 @@ packages=(
   libdraco-dev draco  # the point-cloud baseline the benchmarks compare against
   clang-14 libclang-rt-14-dev  # libFuzzer targets and sanitizer builds
   xz-utils p7zip-full # general-purpose baselines for the coefficient benchmark
+  python3             # tests check that the tools' --json output parses
+  libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
 )
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 

@@ -1,10 +1,38 @@
 #!/usr/bin/env bash
-# Fresh Debian 12 -> every test: installs the dependencies, builds Release with
-# -Werror, runs the whole CTest suite. .ci/run runs exactly this.
+# Fresh Debian 12 -> every test. .ci/run runs exactly this.
+#
+#  1. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
+#     conformance vectors, end-to-end and CLI tests, the install check and the
+#     replay of every fuzz regression and corpus file.
+#  2. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
+#     the unit tests again under it.
+#  3. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#
+# CSRBF_QUICK=1 runs only stage 1 (for a fast local check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+stage() { printf '\n== %s (%s)\n' "$1" "$(date +%T)"; }
+
+stage "release build"
 build=${CSRBF_BUILD_DIR:-build/release}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
+stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
+
+if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
+
+stage "sanitizer build (clang-14, ASan + UBSan)"
+sbuild=${CSRBF_SANITIZE_BUILD_DIR:-build/sanitize}
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$sbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCSRBF_WERROR=ON -DCSRBF_BUILD_FUZZERS=ON -DCSRBF_BUILD_TOOLS=ON -DCSRBF_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$sbuild" -j"$(nproc)"
+stage "tests under ASan + UBSan"
+# Leaks are errors too; the slow end-to-end bunny run is covered by the release stage.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$sbuild" --output-on-failure -j"$(nproc)" --timeout 1800 -E "install_package"
+
+stage "fuzzing, ${FUZZ_SECONDS:-20} s per target"
+CSRBF_FUZZ_BUILD_DIR="$sbuild" SECONDS_PER_TARGET="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
+stage "all tests passed"

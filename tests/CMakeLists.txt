@@ -40,3 +40,43 @@ csrbf_add_test_suite(fit_curvature_tests DIR fit_curvature
 add_test(NAME install_package
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_package PROPERTIES TIMEOUT 600)
+
+# The conformance vectors, decoded with the decoder-side modules only (this is
+# also the check that decoding links without the encoder, Eigen or nanoflann).
+csrbf_add_test_suite(conformance_tests DIR conformance
+  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode
+  LINK PkgConfig::ZSTD)
+
+# End to end through the whole library (and the tools' input helpers).
+if(TARGET csrbf_tool_common)
+  csrbf_add_test_suite(pipeline_tests DIR pipeline MODULES csrbf_tool_common)
+endif()
+
+# The tools, run as a user runs them.
+if(TARGET csrbf-enc)
+  csrbf_add_test_suite(tools_tests DIR tools MODULES csrbf_tool_common)
+  target_compile_definitions(tools_tests PRIVATE
+    CSRBF_ENC="$<TARGET_FILE:csrbf-enc>" CSRBF_DEC="$<TARGET_FILE:csrbf-dec>"
+    CSRBF_INFO="$<TARGET_FILE:csrbf-info>")
+  add_dependencies(tools_tests csrbf-enc csrbf-dec csrbf-info)
+endif()
+
+# Mesh extraction, mesh writers, the renderer, and csrbf-dec --mesh/--render.
+if(TARGET csrbf-dec)
+  csrbf_add_test_suite(mesh_tests DIR mesh
+    MODULES csrbf_format csrbf_implicit csrbf_mesh csrbf_tool_common)
+  if(TARGET mesh_tests)
+    target_compile_definitions(mesh_tests PRIVATE
+      CSRBF_ENC="$<TARGET_FILE:csrbf-enc>" CSRBF_DEC="$<TARGET_FILE:csrbf-dec>")
+    add_dependencies(mesh_tests csrbf-enc csrbf-dec)
+  endif()
+endif()
+
+# csrbf-bench: its CSV and SVG writers, and the --quick run end to end.
+if(TARGET csrbf-bench)
+  csrbf_add_test_suite(bench_tests DIR bench MODULES csrbf_bench_tool csrbf_tool_common)
+  if(TARGET bench_tests)
+    target_compile_definitions(bench_tests PRIVATE CSRBF_BENCH="$<TARGET_FILE:csrbf-bench>")
+    add_dependencies(bench_tests csrbf-bench)
+  endif()
+endif()

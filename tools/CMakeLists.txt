@@ -1,5 +1,19 @@
 # Command-line tools and benchmarks.
 
+# Shared by the tools: argument parsing, atomic file output, PLY input and the
+# built-in shapes, reports.
+file(GLOB tool_common_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc)
+add_library(csrbf_tool_common STATIC ${tool_common_srcs})
+target_include_directories(csrbf_tool_common PUBLIC ${PROJECT_SOURCE_DIR})
+# libpng: the software renderer (common/render.cc) writes PNG.
+find_package(PNG REQUIRED)
+target_link_libraries(csrbf_tool_common PUBLIC csrbfcodec PRIVATE Eigen3::Eigen nanoflann::nanoflann PNG::PNG)
+
+foreach(tool enc dec info)
+  add_executable(csrbf-${tool} csrbf_${tool}.cc)
+  target_link_libraries(csrbf-${tool} PRIVATE csrbf_tool_common)
+  install(TARGETS csrbf-${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()
 # Google Benchmark throughput benchmarks: every tools/bench/*_bench.cc is one
 # executable linked against the whole library (and Draco where the benchmark
 # compares against it).
@@ -23,3 +37,27 @@ if(CSRBF_BUILD_BENCHMARKS)
     endforeach()
   endif()
 endif()
+
+# Writes spec/vectors (run deliberately; see spec/vectors/README.md).
+add_executable(csrbf-make-vectors make_vectors.cc)
+target_link_libraries(csrbf-make-vectors PRIVATE csrbf_tool_common)
+
+# csrbf-bench: the paper's figures against the baselines, written to
+# BENCHMARKS.md. Its sources are tools/bench/*.cc except the Google Benchmark
+# *_bench.cc files above. The VTK mesh decimations (paper Figure 4) are built
+# only when VTK is found; without it the report says they are missing.
+file(GLOB bench_tool_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
+list(FILTER bench_tool_srcs EXCLUDE REGEX "_bench\\.cc$")
+add_library(csrbf_bench_tool STATIC ${bench_tool_srcs})
+target_link_libraries(csrbf_bench_tool PUBLIC csrbf_tool_common PRIVATE Eigen3::Eigen nanoflann::nanoflann)
+find_package(VTK COMPONENTS FiltersCore FiltersHybrid CommonCore CommonDataModel QUIET)
+if(VTK_FOUND)
+  target_link_libraries(csrbf_bench_tool PRIVATE ${VTK_LIBRARIES})
+  target_compile_definitions(csrbf_bench_tool PRIVATE CSRBF_HAVE_VTK=1)
+  vtk_module_autoinit(TARGETS csrbf_bench_tool MODULES ${VTK_LIBRARIES})
+else()
+  message(STATUS "csrbf-bench: VTK not found; Figure 4 will lack the mesh decimations")
+endif()
+add_executable(csrbf-bench csrbf_bench.cc)
+target_link_libraries(csrbf-bench PRIVATE csrbf_bench_tool)
+install(TARGETS csrbf-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,44 @@
+// Pieces the COEF coders share (spec §10). Internal to csrbf_coef.
+#ifndef CSRBF_CODEC_COEF_COEF_INTERNAL_H_
+#define CSRBF_CODEC_COEF_COEF_INTERNAL_H_
+
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "csrbf/bytes.h"
+#include "csrbf/status.h"
+
+namespace csrbf {
+
+inline uint32_t FloatBits(float f) { return std::bit_cast<uint32_t>(f); }
+inline float BitsFloat(uint32_t u) { return std::bit_cast<float>(u); }
+
+// spec §10.1: coding order interleaves each surface coefficient with its
+// partner: lambda[0], lambda[N], lambda[1], lambda[N+1], ... Position t of
+// that sequence is array index Interleaved(t, n); its class is t & 1.
+inline size_t InterleavedIndex(size_t t, size_t n) { return (t >> 1) + (t & 1) * n; }
+
+// spec §10.3: the order-k lossless PPM coder (payload = range-coded bytes).
+Bytes EncodePpmFloats(std::span<const float> lambda, int order);
+Result<std::vector<float>> DecodePpmFloats(ByteView payload, uint64_t offset, uint32_t n,
+                                           int order);
+
+// spec §10.6: byte-plane shuffle + zstd (payload = u32 length, zstd frame).
+Result<Bytes> EncodeShuffleZstd(std::span<const float> lambda);
+Result<std::vector<float>> DecodeShuffleZstd(ByteView payload, uint64_t offset, uint32_t n);
+
+// spec §10.7: the paper's uniform B-bit quantizer.
+Bytes EncodeLossyUniform(std::span<const float> lambda, int bits, std::vector<float>* decoded);
+Result<std::vector<float>> DecodeLossyUniform(ByteView payload, uint64_t offset, uint32_t n,
+                                              int bits);
+
+// spec §10.8: power-of-two step, PPM-coded indices.
+Bytes EncodeLossyAdaptive(std::span<const float> lambda, int bits, std::vector<float>* decoded);
+Result<std::vector<float>> DecodeLossyAdaptive(ByteView payload, uint64_t offset, uint32_t n,
+                                               int bits);
+
+}  // namespace csrbf
+
+#endif  // CSRBF_CODEC_COEF_COEF_INTERNAL_H_

@@ -1,0 +1,288 @@
+#include "csrbf/encoder.h"
+
+#include "codec/encode/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "csrbf/container.h"
+#include "csrbf/csrbf_fit.h"
+#include "csrbf/curvature.h"
+#include "csrbf/implicit.h"
+#include "csrbf/normalize.h"
+#include "csrbf/normal_coder.h"
+#include "csrbf/offsurface.h"
+#include "csrbf/offsurface_coder.h"
+#include "csrbf/position_coder.h"
+#include "csrbf/psnr.h"
+#include "csrbf/subsample.h"
+#include "csrbf/support_size.h"
+
+namespace csrbf {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Status ValidateInput(std::span<const Vec3> positions, std::span<const Vec3> normals) {
+  if (positions.empty()) return Status(ErrorCode::kInvalidArgument, "encoder: the input has no points");
+  if (positions.size() != normals.size())
+    return Status(ErrorCode::kInvalidArgument, "encoder: positions and normals differ in count");
+  if (positions.size() > kSpecMaxPoints)
+    return Status(ErrorCode::kLimitExceeded,
+                  "encoder: " + std::to_string(positions.size()) + " points exceed the format maximum " +
+                      std::to_string(kSpecMaxPoints) + "; subsample first");
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    const Vec3& n = normals[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return Status(ErrorCode::kInvalidArgument,
+                    "encoder: point " + std::to_string(i) + " has a non-finite coordinate");
+    const double len = Norm(n);
+    if (!std::isfinite(len) || !(len > 0))
+      return Status(ErrorCode::kInvalidArgument,
+                    "encoder: point " + std::to_string(i) + " has a zero or non-finite normal");
+  }
+  return Status::Ok();
+}
+
+// The bounding box of the points, as the quantization box of spec §5.2. A
+// degenerate axis keeps extent 0 (every cell coordinate 0 there).
+void BoundingBox(std::span<const Vec3> pts, Vec3* lo, Vec3* extent) {
+  Vec3 a = pts[0], b = pts[0];
+  for (const Vec3& p : pts)
+    for (int k = 0; k < 3; ++k) {
+      a[k] = std::min(a[k], p[k]);
+      b[k] = std::max(b[k], p[k]);
+    }
+  *lo = a;
+  for (int k = 0; k < 3; ++k) (*extent)[k] = b[k] - a[k];
+}
+
+Vec3 Unit(const Vec3& n) { return (1.0 / Norm(n)) * n; }
+
+}  // namespace
+
+namespace encode_internal {
+
+Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                           const EncodeOptions& opt) {
+  CSRBF_RETURN_IF_ERROR(ValidateInput(positions, normals));
+  CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(opt.coefficients));
+  if (opt.position_bits < kSpecMinPositionBits || opt.position_bits > kSpecMaxPositionBits)
+    return Status(ErrorCode::kInvalidArgument, "encoder: position bits must be 1..24");
+  if (opt.normal_bits < kSpecMinNormalBits || opt.normal_bits > kSpecMaxNormalBits)
+    return Status(ErrorCode::kInvalidArgument, "encoder: normal bits must be 2..16");
+  if (!(opt.alpha > 0) || !(opt.beta > 0) || !std::isfinite(opt.alpha) || !std::isfinite(opt.beta))
+    return Status(ErrorCode::kInvalidArgument, "encoder: alpha and beta must be finite and > 0");
+  if (uint8_t(opt.kernel) > uint8_t(Kernel::kC6))
+    return Status(ErrorCode::kInvalidArgument, "encoder: unknown kernel");
+  return Status::Ok();
+}
+
+Result<std::vector<uint32_t>> ChooseKept(std::span<const Vec3> positions,
+                                         std::span<const Vec3> normals, const EncodeOptions& opt,
+                                         bool to_minimal_density,
+                                         std::vector<uint32_t>* removal_order, EncodeReport* rep) {
+  std::vector<uint32_t> kept;
+  const bool subsample =
+      to_minimal_density || opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  if (!subsample || positions.size() < 2 ||
+      (opt.target_points >= positions.size() && !opt.min_density && !to_minimal_density)) {
+    kept.resize(positions.size());
+    std::iota(kept.begin(), kept.end(), 0u);
+    rep->stop_reason = "all-points";
+    if (removal_order) removal_order->clear();
+    return kept;
+  }
+  // Curvature and eq. 9 in normalized coordinates (bbox diagonal 1), so that
+  // alpha and epsilon mean the same on every model.
+  const NormalizeTransform t = ComputeNormalization(positions);
+  const std::vector<Vec3> norm = ApplyNormalization(t, positions);
+  std::vector<Vec3> unit(positions.size());
+  for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
+  if (opt.progress) opt.progress("curvature", 0.0);
+  auto t0 = Clock::now();
+  CSRBF_ASSIGN_OR_RETURN(std::vector<PrincipalCurvatures> k,
+                         EstimateCurvatures(norm, unit, MpuOptions()));
+  rep->t_curvature = Since(t0);
+  if (opt.progress) opt.progress("subsampling", 0.3);
+  t0 = Clock::now();
+  SubsampleOptions so;
+  so.alpha = opt.alpha;
+  if (opt.epsilon_relative >= 0) so.epsilon_relative = opt.epsilon_relative;
+  if (to_minimal_density) {
+    so.min_density = true;
+  } else {
+    so.target_points = opt.target_points;
+    so.target_ratio = opt.target_ratio;
+    so.min_density = opt.min_density;
+  }
+  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(norm, MaxAbsCurvatures(k), so));
+  rep->t_subsample = Since(t0);
+  rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
+                         ? "minimal-density" : "target";
+  rep->sigma_subsample = t.InvertLength(sr.sigma);
+  if (removal_order) *removal_order = std::move(sr.removal_order);
+  return std::move(sr.kept);
+}
+
+Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                         std::span<const uint32_t> kept, const EncodeOptions& opt,
+                         EncodeReport* rep_out) {
+  EncodeReport& rep = *rep_out;
+  rep.input_points = uint32_t(positions.size());
+  rep.kept_points = uint32_t(kept.size());
+  // 2. Quantize (spec §5.2, §8.1) and merge points that share a cell.
+  if (opt.progress) opt.progress("geometry", 0.5);
+  auto t0 = Clock::now();
+  std::vector<Vec3> kept_pos(kept.size()), kept_nrm(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) {
+    kept_pos[i] = positions[kept[i]];
+    kept_nrm[i] = Unit(normals[kept[i]]);
+  }
+  Header h;
+  BoundingBox(kept_pos, &h.bbox_min, &h.bbox_extent);
+  h.position_bits = uint8_t(opt.position_bits);
+  QuantizationGrid grid{h.bbox_min, h.bbox_extent, opt.position_bits};
+  MergedCells merged = QuantizeAndMerge(kept_pos, grid);
+  rep.merged_points = merged.merged_points;
+  const uint32_t n = uint32_t(merged.cells.size());
+  // A merged cell carries the mean of its points' unit normals (the first
+  // point's when they cancel).
+  std::vector<Vec3> cell_normals(n);
+  for (uint32_t c = 0; c < n; ++c) {
+    Vec3 sum;
+    for (uint32_t i : merged.members[c]) sum = sum + kept_nrm[i];
+    cell_normals[c] = Norm(sum) > 1e-12 ? Unit(sum) : kept_nrm[merged.members[c][0]];
+  }
+  h.point_count = n;
+  h.center_count = 2 * n;
+
+  // 3. Positions: the set coder chooses the order; everything follows it.
+  std::vector<uint32_t> order;
+  CSRBF_ASSIGN_OR_RETURN(Bytes posn, EncodePositions(opt.position_scheme, opt.position_bits,
+                                                     merged.cells, &order));
+  std::vector<Vec3> p_hat(n), n_in(n);
+  for (uint32_t k = 0; k < n; ++k) {
+    p_hat[k] = DequantizePosition(merged.cells[order[k]], grid);
+    n_in[k] = cell_normals[order[k]];
+  }
+  std::vector<Vec3> n_hat;
+  CSRBF_ASSIGN_OR_RETURN(Bytes norm_stream, EncodeNormals(opt.normal_scheme, opt.normal_bits,
+                                                          p_hat, n_in, &n_hat));
+  rep.t_geometry = Since(t0);
+
+  if (opt.progress) opt.progress("fit", 0.6);
+  // 4. Support, off-surface centers and the fit, all on the decoded geometry.
+  t0 = Clock::now();
+  auto sigma_rec = RecommendedSupportSize(p_hat);
+  h.sigma = sigma_rec.ok() ? opt.beta * *sigma_rec : 0.0;
+  if (!(h.sigma > 0) || !std::isfinite(h.sigma)) {
+    // One point, or all points in one spot: any positive support will do.
+    double diag = Norm(h.bbox_extent);
+    h.sigma = diag > 0 ? diag : 1.0;
+  }
+  h.delta = DefaultDelta(p_hat, h.sigma);
+  std::vector<uint8_t> halvings = ChooseHalvings(p_hat, n_hat, h.delta);
+  rep.halved_offsurface = uint32_t(std::count_if(halvings.begin(), halvings.end(),
+                                                 [](uint8_t v) { return v != 0; }));
+  h.offsurface_rule = rep.halved_offsurface ? OffSurfaceRule::kHalvings : OffSurfaceRule::kUniform;
+  if (h.offsurface_rule == OffSurfaceRule::kUniform) halvings.assign(n, 0);
+  CSRBF_ASSIGN_OR_RETURN(std::vector<Vec3> centers, BuildCenters(p_hat, n_hat, h.delta, halvings));
+  CSRBF_ASSIGN_OR_RETURN(std::vector<double> targets, BuildTargets(n, h.delta, halvings));
+  FitOptions fo;
+  fo.kernel = opt.kernel;
+  fo.sigma = h.sigma;
+  FitReport fr;
+  CSRBF_ASSIGN_OR_RETURN(std::vector<double> lambda, SolveCsrbf(centers, targets, fo, &fr));
+  rep.fit_relative_residual = fr.relative_residual;
+  rep.solver = fr.solver;
+  rep.t_fit = Since(t0);
+
+  if (opt.progress) opt.progress("coefficients", 0.85);
+  // 5. Coefficients: float32 as stored (spec §10), coded.
+  t0 = Clock::now();
+  std::vector<float> lambda32(lambda.size());
+  for (size_t j = 0; j < lambda.size(); ++j) {
+    lambda32[j] = float(lambda[j]);
+    if (!std::isfinite(lambda32[j]))
+      return Status(ErrorCode::kNumericalFailure,
+                    "encoder: coefficient " + std::to_string(j) + " overflows float32");
+  }
+  std::vector<float> decoded_lambda;
+  CSRBF_ASSIGN_OR_RETURN(Bytes coef, EncodeCoefficients(opt.coefficients, lambda32, p_hat,
+                                                        &decoded_lambda));
+  rep.t_coefficients = Since(t0);
+  h.kernel = opt.kernel;
+  h.position_scheme = opt.position_scheme;
+  h.normal_scheme = opt.normal_scheme;
+  h.normal_bits = uint8_t(opt.normal_bits);
+  h.coefficient_mode = opt.coefficients.mode;
+  h.coefficient_bits = uint8_t(opt.coefficients.bits);
+  h.ppm_order = uint8_t(opt.coefficients.ppm_order);
+
+  // 6. The file.
+  Bytes out;
+  ContainerWriter w(AppendTo(&out));
+  CSRBF_RETURN_IF_ERROR(w.WriteHeader(h));
+  std::string meta = "encoder=libcsrbfcodec\n" + opt.meta;
+  CSRBF_RETURN_IF_ERROR(w.WriteChunk(kTagMeta, AsBytes(meta)));
+  auto sized = [&](uint64_t* bytes, ChunkTag tag, const Bytes& payload) {
+    *bytes = std::max<uint64_t>(payload.size(), MinStreamPayload(n));
+    return w.WriteChunk(tag, payload);
+  };
+  CSRBF_RETURN_IF_ERROR(sized(&rep.position_bytes, kTagPositions, posn));
+  CSRBF_RETURN_IF_ERROR(sized(&rep.normal_bytes, kTagNormals, norm_stream));
+  if (h.offsurface_rule == OffSurfaceRule::kHalvings) {
+    CSRBF_ASSIGN_OR_RETURN(Bytes offs, EncodeHalvings(halvings));
+    CSRBF_RETURN_IF_ERROR(sized(&rep.halving_bytes, kTagHalvings, offs));
+  }
+  CSRBF_RETURN_IF_ERROR(sized(&rep.coefficient_bytes, kTagCoefficients, coef));
+  CSRBF_RETURN_IF_ERROR(w.Finish());
+  rep.file_bytes = out.size();
+  rep.points = n;
+  rep.sigma = h.sigma;
+  rep.delta = h.delta;
+
+  // 7. Quality of exactly what the decoder will rebuild.
+  if (opt.measure_quality) {
+    if (opt.progress) opt.progress("quality", 0.9);
+    t0 = Clock::now();
+    CSRBF_ASSIGN_OR_RETURN(Implicit f, Implicit::Create(h.kernel, h.sigma, centers, decoded_lambda));
+    // Kept input points became centers (up to quantization): the second PSNR
+    // figure leaves them out (fit/implicit/include/csrbf/psnr.h).
+    std::vector<uint8_t> is_center(positions.size(), 0);
+    for (uint32_t i : kept) is_center[i] = 1;
+    QualityReport q = MeasureQuality(f, positions, BoundingBoxDiagonal(positions), is_center);
+    rep.psnr_db = q.psnr_db;
+    rep.psnr_between_centers_db = q.psnr_between_centers_db;
+    rep.holes = q.holes;
+    rep.t_quality = Since(t0);
+  }
+  return out;
+}
+
+}  // namespace encode_internal
+
+Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                     const EncodeOptions& opt, EncodeReport* report_out) {
+  using namespace encode_internal;
+  const auto t_start = Clock::now();
+  EncodeReport rep;
+  CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, opt));
+  CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> kept,
+                         ChooseKept(positions, normals, opt, false, nullptr, &rep));
+  CSRBF_ASSIGN_OR_RETURN(Bytes out, EncodeKept(positions, normals, kept, opt, &rep));
+  rep.t_total = Since(t_start);
+  if (opt.progress) opt.progress("done", 1.0);
+  if (report_out) *report_out = rep;
+  return out;
+}
+
+}  // namespace csrbf

@@ -1,0 +1,128 @@
+// EncodeToTarget: search the point count for a PSNR or size goal.
+//
+// The subsampler's removal order defines strictly nested levels of detail
+// (paper §4.1): the level with n points is the minimal-density set plus the
+// last (n - n_min) removed points. Curvature and the removal order are
+// computed once; each probe only re-runs quantization, fit and coding.
+// PSNR and size both grow (nearly) monotonically with n, so a bisection over
+// n finds the boundary in about log2(N) probes; the probes are kept so the
+// answer is the best probe that meets the goal, never an extrapolation.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "codec/encode/pipeline.h"
+#include "csrbf/encoder.h"
+
+namespace csrbf {
+
+Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                             const EncodeOptions& options, double target_psnr_db,
+                             uint64_t target_bytes, EncodeReport* report, std::string* choice) {
+  using namespace encode_internal;
+  if ((target_psnr_db > 0) == (target_bytes > 0))
+    return Status(ErrorCode::kInvalidArgument, "EncodeToTarget: set exactly one target");
+  CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, options));
+  EncodeOptions opt = options;
+  opt.measure_quality = target_psnr_db > 0 || options.measure_quality;
+  auto progress = opt.progress;
+  opt.progress = nullptr;  // per-probe stages would make the bar jump back
+
+  EncodeReport base;
+  std::vector<uint32_t> removal;
+  if (progress) progress("ranking points", 0.0);
+  CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> minimal,
+                         ChooseKept(positions, normals, opt, true, &removal, &base));
+  const size_t n_min = minimal.size(), n_max = minimal.size() + removal.size();
+
+  auto level = [&](size_t n) {
+    std::vector<uint32_t> kept = minimal;
+    for (size_t k = 0; k < n - n_min; ++k) kept.push_back(removal[removal.size() - 1 - k]);
+    std::sort(kept.begin(), kept.end());
+    return kept;
+  };
+  struct Probe {
+    size_t n;
+    Bytes file;
+    EncodeReport rep;
+  };
+  auto probe = [&](size_t n) -> Result<Probe> {
+    EncodeReport rep = base;
+    std::vector<uint32_t> kept = level(n);
+    CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep));
+    rep.stop_reason = "target-search";
+    return Probe{n, std::move(file), rep};
+  };
+  auto meets = [&](const Probe& p) {
+    return target_psnr_db > 0 ? p.rep.psnr_db >= target_psnr_db : p.file.size() <= target_bytes;
+  };
+
+  // Both goals are monotone in n the same way: a PSNR goal is met from some
+  // n up, a size goal up to some n. Find a bracket [lo, hi] by doubling from
+  // the minimal density (cheap probes first: the solve grows with n), then
+  // bisect it in log n (the levels' PSNR grows about linearly in log n).
+  const bool grow_meets = target_psnr_db > 0;
+  int probes = 0;
+  auto run = [&](size_t n) -> Result<Probe> {
+    ++probes;
+    if (progress) progress("searching point count", std::min(0.95, probes / 16.0));
+    return probe(n);
+  };
+  CSRBF_ASSIGN_OR_RETURN(Probe first, run(n_min));
+  std::optional<Probe> good;  // the best probe meeting the goal so far
+  size_t lo = n_min, hi = n_min;
+  if (meets(first) == grow_meets) {
+    good = std::move(first);  // PSNR met at minimal density, or size exceeded there
+    if (!grow_meets) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "no point count fits " + std::to_string(target_bytes) +
+                        " bytes; the smallest file is " + std::to_string(good->file.size()) +
+                        " bytes at " + std::to_string(n_min) + " points (minimal density)");
+    }
+  } else {
+    if (!grow_meets) good = std::move(first);
+    double best_psnr = first.rep.psnr_db;
+    for (;;) {
+      if (hi == n_max) {
+        if (!grow_meets) break;  // everything fits: keep all points
+        char m[160];
+        std::snprintf(m, sizeof m,
+                      "no point count reaches %.2f dB; the best is %.2f dB with all %zu points",
+                      target_psnr_db, best_psnr, n_max);
+        return Status(ErrorCode::kInvalidArgument, m);
+      }
+      lo = hi;
+      hi = std::min(n_max, 2 * hi);
+      CSRBF_ASSIGN_OR_RETURN(Probe p, run(hi));
+      best_psnr = std::max(best_psnr, p.rep.psnr_db);
+      const bool ok = meets(p);
+      if (ok) good = std::move(p);
+      if (ok == grow_meets) break;  // bracket found: goal flips between lo and hi
+    }
+    if (!grow_meets && good && good->n == n_max) {
+      // every level fits
+    } else {
+      while (hi - lo > std::max<size_t>(1, lo / 100)) {
+        size_t mid = size_t(std::llround(std::sqrt(double(lo) * double(hi))));
+        mid = std::clamp(mid, lo + 1, hi - 1);
+        CSRBF_ASSIGN_OR_RETURN(Probe p, run(mid));
+        const bool ok = meets(p);
+        if (ok == grow_meets) hi = mid; else lo = mid;
+        if (ok) good = std::move(p);
+      }
+    }
+  }
+  Probe* best = &*good;
+  if (choice) {
+    char m[200];
+    std::snprintf(m, sizeof m, "target search: %zu points (of %zu..%zu) after %d probes: %.2f dB, %zu bytes",
+                  best->n, n_min, n_max, probes, best->rep.psnr_db, best->file.size());
+    *choice = m;
+  }
+  if (report) *report = best->rep;
+  if (progress) progress("done", 1.0);
+  return std::move(best->file);
+}
+
+}  // namespace csrbf

@@ -1,0 +1,108 @@
+// Encoding a point set (positions + unit normals) into a .csrbf file: the
+// whole pipeline of Kitago & Gopi 2006 with this library's coders.
+//
+//   curvature (MPU, once, on the full input)         fit/curvature
+//   prioritized subsampling (eq. 9)                   fit/subsample
+//   quantization, duplicate merge, set coding         codec/geom   spec §8
+//   normal coding                                     codec/geom   spec §9
+//   off-surface centers on the DECODED geometry       fit/solve    spec §5.3, §7
+//   CSRBF fit (sparse SPD solve)                      fit/solve
+//   coefficient coding                                codec/coef   spec §10
+//
+// The fit runs on exactly what the decoder will rebuild, so the decoded
+// function is the encoder's function, and the reported PSNR is the PSNR of the
+// file as written (dequantized coefficients included).
+//
+// Thread-safety: Encode is reentrant; it shares no state between calls.
+#ifndef CSRBF_ENCODER_H_
+#define CSRBF_ENCODER_H_
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "csrbf/bytes.h"
+#include "csrbf/coefficient_coder.h"
+#include "csrbf/header.h"
+#include "csrbf/status.h"
+#include "csrbf/vec3.h"
+
+namespace csrbf {
+
+struct EncodeOptions {
+  // --- How many points to keep (the first that applies wins) ---
+  uint32_t target_points = 0;  // keep this many (0 = not set)
+  double target_ratio = 0;     // keep this fraction of the input (0 = not set)
+  bool min_density = false;    // subsample until the paper's minimal density
+  // With none set, the encoder keeps every input point.
+
+  // --- Subsampling (paper eq. 9); lengths are relative to the model ---
+  double alpha = 1.0;             // subsampling support factor
+  double epsilon_relative = -1;   // curvature weight; < 0 = the library default
+
+  // --- Reconstruction ---
+  Kernel kernel = Kernel::kC2;
+  double beta = 1.5;              // sigma = beta * RecommendedSupportSize(kept points)
+
+  // --- Coding ---
+  PositionScheme position_scheme = PositionScheme::kSet;
+  int position_bits = 12;
+  NormalScheme normal_scheme = NormalScheme::kPredicted;
+  int normal_bits = 8;
+  CoefficientCoding coefficients = DefaultCoefficientCoding();
+
+  // --- Reporting ---
+  bool measure_quality = true;    // PSNR of the decoded function against the input
+  std::string meta;               // extra `meta` chunk text (key=value lines)
+  // Called at the start of each stage with its name and the fraction of the
+  // work done so far (0..1). May be empty. Called from the encoding thread.
+  std::function<void(const char* stage, double fraction)> progress;
+};
+
+// What Encode did, for --json and reports. Keys match spec'd JSON names.
+struct EncodeReport {
+  uint32_t input_points = 0;
+  uint32_t kept_points = 0;        // after subsampling
+  uint32_t merged_points = 0;      // kept points merged because they quantized to one cell
+  uint32_t points = 0;             // N written
+  std::string stop_reason;         // "target", "minimal-density", "all-points"
+  double sigma_subsample = 0;      // model units
+  double sigma = 0;                // reconstruction support, model units
+  double delta = 0;
+  uint32_t halved_offsurface = 0;  // off-surface points pulled in by the Carr check
+  uint64_t file_bytes = 0;
+  uint64_t position_bytes = 0, normal_bytes = 0, halving_bytes = 0, coefficient_bytes = 0;
+  // Quality of the decoded function against the input points (spec'd in fit/implicit/psnr.h).
+  double psnr_db = 0;
+  double psnr_between_centers_db = 0;
+  uint64_t holes = 0;
+  double fit_relative_residual = 0;
+  std::string solver;
+  // Seconds per stage.
+  double t_curvature = 0, t_subsample = 0, t_geometry = 0, t_fit = 0, t_coefficients = 0,
+         t_quality = 0, t_total = 0;
+};
+
+// Encodes positions with their unit normals (same length, N >= 1, all finite,
+// normals non-zero; kInvalidArgument otherwise). `report` may be null.
+Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                     const EncodeOptions& options, EncodeReport* report);
+
+// Goals instead of knobs. Curvature and the full removal order are computed
+// once; the point count is then searched (bisection over the nested levels of
+// detail the subsampler defines, from its minimal density to every point)
+// with every other option as given:
+//  - target_psnr_db > 0: the smallest file whose PSNR is >= the target;
+//    kInvalidArgument naming the best PSNR reached when no count reaches it.
+//  - target_bytes > 0: the highest PSNR whose file is <= target_bytes;
+//    kInvalidArgument naming the smallest file when none fits.
+// Exactly one target must be set. *choice (may be null) says what was chosen.
+Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                             const EncodeOptions& options, double target_psnr_db,
+                             uint64_t target_bytes, EncodeReport* report, std::string* choice);
+
+}  // namespace csrbf
+
+#endif  // CSRBF_ENCODER_H_

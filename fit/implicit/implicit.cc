@@ -1,0 +1,323 @@
+// Evaluator of f, grad f and the Hessian of f over a uniform grid (spec §5).
+//
+// Why a grid and not a kd-tree: the support radius is one global sigma, so a
+// grid of cell edge >= sigma answers "every center within sigma" by scanning at
+// most 3 x 3 x 3 cells, with no recursion and no dependency the decoder-only
+// library would have to carry. Centers are copied into cell order with their
+// coefficient so a query reads contiguous memory.
+#include "csrbf/implicit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "csrbf/kernel.h"
+#include "csrbf/limits.h"
+
+namespace csrbf {
+namespace {
+
+bool Finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+Result<Implicit> Implicit::Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                  std::vector<float> lambda) {
+  std::vector<double> wide(lambda.begin(), lambda.end());  // exact widening
+  return Build(kernel, sigma, std::move(centers), std::move(wide));
+}
+
+Result<Implicit> Implicit::Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                  std::vector<double> lambda) {
+  return Build(kernel, sigma, std::move(centers), std::move(lambda));
+}
+
+Result<Implicit> Implicit::Build(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                 std::vector<double> lambda) {
+  if (!KernelIsValid(kernel)) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "Implicit: unknown kernel " + std::to_string(static_cast<int>(kernel)));
+  }
+  if (!(std::isfinite(sigma) && sigma > 0.0)) {
+    return Status(ErrorCode::kInvalidArgument, "Implicit: sigma must be finite and > 0");
+  }
+  if (centers.size() != lambda.size()) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "Implicit: " + std::to_string(centers.size()) + " centers but " +
+                      std::to_string(lambda.size()) + " coefficients");
+  }
+  if (centers.size() > 2 * static_cast<size_t>(kSpecMaxPoints)) {
+    return Status(ErrorCode::kLimitExceeded,
+                  "Implicit: " + std::to_string(centers.size()) + " centers exceed 2^25");
+  }
+  for (size_t j = 0; j < centers.size(); ++j) {
+    if (!Finite(centers[j]) || !std::isfinite(lambda[j])) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "Implicit: center or coefficient " + std::to_string(j) + " is not finite");
+    }
+  }
+
+  Implicit f;
+  f.kernel_ = kernel;
+  f.sigma_ = sigma;
+  f.centers_ = std::move(centers);
+  f.lambda_ = std::move(lambda);
+  const size_t m = f.centers_.size();
+
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  if (m > 0) {
+    lo = hi = f.centers_[0];
+    for (const Vec3& c : f.centers_) {
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], c[a]);
+        hi[a] = std::max(hi[a], c[a]);
+      }
+    }
+  }
+  f.origin_ = lo;
+  // Cell edge: sigma, grown until the grid fits the cell budget (degenerate
+  // inputs: a few centers spread over a huge box).
+  const double budget = std::max<double>(4.0 * static_cast<double>(m), 4096.0);
+  double cell = sigma;
+  double dims[3];
+  for (;;) {
+    double total = 1;
+    for (int a = 0; a < 3; ++a) {
+      dims[a] = std::floor((hi[a] - lo[a]) / cell) + 1.0;
+      total *= dims[a];
+    }
+    if (total <= budget && std::isfinite(total)) break;
+    cell *= 1.25;
+  }
+  f.cell_ = cell;
+  f.nx_ = static_cast<int>(dims[0]);
+  f.ny_ = static_cast<int>(dims[1]);
+  f.nz_ = static_cast<int>(dims[2]);
+  const size_t cells = static_cast<size_t>(f.nx_) * f.ny_ * f.nz_;
+
+  auto cell_of = [&f](const Vec3& c) {
+    int idx[3];
+    const int n[3] = {f.nx_, f.ny_, f.nz_};
+    for (int a = 0; a < 3; ++a) {
+      const double v = std::floor((c[a] - f.origin_[a]) / f.cell_);
+      idx[a] = static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n[a] - 1)));
+    }
+    return (static_cast<size_t>(idx[2]) * f.ny_ + idx[1]) * f.nx_ + idx[0];
+  };
+  // Counting sort of the centers by cell: stable, so the order within a cell
+  // is the input order (part of the reproducibility contract).
+  std::vector<uint32_t> cell_index(m);
+  f.cell_start_.assign(cells + 1, 0);
+  for (size_t j = 0; j < m; ++j) {
+    cell_index[j] = static_cast<uint32_t>(cell_of(f.centers_[j]));
+    ++f.cell_start_[cell_index[j] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) f.cell_start_[c + 1] += f.cell_start_[c];
+  f.packed_.resize(m);
+  std::vector<uint32_t> fill(f.cell_start_.begin(), f.cell_start_.end() - 1);
+  for (size_t j = 0; j < m; ++j) {
+    const Vec3& c = f.centers_[j];
+    f.packed_[fill[cell_index[j]]++] = {c.x, c.y, c.z, f.lambda_[j]};
+  }
+  return f;
+}
+
+bool Implicit::AxisRange(double v, double origin, int cells, double reach, int* lo,
+                         int* hi) const {
+  const double a = std::floor((v - reach - origin) / cell_);
+  const double b = std::floor((v + reach - origin) / cell_);
+  if (b < 0.0 || a > static_cast<double>(cells - 1)) return false;
+  *lo = static_cast<int>(std::max(a, 0.0));
+  *hi = static_cast<int>(std::min(b, static_cast<double>(cells - 1)));
+  return true;
+}
+
+template <typename Visit>
+void Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
+  if (packed_.empty()) return;
+  int i0, i1, j0, j1, k0, k1;
+  if (!AxisRange(x.x, origin_.x, nx_, sigma_, &i0, &i1) ||
+      !AxisRange(x.y, origin_.y, ny_, sigma_, &j0, &j1) ||
+      !AxisRange(x.z, origin_.z, nz_, sigma_, &k0, &k1)) {
+    return;
+  }
+  const double s2 = sigma_ * sigma_;
+  for (int k = k0; k <= k1; ++k) {
+    for (int j = j0; j <= j1; ++j) {
+      const size_t row = (static_cast<size_t>(k) * ny_ + j) * nx_;
+      const uint32_t begin = cell_start_[row + i0];
+      const uint32_t end = cell_start_[row + i1 + 1];
+      for (uint32_t q = begin; q < end; ++q) {
+        const Packed& p = packed_[q];
+        const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
+        const double d2 = Dot(d, d);
+        if (d2 < s2) visit(p, d, d2);
+      }
+    }
+  }
+}
+
+double Implicit::Value(const Vec3& x) const {
+  if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
+  double f = 0.0;
+  ForEachNear(x, [&](const Packed& p, const Vec3&, double d2) {
+    f += p.lambda * KernelValue(kernel_, std::sqrt(d2) / sigma_);
+  });
+  return f;
+}
+
+double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad) const {
+  if (!Finite(x)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    *grad = {nan, nan, nan};
+    return nan;
+  }
+  double f = 0.0;
+  Vec3 g{0, 0, 0};
+  ForEachNear(x, [&](const Packed& p, const Vec3& d, double d2) {
+    const double r = std::sqrt(d2) / sigma_;
+    double phi, psi;
+    KernelValueAndPsi(kernel_, r, &phi, &psi);
+    f += p.lambda * phi;
+    const double w = p.lambda * psi;
+    g = g + w * d;
+  });
+  const double inv_s2 = 1.0 / (sigma_ * sigma_);
+  *grad = inv_s2 * g;
+  return f;
+}
+
+double Implicit::ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) const {
+  Mat3 h{};
+  if (!Finite(x)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    *grad = {nan, nan, nan};
+    for (auto& row : h) row.fill(nan);
+    *hessian = h;
+    return nan;
+  }
+  double f = 0.0;
+  Vec3 g{0, 0, 0};
+  ForEachNear(x, [&](const Packed& p, const Vec3& d, double d2) {
+    const double dist = std::sqrt(d2);
+    const double r = dist / sigma_;
+    double phi, psi;
+    KernelValueAndPsi(kernel_, r, &phi, &psi);
+    f += p.lambda * phi;
+    g = g + (p.lambda * psi) * d;
+    // H_j = (1/sigma^2)[psi I + (phi'' - psi) u u^T]; the 1/sigma^2 is applied
+    // once at the end. At r = 0, u is undefined but phi'' - psi = 0 (C2..C6).
+    const double radial = KernelSecondDerivative(kernel_, r) - psi;
+    const double diag = p.lambda * psi;
+    double uu_w = 0.0;
+    if (dist > 0.0) uu_w = p.lambda * radial / d2;
+    // Upper triangle only; mirrored below so H is exactly symmetric.
+    for (int a = 0; a < 3; ++a) {
+      h[a][a] += diag;
+      for (int b = a; b < 3; ++b) h[a][b] += uu_w * d[a] * d[b];
+    }
+  });
+  const double inv_s2 = 1.0 / (sigma_ * sigma_);
+  *grad = inv_s2 * g;
+  for (int a = 0; a < 3; ++a) {
+    for (int b = a; b < 3; ++b) {
+      h[a][b] *= inv_s2;
+      h[b][a] = h[a][b];
+    }
+  }
+  *hessian = h;
+  return f;
+}
+
+size_t Implicit::CountCentersInSupport(const Vec3& x) const {
+  if (!Finite(x)) return 0;
+  size_t count = 0;
+  ForEachNear(x, [&](const Packed&, const Vec3&, double) { ++count; });
+  return count;
+}
+
+double Implicit::NearestCenterDistance(const Vec3& x) const {
+  if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
+  if (packed_.empty()) return std::numeric_limits<double>::infinity();
+  const int n[3] = {nx_, ny_, nz_};
+  int base[3];
+  for (int a = 0; a < 3; ++a) {
+    const double v = std::floor((x[a] - origin_[a]) / cell_);
+    base[a] = static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n[a] - 1)));
+  }
+  const int max_ring = std::max({nx_, ny_, nz_});
+  double best2 = std::numeric_limits<double>::infinity();
+  for (int ring = 0; ring <= max_ring; ++ring) {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(base[a] - ring, 0);
+      hi[a] = std::min(base[a] + ring, n[a] - 1);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k) {
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          const int cheb = std::max({std::abs(i - base[0]), std::abs(j - base[1]),
+                                     std::abs(k - base[2])});
+          if (cheb != ring) continue;
+          const size_t c = (static_cast<size_t>(k) * ny_ + j) * nx_ + i;
+          for (uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
+            const Packed& p = packed_[q];
+            const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
+            best2 = std::min(best2, Dot(d, d));
+          }
+        }
+      }
+    }
+    // Every unvisited cell lies beyond one face of the visited box; the
+    // nearest such face bounds the distance of everything not yet seen.
+    double bound = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      if (base[a] - ring > 0) {
+        const double face = origin_[a] + (base[a] - ring) * cell_;
+        bound = std::min(bound, std::max(0.0, x[a] - face));
+      }
+      if (base[a] + ring < n[a] - 1) {
+        const double face = origin_[a] + (base[a] + ring + 1) * cell_;
+        bound = std::min(bound, std::max(0.0, face - x[a]));
+      }
+    }
+    if (best2 <= bound * bound) break;
+  }
+  return std::sqrt(best2);
+}
+
+Status Implicit::EvaluateMany(std::span<const Vec3> points, std::span<double> values,
+                              std::span<Vec3> gradients, int threads) const {
+  if (values.size() != points.size() || (!gradients.empty() && gradients.size() != points.size())) {
+    return Status(ErrorCode::kInvalidArgument, "EvaluateMany: output sizes differ from input");
+  }
+  auto run = [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      if (gradients.empty()) {
+        values[i] = Value(points[i]);
+      } else {
+        values[i] = ValueAndGradient(points[i], &gradients[i]);
+      }
+    }
+  };
+  const size_t n = points.size();
+  const size_t t = static_cast<size_t>(std::clamp(threads, 1, 64));
+  if (t == 1 || n < 1024) {
+    run(0, n);
+    return Status::Ok();
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(t - 1);
+  const size_t chunk = (n + t - 1) / t;
+  for (size_t w = 1; w < t; ++w) {
+    const size_t b = std::min(n, w * chunk), e = std::min(n, (w + 1) * chunk);
+    pool.emplace_back(run, b, e);
+  }
+  run(0, std::min(n, chunk));
+  for (auto& th : pool) th.join();
+  return Status::Ok();
+}
+
+}  // namespace csrbf

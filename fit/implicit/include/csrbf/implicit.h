@@ -1,0 +1,117 @@
+// The decoded implicit function (paper eq. 4, spec §5):
+//
+//   f(x) = sum_j lambda_j * phi(|x - c_j| / sigma)
+//
+// evaluated, with its gradient and Hessian, through a uniform grid over the
+// centers, so that a query touches only the centers within sigma of x. This is
+// decoder-side code (module csrbf_implicit): no Eigen, no nanoflann.
+//
+// Units: the Implicit is in whatever units its centers and sigma are (a
+// decoded file is in model units). Coefficients are kept as binary64; a file's
+// float32 lambda converts exactly.
+//
+// Reproducibility: for a given Implicit, a query's result depends only on the
+// query point (the summation order is the grid's fixed cell-major order, then
+// center index within the cell). Two Implicits built from the same inputs give
+// bit-identical results, which is what makes the encoder's function the
+// decoder's function.
+//
+// Thread-safety: an Implicit is immutable after Create; every const method may
+// be called concurrently from any number of threads.
+//
+// Memory: about 48 bytes per center plus 4 bytes per grid cell; the grid has at
+// most max(4 * M, 4096) cells (the cell edge grows beyond sigma when the
+// centers' bounding box would need more).
+#ifndef CSRBF_IMPLICIT_H_
+#define CSRBF_IMPLICIT_H_
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "csrbf/header.h"
+#include "csrbf/status.h"
+#include "csrbf/vec3.h"
+
+namespace csrbf {
+
+// A symmetric 3x3 matrix as rows: m[r][c].
+using Mat3 = std::array<std::array<double, 3>, 3>;
+
+class Implicit {
+ public:
+  // Takes ownership of the centers and coefficients (one per center).
+  // kInvalidArgument when: the kernel is not one of the four; sigma is not
+  // finite and > 0; the sizes differ; there are more than 2 * kSpecMaxPoints
+  // centers; a center or coefficient is not finite. An empty center set is
+  // allowed (f = 0 everywhere).
+  static Result<Implicit> Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                 std::vector<float> lambda);
+  // The same with binary64 coefficients (the encoder's solution before it
+  // rounds to float32; used to measure what that rounding costs).
+  static Result<Implicit> Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                 std::vector<double> lambda);
+
+  Implicit(Implicit&&) = default;
+  Implicit& operator=(Implicit&&) = default;
+  Implicit(const Implicit&) = default;
+  Implicit& operator=(const Implicit&) = default;
+
+  // f(x). Non-finite x gives NaN.
+  double Value(const Vec3& x) const;
+  // f(x) and grad f(x) (written to *grad, which must not be null).
+  double ValueAndGradient(const Vec3& x, Vec3* grad) const;
+  // f, grad f and the Hessian of f. For kernel C0 the Hessian is a
+  // distribution at the centers and the value returned there uses phi'' = 2
+  // and psi(0) = 0 (see kernel.h).
+  double ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) const;
+
+  // Number of centers with |x - c| < sigma (those that contribute to f(x)).
+  size_t CountCentersInSupport(const Vec3& x) const;
+  // Distance from x to the nearest center (any distance, not only < sigma);
+  // +infinity when there are no centers, NaN for non-finite x.
+  double NearestCenterDistance(const Vec3& x) const;
+
+  // Batch evaluation: values[i] = f(points[i]) and, when `gradients` is not
+  // empty, gradients[i] = grad f(points[i]). Sizes must match (else
+  // kInvalidArgument). `threads` > 1 splits the batch over that many threads.
+  Status EvaluateMany(std::span<const Vec3> points, std::span<double> values,
+                      std::span<Vec3> gradients = {}, int threads = 1) const;
+
+  Kernel kernel() const { return kernel_; }
+  double sigma() const { return sigma_; }
+  size_t size() const { return centers_.size(); }
+  // In the order given to Create.
+  std::span<const Vec3> centers() const { return centers_; }
+  std::span<const double> lambda() const { return lambda_; }
+
+ private:
+  struct Packed {
+    double x, y, z, lambda;
+  };
+  Implicit() = default;
+  static Result<Implicit> Build(Kernel kernel, double sigma, std::vector<Vec3> centers,
+                                std::vector<double> lambda);
+  // Inclusive cell range on one axis covering [v - reach, v + reach];
+  // false when it misses the grid.
+  bool AxisRange(double v, double origin, int cells, double reach, int* lo, int* hi) const;
+  template <typename Visit>
+  void ForEachNear(const Vec3& x, Visit&& visit) const;
+
+  Kernel kernel_ = Kernel::kC2;
+  double sigma_ = 1;
+  std::vector<Vec3> centers_;
+  std::vector<double> lambda_;
+  // Grid: cell (i, j, k) holds packed_[cell_start_[c] .. cell_start_[c + 1]),
+  // c = (k * ny_ + j) * nx_ + i.
+  Vec3 origin_;
+  double cell_ = 1;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<uint32_t> cell_start_;
+  std::vector<Packed> packed_;
+};
+
+}  // namespace csrbf
+
+#endif  // CSRBF_IMPLICIT_H_

@@ -1,0 +1,105 @@
+// Prioritized point subsampling (Kitago & Gopi 2006 §4, eq. 9, §4.1).
+//
+// Every point p_i carries the removal cost
+//
+//   c_i = N_i * S_i / K_i,   S_i = sum_j phi(|p_j - p_i| / sigma),
+//   N_i = #{ j : |p_j - p_i| < sigma },   K_i = epsilon + max(|k1|, |k2|)_i,
+//
+// over the points still present, phi the Wendland C2 (1-r)^4 (4r+1); both sums
+// include the point itself. The point with the largest c is removed; only its
+// neighbours within sigma change, and they change incrementally (N_j -= 1,
+// S_j -= phi(|p_j - p_m| / sigma)), nothing is recomputed from scratch. Costs
+// therefore only fall, and so does the cost of each successive removal.
+//
+// Nesting: for a fixed alpha (or sigma) and epsilon the run is deterministic
+// (ties break towards the smaller index), so the result at a smaller target is the result at a larger target continued:
+// every kept set is a subset of the kept set at every larger target. The
+// removal order, reversed, is a strictly nested level-of-detail sequence: the
+// kept points, then removal_order.back(), then the one before, ...
+//
+// Module csrbf_fit_subsample (encoder side). Scale-invariant: sigma comes from
+// RecommendedSupportSize (support_size.h) and epsilon is relative to the
+// median curvature, so scaling the input by s (and the curvatures by 1/s)
+// keeps the same removal order up to floating-point ties.
+// Memory: about 70 + 4 * (mean N_i) bytes per point besides the input and the
+// result (neighbour lists, sums, heap); automatic alpha runs twice, serially.
+// Thread-safety: reentrant.
+#ifndef CSRBF_SUBSAMPLE_H_
+#define CSRBF_SUBSAMPLE_H_
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "csrbf/status.h"
+#include "csrbf/vec3.h"
+
+namespace csrbf {
+
+struct SubsampleOptions {
+  // sigma = alpha * RecommendedSupportSize(points) (the paper's subsampling
+  // support size factor). Ignored when `sigma` > 0.
+  // 0 = automatic (the default): alpha = sqrt(M_1 / (0.9 * target)), M_1 the
+  // minimal-density count at alpha = 1 (one extra run), clamped to [0.5, 4],
+  // so that the minimal density lands just under the target; 1 without a
+  // target. Removing past the minimal density (isolated points) costs PSNR
+  // sharply, a support larger than needed smooths detail away. On the bunny
+  // this picks 1.58 / 1.0 / 0.71 at 2k / 5k / 10k points, each within 0.4 dB
+  // of the best fixed alpha measured. Nesting (above) holds for one alpha;
+  // automatic alpha depends on the target, so for a level-of-detail sequence
+  // run once at the smallest target and take the levels from removal_order.
+  double alpha = 0;
+  // Explicit support radius in input units; 0 = use alpha.
+  double sigma = 0;
+  // epsilon = epsilon_relative * median over the input of max(|k1|, |k2|).
+  // A larger value weakens the curvature term (K tends to a constant, pure
+  // density). Default by measurement on the bunny (subsample_bench
+  // --psnr-table, PSNR at 2k/5k/10k points over eps_rel 1..1e6 and alpha
+  // 0.7..3): PSNR rises as the curvature term weakens (eps_rel = 1 loses 1 to
+  // 3 dB) and is flat from about 100 on; 100 keeps a mild curvature preference
+  // (K varies by 6% at the 99th percentile) within 0.25 dB of pure density.
+  double epsilon_relative = 100.0;
+  // Explicit epsilon in 1/length of the input; 0 = use epsilon_relative. The
+  // paper's "epsilon = 1" on a model in metres is epsilon_absolute = 1.
+  double epsilon_absolute = 0;
+  // Stop when this many points remain (0 = no count target).
+  uint32_t target_points = 0;
+  // Stop when ceil(target_ratio * n) points remain (0 = no ratio target).
+  // At most one of target_points and target_ratio may be set.
+  double target_ratio = 0;
+  // true: a point whose support holds only itself (N_i = 1) is never removed;
+  // the run ends when no other point is left (the paper's minimal density),
+  // even before the target. false: such points stay removable (they then have
+  // c = 1 / K_i), so any target is reached; requires a target.
+  bool min_density = true;
+};
+
+struct SubsampleResult {
+  enum class StopReason {
+    kTargetReached,   // the target count or ratio was reached
+    kMinimalDensity,  // every remaining point is alone in its support
+  };
+  std::vector<uint32_t> kept;           // indices into the input, ascending
+  std::vector<uint32_t> removal_order;  // removed indices, first removed first
+  std::vector<double> removal_cost;     // c of each removal; non-increasing
+  StopReason stop_reason = StopReason::kTargetReached;
+  double alpha = 0;    // sigma / RecommendedSupportSize (0 with an explicit sigma)
+  double sigma = 0;    // the support radius used, input units
+  double epsilon = 0;  // the epsilon used, 1/length of the input
+  // Median of N_i over the input before any removal (calibration of sigma_rec).
+  uint32_t median_initial_count = 0;
+};
+
+// Subsamples `points` with max(|k1|, |k2|) per point in `max_abs_curvature`
+// (MaxAbsCurvatures() of curvature.h; same length, finite, >= 0).
+// Errors: kInvalidArgument (length mismatch, fewer than 2 points, more than
+// 2^32 - 2, non-finite input, negative alpha or sigma, epsilon not > 0, both
+// targets set, target_ratio outside [0, 1], no target with min_density =
+// false) and RecommendedSupportSize's errors.
+Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+                                  std::span<const double> max_abs_curvature,
+                                  const SubsampleOptions& options);
+
+}  // namespace csrbf
+
+#endif  // CSRBF_SUBSAMPLE_H_

@@ -1,0 +1,70 @@
+// Internal, header-only: a 3-D kd-tree over a span of Vec3 (nanoflann), for
+// the encoder-side modules (fit/io, fit/solve, ...). Never include from a
+// public header or from fit/implicit (the decoder library has no nanoflann).
+//
+// The tree references the caller's points: the span must outlive the tree and
+// must not change. An empty point set is allowed (every query finds nothing);
+// nanoflann itself would throw on it.
+#ifndef CSRBF_FIT_IO_KD_TREE_H_
+#define CSRBF_FIT_IO_KD_TREE_H_
+
+#include <nanoflann.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "csrbf/vec3.h"
+
+namespace csrbf {
+
+class KdTree {
+ public:
+  explicit KdTree(std::span<const Vec3> points) : adaptor_{points} {
+    if (!points.empty()) {
+      index_ = std::make_unique<Index>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(12));
+      index_->buildIndex();
+    }
+  }
+  KdTree(const KdTree&) = delete;
+  KdTree& operator=(const KdTree&) = delete;
+
+  size_t size() const { return adaptor_.points.size(); }
+
+  // Up to k nearest points (the query point itself included if it is in the
+  // set), nearest first; returns how many were found.
+  size_t Knn(const Vec3& q, size_t k, uint32_t* indices, double* squared_distances) const {
+    if (!index_ || k == 0) return 0;
+    const double p[3] = {q.x, q.y, q.z};
+    return index_->knnSearch(p, k, indices, squared_distances);
+  }
+
+  // All points with squared distance < radius2, unsorted.
+  void Radius(const Vec3& q, double radius2,
+              std::vector<std::pair<uint32_t, double>>* out) const {
+    out->clear();
+    if (!index_) return;
+    const double p[3] = {q.x, q.y, q.z};
+    nanoflann::SearchParams params(32, 0.0f, false);
+    index_->radiusSearch(p, radius2, *out, params);
+  }
+
+ private:
+  struct Adaptor {
+    std::span<const Vec3> points;
+    size_t kdtree_get_point_count() const { return points.size(); }
+    double kdtree_get_pt(size_t i, size_t dim) const { return points[i][static_cast<int>(dim)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const { return false; }
+  };
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>,
+                                                    Adaptor, 3, uint32_t>;
+  Adaptor adaptor_;
+  std::unique_ptr<Index> index_;
+};
+
+}  // namespace csrbf
+
+#endif  // CSRBF_FIT_IO_KD_TREE_H_

@@ -1,0 +1,112 @@
+// OBJ and PLY output of a TriangleMesh.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "csrbf/mesh.h"
+
+namespace csrbf {
+namespace {
+
+Status CheckMesh(const TriangleMesh& mesh) {
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.vertices.size())
+    return Status(ErrorCode::kInvalidArgument,
+                  "mesh: " + std::to_string(mesh.normals.size()) + " normals for " +
+                      std::to_string(mesh.vertices.size()) + " vertices");
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (uint32_t v : mesh.triangles[i])
+      if (v >= mesh.vertices.size())
+        return Status(ErrorCode::kInvalidArgument,
+                      "mesh: triangle " + std::to_string(i) + " indexes vertex " +
+                          std::to_string(v) + " of " + std::to_string(mesh.vertices.size()));
+  return Status::Ok();
+}
+
+void Append(Bytes& out, std::string_view s) { out.insert(out.end(), s.begin(), s.end()); }
+
+template <typename T>
+void AppendLe(Bytes& out, T v) {
+  // Little-endian by construction, independent of the host.
+  uint8_t raw[sizeof(T)];
+  std::memcpy(raw, &v, sizeof(T));
+  uint64_t bits = 0;
+  std::memcpy(&bits, raw, sizeof(T));
+  for (size_t i = 0; i < sizeof(T); ++i) out.push_back(uint8_t(bits >> (8 * i)));
+}
+
+}  // namespace
+
+Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
+  CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
+  Bytes out;
+  out.reserve(mesh.vertices.size() * 40 + mesh.triangles.size() * 24);
+  Append(out, "# csrbf mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
+                  std::to_string(mesh.triangles.size()) + " triangles\n");
+  char line[128];
+  for (const Vec3& v : mesh.vertices) {
+    int n = std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.x, v.y, v.z);
+    Append(out, std::string_view(line, size_t(n)));
+  }
+  for (const Vec3& v : mesh.normals) {
+    int n = std::snprintf(line, sizeof line, "vn %.7g %.7g %.7g\n", v.x, v.y, v.z);
+    Append(out, std::string_view(line, size_t(n)));
+  }
+  const bool normals = !mesh.normals.empty();
+  for (const auto& t : mesh.triangles) {
+    unsigned a = t[0] + 1u, b = t[1] + 1u, c = t[2] + 1u;
+    int n = normals ? std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", a, a, b, b, c, c)
+                    : std::snprintf(line, sizeof line, "f %u %u %u\n", a, b, c);
+    Append(out, std::string_view(line, size_t(n)));
+  }
+  return out;
+}
+
+Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
+                           std::span<const std::string> comments) {
+  CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
+  for (const std::string& c : comments)
+    if (c.find_first_of("\r\n") != std::string::npos)
+      return Status(ErrorCode::kInvalidArgument, "mesh: a PLY comment contains a newline");
+  const bool normals = !mesh.normals.empty();
+  std::string header = "ply\nformat ";
+  header += ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
+  for (const std::string& c : comments) header += "comment " + c + "\n";
+  header += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
+  header += "property float x\nproperty float y\nproperty float z\n";
+  if (normals) header += "property float nx\nproperty float ny\nproperty float nz\n";
+  header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
+  header += "property list uchar int vertex_indices\nend_header\n";
+  Bytes out;
+  Append(out, header);
+  char line[160];
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    float f[6] = {float(v.x), float(v.y), float(v.z), 0, 0, 0};
+    if (normals) {
+      f[3] = float(mesh.normals[i].x);
+      f[4] = float(mesh.normals[i].y);
+      f[5] = float(mesh.normals[i].z);
+    }
+    const int count = normals ? 6 : 3;
+    if (ascii) {
+      int n = normals ? std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g\n", f[0],
+                                      f[1], f[2], f[3], f[4], f[5])
+                      : std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", f[0], f[1], f[2]);
+      Append(out, std::string_view(line, size_t(n)));
+    } else {
+      for (int k = 0; k < count; ++k) AppendLe(out, f[k]);
+    }
+  }
+  for (const auto& t : mesh.triangles) {
+    if (ascii) {
+      int n = std::snprintf(line, sizeof line, "3 %u %u %u\n", t[0], t[1], t[2]);
+      Append(out, std::string_view(line, size_t(n)));
+    } else {
+      out.push_back(3);
+      for (uint32_t v : t) AppendLe(out, int32_t(v));
+    }
+  }
+  return out;
+}
+
+}  // namespace csrbf

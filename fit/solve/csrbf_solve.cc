@@ -1,0 +1,244 @@
+// Sparse CSRBF system assembly and solve (paper eq. 2-4; algorithms.md §5.1).
+//
+// Assembly (assemble.h): a uniform grid gives the pairs within sigma;
+// Phi_ij = phi(|c_i - c_j| / sigma) with the same kernel code the decoder
+// evaluates. Only the lower triangle is stored for LDL^T; CG needs both.
+//
+// Refusals instead of garbage: exact duplicates are detected during assembly
+// (kInvalidArgument, naming both indices); a non-positive or tiny pivot, a CG
+// that does not converge, or a large recomputed residual is kNumericalFailure.
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "csrbf/csrbf_fit.h"
+#include "csrbf/kernel.h"
+#include "csrbf/limits.h"
+#include "fit/solve/assemble.h"
+
+namespace csrbf {
+namespace {
+
+using SpMat = CsrbfMatrix;
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string Sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Morton (Z-order) of sigma-sized cells: neighbours in space get nearby
+// indices, which is what lets incomplete Cholesky with the natural ordering
+// work well (and costs far less than an AMD ordering of the whole matrix).
+std::vector<uint32_t> SpatialOrder(std::span<const Vec3> centers, double sigma) {
+  const size_t m = centers.size();
+  Vec3 lo = centers[0];
+  for (const Vec3& c : centers) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]);
+  }
+  auto spread = [](uint64_t v) {  // 21 bits -> every third bit
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::pair<uint64_t, uint32_t>> keys(m);
+  for (size_t i = 0; i < m; ++i) {
+    uint64_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double q = std::clamp(std::floor((centers[i][a] - lo[a]) / sigma), 0.0, 2097151.0);
+      code |= spread(static_cast<uint64_t>(q)) << a;
+    }
+    keys[i] = {code, static_cast<uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<uint32_t> order(m);
+  for (size_t k = 0; k < m; ++k) order[k] = keys[k].second;
+  return order;
+}
+
+double RelativeResidualSym(const SpMat& lower_or_full, bool full, const Eigen::VectorXd& x,
+                           const Eigen::VectorXd& b) {
+  Eigen::VectorXd ax;
+  if (full) {
+    ax = lower_or_full * x;
+  } else {
+    ax = lower_or_full.selfadjointView<Eigen::Lower>() * x;
+  }
+  const double bn = b.norm();
+  const double rn = (ax - b).norm();
+  return bn > 0 ? rn / bn : rn;
+}
+
+}  // namespace
+
+Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
+                                       std::span<const double> targets,
+                                       const FitOptions& options, FitReport* report) {
+  const auto t0 = Clock::now();
+  const size_t m = centers.size();
+  if (targets.size() != m) {
+    return Status(ErrorCode::kInvalidArgument, "SolveCsrbf: " + std::to_string(m) +
+                                                   " centers but " +
+                                                   std::to_string(targets.size()) + " targets");
+  }
+  if (!KernelIsValid(options.kernel)) {
+    return Status(ErrorCode::kInvalidArgument, "SolveCsrbf: unknown kernel");
+  }
+  if (!(std::isfinite(options.sigma) && options.sigma > 0)) {
+    return Status(ErrorCode::kInvalidArgument, "SolveCsrbf: sigma must be finite and > 0");
+  }
+  if (m > 2 * static_cast<size_t>(kSpecMaxPoints)) {
+    return Status(ErrorCode::kLimitExceeded, "SolveCsrbf: too many centers");
+  }
+  if (!options.initial_guess.empty() && options.initial_guess.size() != m) {
+    return Status(ErrorCode::kInvalidArgument, "SolveCsrbf: initial_guess size differs");
+  }
+  for (size_t i = 0; i < m; ++i) {
+    const Vec3& c = centers[i];
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) ||
+        !std::isfinite(targets[i])) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "SolveCsrbf: center or target " + std::to_string(i) + " is not finite");
+    }
+  }
+  FitReport local;
+  FitReport& rep = report ? *report : local;
+  rep = FitReport{};
+  rep.centers = m;
+  if (m == 0) {
+    rep.solver = "none";
+    return std::vector<double>{};
+  }
+
+  SolverKind kind = options.solver;
+  if (kind == SolverKind::kAuto) {
+    kind = m <= options.auto_ldlt_max_centers ? SolverKind::kLdlt
+                                              : SolverKind::kCgIncompleteCholesky;
+  }
+  const bool full = kind != SolverKind::kLdlt;
+  // CG works on spatially ordered centers (index k is center order[k]);
+  // LDL^T orders by AMD itself.
+  std::vector<uint32_t> order;
+  std::vector<Vec3> ordered;
+  if (full) {
+    order = SpatialOrder(centers, options.sigma);
+    ordered.resize(m);
+    for (size_t k = 0; k < m; ++k) ordered[k] = centers[order[k]];
+  }
+  auto original = [&](size_t k) { return full ? order[k] : k; };
+  SpMat a;
+  CSRBF_RETURN_IF_ERROR(AssembleCsrbfMatrix(full ? std::span<const Vec3>(ordered) : centers,
+                                            options.kernel, options.sigma, !full, &a,
+                                            order));
+  rep.assembly_seconds = Since(t0);
+  rep.nnz = full ? static_cast<size_t>(a.nonZeros())
+                 : 2 * static_cast<size_t>(a.nonZeros()) - m;
+  Eigen::VectorXd b(static_cast<Eigen::Index>(m));
+  for (size_t k = 0; k < m; ++k) b[static_cast<Eigen::Index>(k)] = targets[original(k)];
+  Eigen::VectorXd x;
+
+  if (kind == SolverKind::kLdlt) {
+    rep.solver = "ldlt-amd";
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+    const auto tp = Clock::now();
+    ldlt.compute(a);
+    rep.factor_seconds = Since(tp);
+    if (ldlt.info() != Eigen::Success) {
+      return Status(ErrorCode::kNumericalFailure,
+                    "SolveCsrbf: LDL^T factorization failed (Phi singular: near-coincident "
+                    "centers?)");
+    }
+    const Eigen::VectorXd& d = ldlt.vectorD();
+    const double dmin = d.minCoeff(), dmax = d.maxCoeff();
+    rep.min_pivot = dmax > 0 ? dmin / dmax : 0;
+    // Phi is SPD for distinct centers; a pivot this small means two centers
+    // are so close that lambda would be noise.
+    if (!(dmin > 1e-13 * dmax)) {
+      return Status(ErrorCode::kNumericalFailure,
+                    "SolveCsrbf: Phi is not numerically positive definite (smallest LDL^T "
+                    "pivot / largest = " + Sci(rep.min_pivot) +
+                        "): near-coincident centers or delta far below the point spacing");
+    }
+    x = ldlt.solve(b);
+  } else {
+    const int max_it = options.max_iterations > 0 ? options.max_iterations
+                                                  : static_cast<int>(std::min<size_t>(10 * m, 1 << 30));
+    auto run = [&](auto& cg) -> Status {
+      cg.setTolerance(options.tolerance);
+      cg.setMaxIterations(max_it);
+      const auto tp = Clock::now();
+      cg.compute(a);
+      rep.factor_seconds = Since(tp);
+      if (cg.info() != Eigen::Success) {
+        return Status(ErrorCode::kNumericalFailure,
+                      "SolveCsrbf: preconditioner setup failed (Phi not SPD?)");
+      }
+      if (options.initial_guess.empty()) {
+        x = cg.solve(b);
+      } else {
+        Eigen::VectorXd x0(static_cast<Eigen::Index>(m));
+        for (size_t k = 0; k < m; ++k) {
+          x0[static_cast<Eigen::Index>(k)] = options.initial_guess[original(k)];
+        }
+        x = cg.solveWithGuess(b, x0);
+      }
+      rep.iterations = static_cast<int>(cg.iterations());
+      if (cg.info() != Eigen::Success) {
+        return Status(ErrorCode::kNumericalFailure,
+                      "SolveCsrbf: CG did not converge in " + std::to_string(cg.iterations()) +
+                          " iterations (estimated relative error " + Sci(cg.error()) + ")");
+      }
+      return Status::Ok();
+    };
+    if (kind == SolverKind::kCgJacobi) {
+      rep.solver = "cg-jacobi";
+      Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+                               Eigen::DiagonalPreconditioner<double>>
+          cg;
+      CSRBF_RETURN_IF_ERROR(run(cg));
+    } else {
+      rep.solver = "cg-ichol";
+      Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+                               Eigen::IncompleteCholesky<double, Eigen::Lower,
+                                                         Eigen::NaturalOrdering<int>>>
+          cg;
+      // Eigen starts from shift 1e-3 and doubles it on every breakdown; on
+      // CSRBF systems 1e-3 breaks down a few times, 1e-2 rarely, for the same
+      // iteration count (bunny, 20,000 centers: factor 0.34 s -> 0.16 s CPU;
+      // 1e-5 took 10,000+ iterations).
+      cg.preconditioner().setInitialShift(1e-2);
+      CSRBF_RETURN_IF_ERROR(run(cg));
+    }
+  }
+
+  rep.relative_residual = RelativeResidualSym(a, full, x, b);
+  const double allowed = std::max(options.tolerance * 100.0, 1e-8);
+  if (!std::isfinite(rep.relative_residual) || rep.relative_residual > allowed) {
+    return Status(ErrorCode::kNumericalFailure,
+                  "SolveCsrbf: relative residual " + Sci(rep.relative_residual) +
+                      " after the solve (allowed " + Sci(allowed) + "); Phi is ill-conditioned");
+  }
+  rep.seconds = Since(t0);
+  std::vector<double> lambda(m);
+  for (size_t k = 0; k < m; ++k) lambda[original(k)] = x[static_cast<Eigen::Index>(k)];
+  return lambda;
+}
+
+}  // namespace csrbf

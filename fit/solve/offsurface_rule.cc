@@ -1,0 +1,86 @@
+// Encoder-side choices of the off-surface distance (algorithms.md §4): delta0
+// and Carr's per-point halvings, computed on the decoded geometry so the file
+// describes exactly the centers the encoder fitted.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "csrbf/csrbf_fit.h"
+#include "csrbf/offsurface.h"
+#include "fit/io/kd_tree.h"
+
+namespace csrbf {
+
+double MeanKthNeighborDistance(std::span<const Vec3> positions, int k) {
+  if (positions.size() < 2 || k < 1) return 0.0;
+  const size_t kk = std::min<size_t>(static_cast<size_t>(k) + 1, positions.size());
+  KdTree tree(positions);
+  std::vector<uint32_t> idx(kk);
+  std::vector<double> d2(kk);
+  double sum = 0;
+  for (const Vec3& p : positions) {
+    const size_t found = tree.Knn(p, kk, idx.data(), d2.data());
+    // Entry 0 is the point itself (distance 0), or a duplicate of it.
+    sum += found ? std::sqrt(d2[found - 1]) : 0.0;
+  }
+  return sum / static_cast<double>(positions.size());
+}
+
+double MeanNearestNeighborDistance(std::span<const Vec3> positions) {
+  return MeanKthNeighborDistance(positions, 1);
+}
+
+double DefaultDelta(std::span<const Vec3> positions, double sigma) {
+  const double h = MeanNearestNeighborDistance(positions);
+  if (!(h > 0)) return 0.5 * sigma;
+  return std::min(0.5 * h, 0.5 * sigma);
+}
+
+std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
+                                    std::span<const Vec3> normals, double delta) {
+  const size_t n = positions.size();
+  std::vector<uint8_t> h(n, 0);
+  if (normals.size() != n || !(delta > 0)) return h;
+  KdTree tree(positions);
+  uint32_t idx[1];
+  double d2[1];
+  for (size_t i = 0; i < n; ++i) {
+    uint8_t level = 0;
+    for (; level <= kMaxOffSurfaceHalvings; ++level) {
+      const double s = OffSurfaceDistance(delta, level);
+      const Vec3& p = positions[i];
+      const Vec3& nn = normals[i];
+      const Vec3 c{p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z};  // as BuildCenters
+      if (tree.Knn(c, 1, idx, d2) == 0) break;
+      const double own = SquaredDistance(c, p);
+      // Strictly nearer only: a tie keeps the point (its own is as near).
+      if (idx[0] == i || !(SquaredDistance(c, positions[idx[0]]) < own)) break;
+    }
+    h[i] = std::min<uint8_t>(level, kMaxOffSurfaceHalvings);
+  }
+  return h;
+}
+
+std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions) {
+  std::vector<uint32_t> order(positions.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<uint32_t>(i);
+  auto less = [&](uint32_t a, uint32_t b) {
+    const Vec3& p = positions[a];
+    const Vec3& q = positions[b];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    if (p.z != q.z) return p.z < q.z;
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<uint32_t> keep;
+  keep.reserve(order.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && positions[order[k]] == positions[order[k - 1]]) continue;
+    keep.push_back(order[k]);
+  }
+  std::sort(keep.begin(), keep.end());
+  return keep;
+}
+
+}  // namespace csrbf

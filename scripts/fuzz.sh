@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang-14 (ASan + UBSan) and runs each for
+# SECONDS (default 60). New crashes are copied into fuzz/regressions/<target>/,
+# where the normal test suite replays them on every build.
+#
+#   bash scripts/fuzz.sh                 # every target, 60 s each
+#   SECONDS_PER_TARGET=3600 bash scripts/fuzz.sh decode   # one target, an hour
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+build=${CSRBF_FUZZ_BUILD_DIR:-build/fuzz}
+# A build tree given by CSRBF_FUZZ_BUILD_DIR (scripts/test.sh passes its
+# sanitizer tree) is used as configured; otherwise a fuzz-only tree is made.
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCSRBF_BUILD_FUZZERS=ON -DCSRBF_BUILD_TESTS=OFF -DCSRBF_BUILD_TOOLS=OFF \
+    -DCSRBF_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(container decode positions normals coefficients halvings ply)
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/%/_fuzzer}" >/dev/null
+seconds=${SECONDS_PER_TARGET:-60}
+status=0
+for t in "${targets[@]}"; do
+  work="$build/corpus/$t"
+  mkdir -p "$work" "fuzz/regressions/$t" "$build/artifacts/$t"
+  seeds=("fuzz/corpus/$t" "fuzz/regressions/$t")
+  case $t in
+    container|decode) seeds+=(spec/vectors/valid spec/vectors/invalid) ;;
+    *) seeds+=(spec/vectors/streams) ;;
+  esac
+  echo "== fuzz $t for ${seconds}s"
+  if ! "$build/fuzz/${t}_fuzzer" "$work" "${seeds[@]}" -dict=fuzz/csrbf.dict \
+       -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 \
+       -artifact_prefix="$build/artifacts/$t/" -print_final_stats=1 2>"$build/$t.log"; then
+    status=1
+    echo "   finding in $t: see $build/$t.log"
+    cp "$build/artifacts/$t/"* "fuzz/regressions/$t/" 2>/dev/null || true
+  fi
+  grep -E "stat::number_of_executed_units|cov:" "$build/$t.log" | tail -2 || true
+done
+exit $status

@@ -1,0 +1,65 @@
+// Synthetic coefficient arrays for the coef tests (spec §10).
+//
+// SyntheticCoefficients mimics what a C2 fit of the bunny gives (measured on
+// tools/bench/coef_data.h output): log2|lambda| roughly normal with sd ~1.2
+// around 2^-10, lambda_on < 0 < lambda_off for ~94% of points, partners weakly
+// anti-correlated, mantissas noisy. AdversarialCoefficients covers the float
+// corner cases.
+#ifndef CSRBF_TESTS_COEF_COEF_TEST_DATA_H_
+#define CSRBF_TESTS_COEF_COEF_TEST_DATA_H_
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace csrbf::testing {
+
+// Seed from CSRBF_SEED when set (printed), else `fallback`.
+inline uint64_t TestSeed(uint64_t fallback) {
+  if (const char* s = std::getenv("CSRBF_SEED")) {
+    const uint64_t v = std::strtoull(s, nullptr, 0);
+    std::printf("CSRBF_SEED=%llu\n", static_cast<unsigned long long>(v));
+    return v;
+  }
+  return fallback;
+}
+
+inline std::vector<float> SyntheticCoefficients(size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<float> lambda(2 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const double a = g(rng), b = -0.3 * a + 0.95 * g(rng);
+    const double on = -std::exp2(-10.0 + 1.2 * a);
+    const double off = std::exp2(-10.0 + 1.2 * b);
+    lambda[i] = float(u(rng) < 0.05 ? -on : on);
+    lambda[n + i] = float(u(rng) < 0.06 ? -off : off);
+  }
+  return lambda;
+}
+
+// Every exponent with both signs, denormals, +-0, extremes. Even length.
+inline std::vector<float> AdversarialCoefficients() {
+  std::vector<float> v;
+  for (uint32_t e = 0; e < 255; ++e) {
+    for (uint32_t sign = 0; sign < 2; ++sign) {
+      v.push_back(std::bit_cast<float>(sign << 31 | e << 23 | (e * 2654435761u & 0x7FFFFF)));
+    }
+  }
+  for (float f : {0.0f, -0.0f, FLT_MAX, -FLT_MAX, FLT_MIN, -FLT_MIN, FLT_TRUE_MIN,
+                  -FLT_TRUE_MIN, std::bit_cast<float>(0x007FFFFFu),
+                  std::bit_cast<float>(0x807FFFFFu), 1.0f, -1.0f}) {
+    v.push_back(f);
+  }
+  return v;
+}
+
+}  // namespace csrbf::testing
+
+#endif  // CSRBF_TESTS_COEF_COEF_TEST_DATA_H_

@@ -1,0 +1,242 @@
+#include "csrbf/subsample.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "csrbf/support_size.h"
+#include "tests/fit_curvature/shapes.h"
+
+namespace csrbf {
+namespace {
+
+std::vector<double> MaxAbs(const testing::Shape& s) {
+  std::vector<double> k;
+  for (const auto& c : s.curvatures) k.push_back(MaxAbsCurvature(c));
+  return k;
+}
+
+double C2(double r) { return r < 1 ? std::pow(1 - r, 4) * (4 * r + 1) : 0.0; }
+
+TEST(SupportSizeTest, SquareGridIsFourThirdsOfTwoSpacings) {
+  // On a square grid of spacing h the 10th nearest neighbour is at 2h
+  // (4 at h, 4 at sqrt(2) h, 4 at 2h), so sigma_rec = 8/3 h away from the rim.
+  const double h = 0.01;
+  std::vector<Vec3> grid;
+  for (int i = 0; i < 300; ++i)
+    for (int j = 0; j < 300; ++j) grid.push_back({i * h, j * h, 0.5});
+  auto s = RecommendedSupportSize(grid);
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(*s, 8.0 / 3.0 * h, 0.01 * h);
+  for (Vec3& p : grid) p = 1000.0 * p;
+  auto s2 = RecommendedSupportSize(grid);
+  ASSERT_TRUE(s2.ok());
+  EXPECT_NEAR(*s2 / 1000.0, *s, 1e-12);
+}
+
+TEST(SupportSizeTest, RejectsTooFewOrCoincidentPoints) {
+  std::vector<Vec3> few(10, Vec3{0, 0, 0});
+  EXPECT_EQ(RecommendedSupportSize(few).status().code(), ErrorCode::kInvalidArgument);
+  std::vector<Vec3> same(50, Vec3{1, 1, 1});
+  EXPECT_EQ(RecommendedSupportSize(same).status().code(), ErrorCode::kInvalidArgument);
+}
+
+TEST(SubsampleTest, CostsOnlyFallAndTargetIsMet) {
+  const auto s = testing::Sphere(1, 5000, testing::TestSeed(11));
+  SubsampleOptions o;
+  o.target_points = 1000;
+  auto r = Subsample(s.points, MaxAbs(s), o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->stop_reason, SubsampleResult::StopReason::kTargetReached);
+  EXPECT_EQ(r->kept.size(), 1000u);
+  EXPECT_EQ(r->removal_order.size(), 4000u);
+  ASSERT_EQ(r->removal_cost.size(), 4000u);
+  for (size_t t = 1; t < r->removal_cost.size(); ++t) {
+    ASSERT_LE(r->removal_cost[t], r->removal_cost[t - 1]) << "removal " << t;
+  }
+  EXPECT_TRUE(std::is_sorted(r->kept.begin(), r->kept.end()));
+  // kept and removed partition the input.
+  std::vector<uint32_t> all = r->kept;
+  all.insert(all.end(), r->removal_order.begin(), r->removal_order.end());
+  std::sort(all.begin(), all.end());
+  for (uint32_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], i);
+}
+
+TEST(SubsampleTest, SmallerTargetsAreNestedSubsets) {
+  const auto s = testing::Torus(3, 1, 8000, testing::TestSeed(12));
+  const auto k = MaxAbs(s);
+  std::vector<std::vector<uint32_t>> kept;
+  std::vector<uint32_t> longest_order;
+  for (uint32_t target : {4000u, 2000u, 1000u, 500u}) {
+    SubsampleOptions o;
+    o.alpha = 1.5;
+    o.target_points = target;
+    o.min_density = false;
+    auto r = Subsample(s.points, k, o);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->kept.size(), target);
+    kept.push_back(r->kept);
+    longest_order = r->removal_order;
+  }
+  for (size_t a = 1; a < kept.size(); ++a) {
+    EXPECT_TRUE(std::includes(kept[a - 1].begin(), kept[a - 1].end(), kept[a].begin(),
+                              kept[a].end()))
+        << "the result at target " << kept[a].size() << " is not a subset of "
+        << kept[a - 1].size();
+  }
+  // The reverse removal order refines the coarsest set into each finer one.
+  std::vector<uint32_t> rebuilt = kept.back();
+  for (size_t t = longest_order.size(); t-- > 8000 - 1000;) rebuilt.push_back(longest_order[t]);
+  std::sort(rebuilt.begin(), rebuilt.end());
+  EXPECT_EQ(rebuilt, kept[2]);
+}
+
+// Brute force: at every step the removed point must have the largest c of
+// eq. 9 recomputed from scratch over the live points.
+TEST(SubsampleTest, IncrementalCostsMatchBruteForce) {
+  const auto s = testing::Cylinder(1, 3, 600, testing::TestSeed(13));
+  std::vector<double> k = MaxAbs(s);
+  for (size_t i = 0; i < k.size(); ++i) k[i] *= 1 + 0.5 * std::sin(3 * s.points[i].z);
+  SubsampleOptions o;
+  o.alpha = 1.7;
+  o.epsilon_relative = 0.3;
+  auto r = Subsample(s.points, k, o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->stop_reason, SubsampleResult::StopReason::kMinimalDensity);
+  const double sigma = r->sigma;
+  std::vector<bool> alive(s.points.size(), true);
+  auto cost = [&](size_t i, int* n_out) {
+    double sum = 0;
+    int n = 0;
+    for (size_t j = 0; j < s.points.size(); ++j) {
+      if (!alive[j]) continue;
+      const double d = std::sqrt(SquaredDistance(s.points[i], s.points[j]));
+      if (d < sigma) {
+        ++n;
+        sum += C2(d / sigma);
+      }
+    }
+    *n_out = n;
+    return n * sum / (r->epsilon + k[i]);
+  };
+  for (size_t t = 0; t < r->removal_order.size(); ++t) {
+    const uint32_t m = r->removal_order[t];
+    int nm;
+    const double cm = cost(m, &nm);
+    ASSERT_GE(nm, 2) << "removed an isolated point at step " << t;
+    ASSERT_NEAR(cm, r->removal_cost[t], 1e-9 * cm) << "step " << t;
+    for (size_t i = 0; i < s.points.size(); ++i) {
+      if (!alive[i]) continue;
+      int ni;
+      const double ci = cost(i, &ni);
+      if (ni >= 2) {
+        ASSERT_LE(ci, cm * (1 + 1e-9)) << "step " << t << ": point " << i;
+      }
+    }
+    alive[m] = false;
+  }
+  // Minimal density: every kept point is alone within sigma.
+  for (uint32_t a : r->kept) {
+    for (uint32_t b : r->kept) {
+      if (a != b) {
+        ASSERT_GE(std::sqrt(SquaredDistance(s.points[a], s.points[b])), sigma);
+      }
+    }
+  }
+}
+
+TEST(SubsampleTest, MinimalDensityCountScalesAsOneOverAlphaSquared) {
+  const auto s = testing::Sphere(1, 20000, testing::TestSeed(14));
+  const auto k = MaxAbs(s);
+  std::vector<size_t> kept;
+  for (double alpha : {1.0, 2.0}) {
+    SubsampleOptions o;
+    o.alpha = alpha;
+    auto r = Subsample(s.points, k, o);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->stop_reason, SubsampleResult::StopReason::kMinimalDensity);
+    kept.push_back(r->kept.size());
+  }
+  const double ratio = static_cast<double>(kept[0]) / kept[1];
+  EXPECT_GT(ratio, 3.0);
+  EXPECT_LT(ratio, 5.0);
+}
+
+TEST(SubsampleTest, HigherCurvatureKeepsMorePoints) {
+  const auto s = testing::Sphere(1, 10000, testing::TestSeed(15));
+  std::vector<double> k(s.points.size());
+  for (size_t i = 0; i < k.size(); ++i) k[i] = s.points[i].z > 0 ? 10.0 : 1.0;
+  SubsampleOptions o;
+  o.alpha = 1;
+  o.epsilon_relative = 0.1;
+  o.target_ratio = 0.2;
+  auto r = Subsample(s.points, k, o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->kept.size(), 2000u);
+  size_t upper = 0;
+  for (uint32_t i : r->kept) upper += s.points[i].z > 0;
+  EXPECT_GT(upper, 1300u) << "kept " << upper << " of 2000 in the high-curvature half";
+}
+
+TEST(SubsampleTest, ScalingByAThousandKeepsTheSameSet) {
+  auto s = testing::Torus(3, 1, 6000, testing::TestSeed(16));
+  std::vector<double> k = MaxAbs(s);
+  for (size_t i = 0; i < k.size(); ++i) k[i] *= 1 + 0.3 * std::cos(5 * s.points[i].x);
+  SubsampleOptions o;
+  o.target_points = 1500;
+  auto a = Subsample(s.points, k, o);
+  for (Vec3& p : s.points) p = 1000.0 * p;
+  for (double& v : k) v /= 1000.0;
+  auto b = Subsample(s.points, k, o);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  EXPECT_NEAR(b->sigma / 1000.0, a->sigma, 1e-12 * a->sigma);
+  EXPECT_EQ(a->kept, b->kept);
+}
+
+TEST(SubsampleTest, AutomaticAlphaPutsMinimalDensityJustUnderTheTarget) {
+  const auto s = testing::Sphere(1, 20000, testing::TestSeed(18));
+  const auto k = MaxAbs(s);
+  for (uint32_t target : {1000u, 3000u}) {
+    SubsampleOptions o;  // alpha = 0: automatic
+    o.target_points = target;
+    auto r = Subsample(s.points, k, o);
+    ASSERT_TRUE(r.ok());
+    EXPECT_GT(r->alpha, 0.5);
+    EXPECT_EQ(r->kept.size(), target);
+    // At the chosen alpha the paper's rule reaches the target on its own...
+    o.alpha = r->alpha;
+    o.target_points = 0;
+    auto m = Subsample(s.points, k, o);
+    ASSERT_TRUE(m.ok());
+    EXPECT_LE(m->kept.size(), target);
+    // ... and not by a wide margin (the support is not needlessly large).
+    EXPECT_GE(m->kept.size(), target / 2);
+  }
+}
+
+TEST(SubsampleTest, RejectsBadOptions) {
+  const auto s = testing::Sphere(1, 100, 17);
+  const auto k = MaxAbs(s);
+  SubsampleOptions o;
+  o.target_points = 10;
+  o.target_ratio = 0.5;
+  EXPECT_EQ(Subsample(s.points, k, o).status().code(), ErrorCode::kInvalidArgument);
+  o = {};
+  o.min_density = false;
+  EXPECT_EQ(Subsample(s.points, k, o).status().code(), ErrorCode::kInvalidArgument);
+  o = {};
+  o.alpha = -1;
+  EXPECT_EQ(Subsample(s.points, k, o).status().code(), ErrorCode::kInvalidArgument);
+  o = {};
+  std::vector<double> short_k(k.begin(), k.end() - 1);
+  EXPECT_EQ(Subsample(s.points, short_k, o).status().code(), ErrorCode::kInvalidArgument);
+  std::vector<double> neg = k;
+  neg[3] = -1;
+  EXPECT_EQ(Subsample(s.points, neg, o).status().code(), ErrorCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace csrbf

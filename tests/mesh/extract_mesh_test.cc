@@ -1,0 +1,172 @@
+// ExtractMesh on CSRBF fits with known answers: topology (closed, manifold,
+// Euler characteristic), geometry (distance to the analytic surface),
+// orientation (outward, agreeing with grad f), and the hostile-input bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "csrbf/mesh.h"
+#include "tests/mesh/shapes_fit.h"
+
+namespace csrbf {
+namespace {
+
+using testing_mesh::FitSphere;
+using testing_mesh::FitTorus;
+
+const testing_mesh::FittedShape& Sphere() {
+  static const auto* s = new testing_mesh::FittedShape(FitSphere());
+  return *s;
+}
+
+TEST(ExtractMesh, SphereIsAClosedOrientedGenusZeroSurface) {
+  const auto& s = Sphere();
+  for (int resolution : {16, 48}) {
+    MeshOptions o;
+    o.resolution = resolution;
+    auto mesh = ExtractMesh(s.f, s.points, o);
+    ASSERT_TRUE(mesh.ok()) << mesh.status().ToString();
+    auto t = AnalyzeMesh(*mesh);
+    ASSERT_TRUE(t.ok());
+    EXPECT_TRUE(t->closed_manifold()) << "boundary " << t->boundary_edges << " nonmanifold "
+                                      << t->nonmanifold_edges << " misoriented "
+                                      << t->misoriented_edges;
+    EXPECT_EQ(t->components, 1u);
+    EXPECT_EQ(t->euler_characteristic, 2);
+    EXPECT_EQ(t->unreferenced_vertices, 0u);
+    ASSERT_EQ(mesh->normals.size(), mesh->vertices.size());
+    double worst = 0, worst_normal = 1;
+    for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+      const Vec3& v = mesh->vertices[i];
+      worst = std::max(worst, std::fabs(Norm(v) - 1));
+      worst_normal = std::min(worst_normal, Dot(mesh->normals[i], (1 / Norm(v)) * v));
+      EXPECT_NEAR(Norm(mesh->normals[i]), 1, 1e-12);
+      // Vertices are on the zero set (root-found along the edges), up to the
+      // 1/1000-cell clamp at the edge ends (|grad f| is about 1 here).
+      EXPECT_LT(std::fabs(s.f.Value(v)), 3e-3 * 2.0 / resolution);
+    }
+    EXPECT_LT(worst, 0.01) << "resolution " << resolution;
+    EXPECT_GT(worst_normal, 0.95) << "resolution " << resolution;
+    // Outward winding: every face normal points away from the center and
+    // agrees with grad f at its vertices.
+    size_t inward = 0, against_gradient = 0;
+    for (const auto& tri : mesh->triangles) {
+      const Vec3 &a = mesh->vertices[tri[0]], &b = mesh->vertices[tri[1]],
+                 &c = mesh->vertices[tri[2]];
+      Vec3 n = Cross(b - a, c - a);
+      if (Dot(n, a + b + c) <= 0) ++inward;
+      if (Dot(n, mesh->normals[tri[0]] + mesh->normals[tri[1]] + mesh->normals[tri[2]]) <= 0)
+        ++against_gradient;
+    }
+    EXPECT_EQ(inward, 0u);
+    EXPECT_EQ(against_gradient, 0u);
+  }
+}
+
+TEST(ExtractMesh, TorusHasEulerCharacteristicZero) {
+  auto torus = FitTorus();
+  MeshOptions o;
+  o.resolution = 48;
+  auto mesh = ExtractMesh(torus.f, torus.points, o);
+  ASSERT_TRUE(mesh.ok()) << mesh.status().ToString();
+  auto t = AnalyzeMesh(*mesh);
+  ASSERT_TRUE(t.ok());
+  EXPECT_TRUE(t->closed_manifold());
+  EXPECT_EQ(t->components, 1u);
+  EXPECT_EQ(t->euler_characteristic, 0);
+  for (const Vec3& v : mesh->vertices) {
+    double ring = std::hypot(v.x, v.y) - 1;
+    EXPECT_NEAR(std::hypot(ring, v.z), 0.4, 0.01);
+  }
+}
+
+TEST(ExtractMesh, LinearInterpolationIsAlsoClosedButLessAccurate) {
+  const auto& s = Sphere();
+  MeshOptions o;
+  o.resolution = 16;
+  o.refine_vertices = false;
+  o.compute_normals = false;
+  auto mesh = ExtractMesh(s.f, s.points, o);
+  ASSERT_TRUE(mesh.ok());
+  EXPECT_TRUE(mesh->normals.empty());
+  auto t = AnalyzeMesh(*mesh);
+  EXPECT_TRUE(t->closed_manifold());
+  EXPECT_EQ(t->euler_characteristic, 2);
+  double worst = 0;
+  for (const Vec3& v : mesh->vertices) worst = std::max(worst, std::fabs(Norm(v) - 1));
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(ExtractMesh, IsDeterministic) {
+  const auto& s = Sphere();
+  MeshOptions o;
+  o.resolution = 24;
+  auto a = ExtractMesh(s.f, s.points, o), b = ExtractMesh(s.f, s.points, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->vertices, b->vertices);
+  EXPECT_EQ(a->triangles, b->triangles);
+}
+
+TEST(ExtractMesh, EmptyWhenThereIsNoSurface) {
+  // No centers at all.
+  auto empty = Implicit::Create(Kernel::kC2, 1.0, {}, std::vector<double>{});
+  ASSERT_TRUE(empty.ok());
+  auto m = ExtractMesh(*empty, {}, {});
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(m->triangles.empty());
+  // f = 0 everywhere (zero coefficients): no support anywhere is outside,
+  // never a zero crossing.
+  auto zero = Implicit::Create(Kernel::kC2, 0.5, {{0, 0, 0}, {1, 0, 0}}, std::vector<double>{0, 0});
+  ASSERT_TRUE(zero.ok());
+  m = ExtractMesh(*zero, {}, {});
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(m->triangles.empty());
+  // Points far from every center.
+  const auto& s = Sphere();
+  std::vector<Vec3> far = {{50, 50, 50}, {51, 50, 50}};
+  m = ExtractMesh(s.f, far, {});
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(m->triangles.empty());
+}
+
+TEST(ExtractMesh, InsideBeyondSigmaIsNotWrapped) {
+  // A single negative bump: f < 0 within sigma of the origin, no support
+  // beyond. The support's edge is not the surface: nothing is meshed.
+  auto bump = Implicit::Create(Kernel::kC2, 0.5, {{0, 0, 0}}, std::vector<double>{-1});
+  ASSERT_TRUE(bump.ok());
+  std::vector<Vec3> pts = {{0, 0, 0}, {0.4, 0, 0}};
+  auto m = ExtractMesh(*bump, pts, {});
+  ASSERT_TRUE(m.ok());
+  EXPECT_TRUE(m->triangles.empty());
+}
+
+TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
+  const auto& s = Sphere();
+  MeshOptions o;
+  o.resolution = kMinMeshResolution - 1;
+  EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument);
+  o.resolution = kMaxMeshResolution + 1;
+  EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument);
+  o.resolution = 32;
+  o.max_cells = 0;
+  EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument);
+  o.max_cells = 500;
+  EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kLimitExceeded);
+  o.max_cells = uint64_t{1} << 20;
+  o.max_triangles = 100;
+  EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kLimitExceeded);
+  std::vector<Vec3> bad = {{0, 0, std::nan("")}};
+  EXPECT_EQ(ExtractMesh(s.f, bad, {}).status().code(), ErrorCode::kInvalidArgument);
+}
+
+TEST(ExtractMesh, UsesCentersWhenNoPointsAreGiven) {
+  const auto& s = Sphere();
+  MeshOptions o;
+  o.resolution = 16;
+  auto m = ExtractMesh(s.f, {}, o);
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(AnalyzeMesh(*m)->euler_characteristic, 2);
+}
+
+}  // namespace
+}  // namespace csrbf

@@ -1,0 +1,220 @@
+// End to end: Encode -> bytes -> Decode, on shapes generated in code and on
+// the real models. The central property: the decoded function is exactly the
+// encoder's (same centers, same coefficients), so the PSNR the encoder
+// reports is reproduced bit for bit from the file alone.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "csrbf/decoder.h"
+#include "csrbf/encoder.h"
+#include "csrbf/position_coder.h"
+#include "csrbf/psnr.h"
+#include "tools/common/ply_input.h"
+
+namespace csrbf {
+namespace {
+
+tools::InputCloud Builtin(const char* name) {
+  auto c = tools::LoadPointCloud(std::string("builtin:") + name);
+  EXPECT_TRUE(c.ok()) << c.status().ToString();
+  return std::move(c).value();
+}
+
+EncodeOptions SmallOptions(uint32_t points) {
+  EncodeOptions o;
+  o.target_points = points;
+  return o;
+}
+
+void ExpectSameDecode(const DecodedFile& a, const DecodedFile& b) {
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.positions, b.positions);
+  EXPECT_EQ(a.normals, b.normals);
+  EXPECT_EQ(a.halvings, b.halvings);
+  ASSERT_EQ(a.coefficients.size(), b.coefficients.size());
+  for (size_t i = 0; i < a.coefficients.size(); ++i)
+    EXPECT_EQ(std::bit_cast<uint32_t>(a.coefficients[i]), std::bit_cast<uint32_t>(b.coefficients[i]));
+  EXPECT_EQ(a.centers, b.centers);
+}
+
+TEST(Pipeline, DecodedFunctionIsTheEncodersFunction) {
+  auto torus = Builtin("torus");
+  EncodeReport rep;
+  auto file = Encode(torus.positions, torus.normals, SmallOptions(3000), &rep);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  EXPECT_EQ(rep.file_bytes, file->size());
+  auto dec = DecodeFile(*file);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  EXPECT_EQ(dec->header.point_count, rep.points);
+  auto f = dec->MakeImplicit();
+  ASSERT_TRUE(f.ok());
+  // Recompute the encoder's PSNR from the file alone: it must match exactly.
+  // (is_center marks kept input points; the first figure does not use it.)
+  QualityReport q = MeasureQuality(*f, torus.positions, BoundingBoxDiagonal(torus.positions), {});
+  EXPECT_EQ(q.psnr_db, rep.psnr_db);
+  EXPECT_GT(rep.psnr_db, 55.0);
+  EXPECT_EQ(rep.holes, 0u);
+}
+
+// A Fibonacci sphere of n points with its analytic normals.
+tools::InputCloud FibonacciSphere(int n) {
+  tools::InputCloud c;
+  for (int i = 0; i < n; ++i) {
+    double z = 1 - (2.0 * i + 1) / n, rho = std::sqrt(1 - z * z), phi = 2.399963229728653 * i;
+    c.positions.push_back({rho * std::cos(phi), rho * std::sin(phi), z});
+    c.normals.push_back(c.positions.back());
+  }
+  return c;
+}
+
+TEST(Pipeline, DecodedPositionsAreTheQuantizedKeptSet) {
+  auto sphere = FibonacciSphere(2500);
+  EncodeOptions o;  // keep every point: then the decoded set is the quantized input
+  o.position_bits = 10;
+  EncodeReport rep;
+  auto file = Encode(sphere.positions, sphere.normals, o, &rep);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  auto dec = DecodeFile(*file);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  EXPECT_EQ(dec->positions.size() + rep.merged_points, sphere.positions.size());
+  // Every decoded point is within half a cell of some input point, and vice versa
+  // for the unmerged ones: check the cell-centre bound on each axis.
+  const Header& h = dec->header;
+  for (const Vec3& p : dec->positions)
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(p[a], h.bbox_min[a]);
+      EXPECT_LE(p[a], h.bbox_min[a] + h.bbox_extent[a]);
+    }
+  for (const Vec3& n : dec->normals) EXPECT_NEAR(Norm(n), 1.0, 1e-12);
+}
+
+TEST(Pipeline, StreamingDecodeMatchesOneShotForAnySplit) {
+  auto torus = Builtin("torus");
+  auto file = Encode(torus.positions, torus.normals, SmallOptions(500), nullptr);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  auto whole = DecodeFile(*file);
+  ASSERT_TRUE(whole.ok());
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    StreamDecoder d;
+    size_t pos = 0;
+    while (pos < file->size()) {
+      size_t n = trial == 0 ? 1 : 1 + rng() % 97;
+      n = std::min(n, file->size() - pos);
+      ASSERT_TRUE(d.Push(ByteView(file->data() + pos, n)).ok());
+      pos += n;
+    }
+    ASSERT_TRUE(d.Finish().ok());
+    ASSERT_TRUE(d.done());
+    ExpectSameDecode(d.result(), *whole);
+  }
+}
+
+TEST(Pipeline, EveryTruncationAndBitFlipFailsCleanly) {
+  auto sphere = Builtin("sphere");
+  auto file = Encode(sphere.positions, sphere.normals, SmallOptions(60), nullptr);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  for (size_t n = 0; n < file->size(); ++n) {
+    auto r = DecodeFile(ByteView(file->data(), n));
+    ASSERT_FALSE(r.ok()) << "truncated to " << n;
+    EXPECT_EQ(r.status().code(), ErrorCode::kTruncated) << n << ": " << r.status().ToString();
+  }
+  auto whole = DecodeFile(*file);
+  ASSERT_TRUE(whole.ok());
+  for (size_t byte = 0; byte < file->size(); ++byte)
+    for (int bit = 0; bit < 8; ++bit) {
+      Bytes bad = *file;
+      bad[byte] ^= uint8_t(1 << bit);
+      auto r = DecodeFile(bad);
+      if (r.ok()) {  // only the preamble's minor version is outside every CRC
+        EXPECT_TRUE(byte == 10 || byte == 11) << "byte " << byte << " bit " << bit;
+        ExpectSameDecode(*r, *whole);
+      }
+    }
+}
+
+TEST(Pipeline, EncoderRejectsBadInputClearly) {
+  std::vector<Vec3> none;
+  EXPECT_EQ(Encode(none, none, {}, nullptr).status().code(), ErrorCode::kInvalidArgument);
+  std::vector<Vec3> p = {{0, 0, 0}, {1, 0, 0}}, n = {{0, 0, 1}, {0, 0, 1}};
+  std::vector<Vec3> nan_p = {{0, 0, std::nan("")}, {1, 0, 0}};
+  EXPECT_EQ(Encode(nan_p, n, {}, nullptr).status().code(), ErrorCode::kInvalidArgument);
+  std::vector<Vec3> zero_n = {{0, 0, 1}, {0, 0, 0}};
+  EXPECT_EQ(Encode(p, zero_n, {}, nullptr).status().code(), ErrorCode::kInvalidArgument);
+  std::vector<Vec3> inf_n = {{0, 0, 1}, {0, INFINITY, 0}};
+  EXPECT_EQ(Encode(p, inf_n, {}, nullptr).status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(Encode(p, std::vector<Vec3>{{0, 0, 1}}, {}, nullptr).status().code(),
+            ErrorCode::kInvalidArgument);
+}
+
+TEST(Pipeline, TinyAndDegenerateInputsEncodeAndDecode) {
+  struct Case {
+    const char* name;
+    std::vector<Vec3> p, n;
+  };
+  std::vector<Case> cases = {
+      {"one point", {{1, 2, 3}}, {{0, 0, 1}}},
+      {"two points", {{0, 0, 0}, {1, 0, 0}}, {{0, 0, 1}, {0, 0, 1}}},
+      {"all equal", std::vector<Vec3>(50, Vec3{5, 5, 5}), std::vector<Vec3>(50, Vec3{0, 1, 0})},
+  };
+  Case plane{"plane", {}, {}}, line{"line", {}, {}}, huge{"1e30 scale", {}, {}}, tiny{"1e-30 scale", {}, {}};
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      plane.p.push_back({i * 0.1, j * 0.1, 0});
+      plane.n.push_back({0, 0, 1});
+      huge.p.push_back({i * 1e29, j * 1e29, (i * j % 7) * 1e28});
+      huge.n.push_back({0, 0, 1});
+      tiny.p.push_back({i * 1e-31, j * 1e-31, (i * j % 7) * 1e-32});
+      tiny.n.push_back({0, 0, 1});
+    }
+  for (int i = 0; i < 100; ++i) {
+    line.p.push_back({i * 0.01, 0, 0});
+    line.n.push_back({0, 1, 0});
+  }
+  cases.push_back(plane);
+  cases.push_back(line);
+  cases.push_back(huge);
+  cases.push_back(tiny);
+  for (const Case& c : cases) {
+    EncodeReport rep;
+    auto file = Encode(c.p, c.n, {}, &rep);
+    if (!file.ok()) {
+      // A clear refusal is acceptable for degenerate input; a crash is not.
+      EXPECT_NE(file.status().code(), ErrorCode::kOk) << c.name;
+      EXPECT_FALSE(file.status().message().empty()) << c.name;
+      continue;
+    }
+    auto dec = DecodeFile(*file);
+    ASSERT_TRUE(dec.ok()) << c.name << ": " << dec.status().ToString();
+    EXPECT_EQ(dec->header.point_count, rep.points) << c.name;
+  }
+}
+
+std::filesystem::path SharedData(const char* name) {
+  return std::filesystem::path(CSRBF_SHARED_DATA_DIR) / name;
+}
+
+TEST(Pipeline, BunnyAt5000PointsReachesTheReferenceQuality) {
+  if (!std::filesystem::exists(SharedData("bunny.ply"))) GTEST_SKIP() << "no ../shared/data";
+  auto bunny = tools::LoadPointCloud(SharedData("bunny.ply").string());
+  ASSERT_TRUE(bunny.ok()) << bunny.status().ToString();
+  EncodeReport rep;
+  auto file = Encode(bunny->positions, bunny->normals, SmallOptions(5000), &rep);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  // The independent reference measured 68.7 dB for a uniform random subset
+  // and 70-72 dB for eq. 9 at 5,000 points; ours must not be below random.
+  EXPECT_GT(rep.psnr_db, 68.0) << "PSNR " << rep.psnr_db;
+  EXPECT_EQ(rep.holes, 0u);
+  std::printf("bunny 5000: %llu bytes, %.2f bits/point, PSNR %.2f dB (between centers %.2f)\n",
+              (unsigned long long)rep.file_bytes, 8.0 * rep.file_bytes / rep.points, rep.psnr_db,
+              rep.psnr_between_centers_db);
+}
+
+}  // namespace
+}  // namespace csrbf

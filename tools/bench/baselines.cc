@@ -1,0 +1,108 @@
+#include "tools/bench/baselines.h"
+
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
+
+#include "csrbf/ply.h"
+#include "tools/bench/bench_model.h"
+#include "tools/bench/subprocess.h"
+
+namespace csrbf::bench {
+
+Status WritePointPly(const std::string& path, std::span<const Vec3> positions,
+                     std::span<const Vec3> normals) {
+  PointCloud pc;
+  pc.positions.assign(positions.begin(), positions.end());
+  pc.normals.assign(normals.begin(), normals.end());
+  pc.position_type = PlyScalarType::kFloat32;
+  pc.normal_type = PlyScalarType::kFloat32;
+  return WritePlyFile(path, pc);
+}
+
+Result<DracoResult> DracoRoundTrip(const std::string& work_dir, const std::string& stem,
+                                   std::span<const Vec3> positions, std::span<const Vec3> normals,
+                                   int qp, int qn, int repeats) {
+  if (FindProgram("draco_encoder").empty() || FindProgram("draco_decoder").empty())
+    return Status(ErrorCode::kUnsupportedFeature, "draco_encoder/draco_decoder not installed");
+  const std::string in = work_dir + "/" + stem + ".ply";
+  const std::string drc = work_dir + "/" + stem + ".drc";
+  const std::string out = work_dir + "/" + stem + ".draco.ply";
+  CSRBF_RETURN_IF_ERROR(WritePointPly(in, positions, normals));
+  DracoResult r;
+  std::vector<double> te, td;
+  for (int i = 0; i < std::max(1, repeats); ++i) {
+    CSRBF_ASSIGN_OR_RETURN(ProcessResult e,
+                           RunProcess({"draco_encoder", "-point_cloud", "-i", in, "-o", drc, "-qp",
+                                       std::to_string(qp), "-qn", std::to_string(qn), "-cl", "10"},
+                                      false));
+    if (e.exit_code != 0) return Status(ErrorCode::kIoError, "draco_encoder failed on " + in);
+    te.push_back(e.seconds);
+    CSRBF_ASSIGN_OR_RETURN(ProcessResult d,
+                           RunProcess({"draco_decoder", "-i", drc, "-o", out}, false));
+    if (d.exit_code != 0) return Status(ErrorCode::kIoError, "draco_decoder failed on " + drc);
+    td.push_back(d.seconds);
+  }
+  r.encode_seconds = Median(te);
+  r.decode_seconds = Median(td);
+  r.bytes = uint64_t(FileSize(drc));
+  PlyReadOptions ro;
+  ro.keep_extra_properties = false;
+  CSRBF_ASSIGN_OR_RETURN(PointCloud pc, ReadPlyFile(out, ro));
+  r.positions = std::move(pc.positions);
+  r.normals = std::move(pc.normals);
+  if (r.normals.size() != r.positions.size())
+    return Status(ErrorCode::kCorrupt, "draco_decoder output has no normals");
+  unlink(in.c_str());
+  unlink(out.c_str());
+  unlink(drc.c_str());
+  return r;
+}
+
+const char* CompressorName(Compressor c) {
+  switch (c) {
+    case Compressor::kZstd19: return "zstd -19";
+    case Compressor::kXz9e: return "xz -9e";
+    case Compressor::kPpmd7z: return "7z PPMd";
+  }
+  return "?";
+}
+
+Result<uint64_t> CompressedSize(Compressor c, const std::string& path) {
+  std::vector<std::string> argv;
+  std::string out;
+  switch (c) {
+    case Compressor::kZstd19:
+      out = path + ".zst";
+      argv = {"zstd", "-q", "-f", "-19", path, "-o", out};
+      break;
+    case Compressor::kXz9e:
+      out = path + ".xz";
+      argv = {"xz", "-k", "-f", "-9e", path};
+      break;
+    case Compressor::kPpmd7z:
+      out = path + ".7z";
+      unlink(out.c_str());
+      argv = {"7z", "a", "-bd", "-t7z", "-m0=PPMd", "-mx=9", out, path};
+      break;
+  }
+  if (FindProgram(argv[0]).empty())
+    return Status(ErrorCode::kUnsupportedFeature, argv[0] + " not installed");
+  CSRBF_ASSIGN_OR_RETURN(ProcessResult p, RunProcess(argv, false));
+  if (p.exit_code != 0) return Status(ErrorCode::kIoError, argv[0] + " failed on " + path);
+  const long long size = FileSize(out);
+  unlink(out.c_str());
+  if (size < 0) return Status(ErrorCode::kIoError, argv[0] + " wrote no " + out);
+  return uint64_t(size);
+}
+
+Status WriteFloats(const std::string& path, std::span<const float> values) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return Status(ErrorCode::kIoError, "cannot write " + path);
+  // The machine is little-endian (x86/ARM); float32 as in memory.
+  const bool ok = std::fwrite(values.data(), sizeof(float), values.size(), f) == values.size();
+  if (std::fclose(f) != 0 || !ok) return Status(ErrorCode::kIoError, "cannot write " + path);
+  return Status::Ok();
+}
+
+}  // namespace csrbf::bench

@@ -1,0 +1,47 @@
+// The sections of csrbf-bench, one per figure or table of the issue
+// "benchmarks" (see BENCHMARKS.md). Each appends its text, tables and plots
+// to the Report; a failing baseline (missing binary, failed fit) becomes a
+// line in the report, not an error: only I/O failures of the report itself
+// are returned as errors.
+#ifndef CSRBF_TOOLS_BENCH_SECTIONS_H_
+#define CSRBF_TOOLS_BENCH_SECTIONS_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "csrbf/status.h"
+#include "tools/bench/bench_model.h"
+#include "tools/bench/report.h"
+
+namespace csrbf::bench {
+
+struct BenchConfig {
+  bool quick = false;
+  int repeats = 3;                     // timings are medians over this many runs
+  std::string self_exe;                // this binary, for the scaling children
+  std::string work_dir;                // scratch files (PLY, .drc, raw coefficients)
+  std::vector<uint64_t> scaling_sizes; // generated input sizes for the scaling section
+};
+
+// Point counts the PSNR curves are drawn at, for model m.
+std::vector<uint32_t> CurveCounts(const Model& m, const BenchConfig& c);
+
+Status RunKernels(const Model& m, const BenchConfig& c, Report* r);        // paper Figure 1
+Status RunCostHistogram(const Model& m, const BenchConfig& c, Report* r);  // paper Figure 3
+// Paper Figure 4; `mesh_path` is the PLY the VTK decimations read (empty: none).
+Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchConfig& c,
+                      Report* r);
+Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r);  // paper Figure 6
+Status RunTimings(const Model& m, const BenchConfig& c, Report* r);
+Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r);
+Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfig& c, Report* r);
+Status RunScaling(const BenchConfig& c, Report* r);
+
+// The hidden child mode of the scaling section: encodes a generated torus of
+// n points and prints one line of figures on stdout. Returns the exit code.
+int RunScalingChild(uint64_t n);
+
+}  // namespace csrbf::bench
+
+#endif  // CSRBF_TOOLS_BENCH_SECTIONS_H_

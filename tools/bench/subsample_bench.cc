@@ -1,0 +1,386 @@
+// Throughput of MPU curvature and the prioritized subsampler on the bunny,
+// plus two measurement modes outside Google Benchmark:
+//
+//   subsample_bench                  Google Benchmark cases (BM_*)
+//   subsample_bench --psnr-table     PSNR at 2k/5k/10k points: uniform random vs
+//                                    eq. 9 at several epsilon and alpha
+//                                    (env EPS_LIST, ALPHA_LIST: comma lists;
+//                                    eps -1 = the paper's 1/m, alpha 0 = auto)
+//   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
+//                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
+//   subsample_bench --scale N        N generated torus points: curvature,
+//                                    subsample to 1%, fit; time and peak RSS
+//
+// The fit follows the reference figures: Wendland C2, sigma = 2 x mean
+// distance to the 10th nearest neighbour of the subset (beta = 1.5 with
+// support_size.h's rule), delta = DefaultDelta, LDL^T below 60k centers.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "csrbf/csrbf_fit.h"
+#include "csrbf/curvature.h"
+#include "csrbf/implicit.h"
+#include "csrbf/offsurface.h"
+#include "csrbf/ply.h"
+#include "csrbf/psnr.h"
+#include "csrbf/subsample.h"
+#include "csrbf/support_size.h"
+
+namespace csrbf {
+namespace {
+
+struct Model {
+  std::vector<Vec3> points, normals;
+  std::vector<double> kmax;
+  bool ok = false;
+};
+
+const Model& Bunny() {
+  static Model m = [] {
+    Model b;
+    auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply");
+    if (!cloud.ok()) {
+      std::fprintf(stderr, "bunny: %s\n", cloud.status().ToString().c_str());
+      return b;
+    }
+    b.points = cloud->positions;
+    b.normals = cloud->normals;
+    auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
+    if (!k.ok()) {
+      std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
+      return b;
+    }
+    b.kmax = MaxAbsCurvatures(*k);
+    b.ok = true;
+    return b;
+  }();
+  return m;
+}
+
+double Seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct FitScore {
+  double psnr = NAN, psnr_between = NAN, seconds = 0;
+  size_t holes = 0;
+};
+
+// Fits the CSRBF on `subset` of `m` (beta = 1.5) and scores it on all points.
+FitScore FitAndScore(const Model& m, const std::vector<uint32_t>& subset_in) {
+  FitScore score;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Vec3> pos, nor;
+  for (uint32_t i : subset_in) pos.push_back(m.points[i]);
+  // Coincident centers make Phi singular: keep the first of each position.
+  std::vector<uint32_t> subset;
+  for (uint32_t u : UniquePointIndices(pos)) subset.push_back(subset_in[u]);
+  pos.clear();
+  for (uint32_t i : subset) {
+    pos.push_back(m.points[i]);
+    nor.push_back(m.normals[i]);
+  }
+  auto rec = RecommendedSupportSize(pos);
+  if (!rec.ok()) return score;
+  const double sigma = 1.5 * *rec;
+  const double delta = DefaultDelta(pos, sigma);
+  auto centers = BuildCenters(pos, nor, delta);
+  auto targets = BuildTargets(pos.size(), delta);
+  if (!centers.ok() || !targets.ok()) return score;
+  FitOptions fo;
+  fo.sigma = sigma;
+  auto lambda = SolveCsrbf(*centers, *targets, fo, nullptr);
+  if (!lambda.ok()) {
+    std::fprintf(stderr, "fit: %s\n", lambda.status().ToString().c_str());
+    return score;
+  }
+  auto f = Implicit::Create(Kernel::kC2, sigma, *centers, *lambda);
+  if (!f.ok()) return score;
+  score.seconds = Seconds(t0);
+  std::vector<uint8_t> is_center(m.points.size(), 0);
+  for (uint32_t i : subset) is_center[i] = 1;
+  const QualityReport q =
+      MeasureQuality(*f, m.points, BoundingBoxDiagonal(m.points), is_center, 1);
+  score.psnr = q.psnr_db;
+  score.psnr_between = q.psnr_between_centers_db;
+  score.holes = q.holes;
+  return score;
+}
+
+// The kept set at `target` from a run to a smaller target (nesting).
+std::vector<uint32_t> KeptAt(const SubsampleResult& r, size_t target) {
+  std::vector<uint32_t> kept = r.kept;
+  for (size_t t = r.removal_order.size(); t-- > 0 && kept.size() < target;) {
+    kept.push_back(r.removal_order[t]);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+int PsnrTable() {
+  const Model& m = Bunny();
+  if (!m.ok) return 1;
+  std::vector<double> sorted = m.kmax;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("bunny: %zu points, bbox diagonal %.4f, median max|k| %.2f, p90 %.2f, p99 %.2f\n",
+              m.points.size(), BoundingBoxDiagonal(m.points), sorted[sorted.size() / 2],
+              sorted[sorted.size() * 9 / 10], sorted[sorted.size() * 99 / 100]);
+  const size_t targets[3] = {2000, 5000, 10000};
+  std::printf("%-22s %5s %6s | %-14s %-14s %-14s  (psnr / between-centers dB)\n", "method",
+              "alpha", "minden", "2000", "5000", "10000");
+  {
+    std::mt19937_64 rng(1);
+    std::vector<uint32_t> perm(m.points.size());
+    for (uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    std::shuffle(perm.begin(), perm.end(), rng);
+    std::printf("%-22s %5s %6s |", "uniform random", "-", "-");
+    for (size_t t : targets) {
+      std::vector<uint32_t> s(perm.begin(), perm.begin() + static_cast<std::ptrdiff_t>(t));
+      std::sort(s.begin(), s.end());
+      const FitScore f = FitAndScore(m, s);
+      std::printf(" %6.2f/%6.2f", f.psnr, f.psnr_between);
+    }
+    std::printf("\n");
+  }
+  const char* eps_env = std::getenv("EPS_LIST");
+  const char* alpha_env = std::getenv("ALPHA_LIST");
+  std::vector<double> eps_list = {-1, 0.1, 0.3, 1, 3, 10, 1e6};  // -1: the paper's 1/m
+  std::vector<double> alpha_list = {1.0, 1.5, 2.0, 2.5};
+  auto parse = [](const char* s, std::vector<double>* out) {
+    out->clear();
+    for (const char* p = s; *p;) {
+      char* end;
+      out->push_back(std::strtod(p, &end));
+      p = *end ? end + 1 : end;
+    }
+  };
+  if (eps_env) parse(eps_env, &eps_list);
+  if (alpha_env) parse(alpha_env, &alpha_list);
+  for (double eps : eps_list) {
+    for (double alpha : alpha_list) {
+      SubsampleOptions o;
+      o.alpha = alpha;
+      if (eps < 0) {
+        o.epsilon_absolute = 1.0;
+      } else {
+        o.epsilon_relative = eps;
+      }
+      o.target_points = 2000;
+      o.min_density = false;
+      const auto t0 = std::chrono::steady_clock::now();
+      auto r = Subsample(m.points, m.kmax, o);
+      const double sec = Seconds(t0);
+      if (!r.ok()) return 1;
+      // Where the paper's rule (min_density) would have stopped.
+      size_t minden = 0;
+      {
+        SubsampleOptions om = o;
+        om.min_density = true;
+        om.target_points = 0;
+        auto rm = Subsample(m.points, m.kmax, om);
+        if (rm.ok()) minden = rm->kept.size();
+      }
+      char name[64];
+      if (eps < 0) {
+        std::snprintf(name, sizeof(name), "eq9 eps=1/m (paper)");
+      } else {
+        std::snprintf(name, sizeof(name), "eq9 eps_rel=%g", eps);
+      }
+      std::printf("%-22s %5.2f %6zu |", name, alpha, minden);
+      std::string chosen;
+      for (size_t t : targets) {
+        if (alpha == 0) {
+          // Automatic alpha depends on the target: one run per target.
+          SubsampleOptions ot = o;
+          ot.target_points = static_cast<uint32_t>(t);
+          auto rt = Subsample(m.points, m.kmax, ot);
+          if (!rt.ok()) return 1;
+          char buf[16];
+          std::snprintf(buf, sizeof(buf), " %.2f", rt->alpha);
+          chosen.append(buf);
+          const FitScore f = FitAndScore(m, rt->kept);
+          std::printf(" %6.2f/%6.2f", f.psnr, f.psnr_between);
+          continue;
+        }
+        const FitScore f = FitAndScore(m, KeptAt(*r, t));
+        std::printf(" %6.2f/%6.2f", f.psnr, f.psnr_between);
+      }
+      if (!chosen.empty()) std::printf("   (auto alpha%s)", chosen.c_str());
+      std::printf("   (median N_i %u, subsample %.3fs)\n", r->median_initial_count, sec);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+// MPU build / evaluation split and tree size on the bunny, for tuning.
+int CurvatureStats() {
+  auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply");
+  if (!cloud.ok()) return 1;
+  MpuOptions o;
+  if (const char* e = std::getenv("MPU_MAX_ERROR")) o.max_error = std::atof(e);
+  if (const char* e = std::getenv("MPU_MAX_FIT")) o.max_fit_points = std::atoi(e);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto mpu = MpuImplicit::Build(cloud->positions, cloud->normals, o);
+  if (!mpu.ok()) return 1;
+  const double build = Seconds(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<double> kmax;
+  for (const Vec3& p : cloud->positions) {
+    const ImplicitJet jet = mpu->Evaluate(p);
+    auto k = CurvaturesFromJet(jet.gradient, jet.hessian);
+    kmax.push_back(k.ok() ? MaxAbsCurvature(*k) : 0.0);
+  }
+  const double eval = Seconds(t1);
+  std::sort(kmax.begin(), kmax.end());
+  std::printf("max_error %g: build %.3f s, evaluate %.3f s, %zu cells, %zu leaves, "
+              "median max|k| %.2f /m\n",
+              o.max_error, build, eval, mpu->cell_count(), mpu->leaf_count(),
+              kmax[kmax.size() / 2]);
+  return 0;
+}
+
+long PeakRssMiB() {
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024;
+}
+
+int Scale(size_t n) {
+  const double big_r = 3, r = 1;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Model m;
+  m.points.reserve(n);
+  m.normals.reserve(n);
+  while (m.points.size() < n) {
+    const double t = 2 * M_PI * u(rng), p = 2 * M_PI * u(rng);
+    if (u(rng) * (big_r + r) > big_r + r * std::cos(p)) continue;
+    const double ring = big_r + r * std::cos(p);
+    m.points.push_back({ring * std::cos(t), ring * std::sin(t), r * std::sin(p)});
+    m.normals.push_back({std::cos(p) * std::cos(t), std::cos(p) * std::sin(t), std::sin(p)});
+  }
+  std::printf("generated %zu torus points, peak RSS %ld MiB\n", n, PeakRssMiB());
+  auto t0 = std::chrono::steady_clock::now();
+  auto k = EstimateCurvatures(m.points, m.normals, MpuOptions{});
+  if (!k.ok()) {
+    std::printf("curvature: %s\n", k.status().ToString().c_str());
+    return 1;
+  }
+  m.kmax = MaxAbsCurvatures(*k);
+  k->clear();
+  k->shrink_to_fit();
+  std::printf("curvature: %.1f s, peak RSS %ld MiB\n", Seconds(t0), PeakRssMiB());
+  t0 = std::chrono::steady_clock::now();
+  SubsampleOptions o;
+  o.target_ratio = 0.01;
+  auto s = Subsample(m.points, m.kmax, o);
+  if (!s.ok()) {
+    std::printf("subsample: %s\n", s.status().ToString().c_str());
+    return 1;
+  }
+  std::printf("subsample to %zu: %.1f s (%s), peak RSS %ld MiB\n", s->kept.size(), Seconds(t0),
+              s->stop_reason == SubsampleResult::StopReason::kTargetReached ? "target"
+                                                                             : "minimal density",
+              PeakRssMiB());
+  t0 = std::chrono::steady_clock::now();
+  const FitScore f = FitAndScore(m, s->kept);
+  std::printf("fit + score: %.1f s (fit %.1f s), psnr %.2f dB, peak RSS %ld MiB\n", Seconds(t0),
+              f.seconds, f.psnr, PeakRssMiB());
+  return 0;
+}
+
+void BM_CurvatureBunny(benchmark::State& state) {
+  const Model& m = Bunny();
+  if (!m.ok) {
+    state.SkipWithError("bunny.ply not readable");
+    return;
+  }
+  for (auto _ : state) {
+    auto k = EstimateCurvatures(m.points, m.normals, MpuOptions{});
+    benchmark::DoNotOptimize(k);
+  }
+  state.counters["points/s"] = benchmark::Counter(
+      static_cast<double>(m.points.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_CurvatureBunny)->Unit(benchmark::kMillisecond);
+
+void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
+  const Model& m = Bunny();
+  if (!m.ok) {
+    state.SkipWithError("bunny.ply not readable");
+    return;
+  }
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.min_density = false;
+  o.alpha = static_cast<double>(state.range(0)) / 10.0;
+  size_t removed = 0;
+  for (auto _ : state) {
+    auto r = Subsample(m.points, m.kmax, o);
+    removed = r->removal_order.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
+
+// Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
+void BM_PipelineBunny5000(benchmark::State& state) {
+  const Model& m = Bunny();
+  if (!m.ok) {
+    state.SkipWithError("bunny.ply not readable");
+    return;
+  }
+  MpuOptions mo;
+  mo.threads = 2;
+  for (auto _ : state) {
+    auto k = EstimateCurvatures(m.points, m.normals, mo);
+    const std::vector<double> kmax = MaxAbsCurvatures(*k);
+    SubsampleOptions o;
+    o.target_points = 5000;
+    o.min_density = false;
+    auto r = Subsample(m.points, kmax, o);
+    std::vector<Vec3> pos, nor;
+    for (uint32_t i : r->kept) {
+      pos.push_back(m.points[i]);
+      nor.push_back(m.normals[i]);
+    }
+    const double sigma = 1.5 * *RecommendedSupportSize(pos);
+    const double delta = DefaultDelta(pos, sigma);
+    auto centers = BuildCenters(pos, nor, delta);
+    auto targets = BuildTargets(pos.size(), delta);
+    FitOptions fo;
+    fo.sigma = sigma;
+    auto lambda = SolveCsrbf(*centers, *targets, fo, nullptr);
+    benchmark::DoNotOptimize(lambda);
+  }
+}
+BENCHMARK(BM_PipelineBunny5000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace csrbf
+
+int main(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "--psnr-table") == 0) return csrbf::PsnrTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
+    return csrbf::CurvatureStats();
+  }
+  if (argc >= 3 && std::strcmp(argv[1], "--scale") == 0) {
+    return csrbf::Scale(std::strtoull(argv[2], nullptr, 10));
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

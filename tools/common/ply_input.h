@@ -1,0 +1,43 @@
+// Input point sets for the tools: a PLY file ("-" for stdin) or a built-in
+// shape generated in code ("builtin:torus", "builtin:sphere"), with unit normals.
+#ifndef CSRBF_TOOLS_PLY_INPUT_H_
+#define CSRBF_TOOLS_PLY_INPUT_H_
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "csrbf/status.h"
+#include "csrbf/vec3.h"
+
+namespace csrbf::tools {
+
+struct InputCloud {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::string normal_source;  // "file", "faces", "estimated", "analytic"
+  std::string description;
+};
+
+// `spec` is a path or builtin:NAME. kInvalidArgument for an unknown builtin.
+Result<InputCloud> LoadPointCloud(const std::string& spec);
+
+// The shapes `builtin:` knows, for --help.
+const char* BuiltinShapeNames();
+
+// MPEG point-cloud metrics between an original and a decoded point set: D1
+// (point to point) and D2 (point to plane, along the normal of the nearest
+// point of the other set), each the symmetric maximum of the two directions'
+// mean squared errors, as PSNR = 10 log10(peak^2 / mse) with the given peak.
+struct PointToSurfaceReport {
+  double d1_psnr_db = 0;
+  double d2_psnr_db = 0;
+};
+PointToSurfaceReport MeasurePointToSurface(std::span<const Vec3> original,
+                                           std::span<const Vec3> decoded,
+                                           std::span<const Vec3> decoded_normals, double peak,
+                                           std::span<const Vec3> original_normals = {});
+
+}  // namespace csrbf::tools
+
+#endif  // CSRBF_TOOLS_PLY_INPUT_H_

@@ -1,0 +1,59 @@
+// A small software renderer so that a user can look at a decoded surface:
+// csrbf-dec --render OUT.png.
+//
+// A z-buffered rasterizer with a fixed 3/4 view (35 degrees around the up
+// axis +y, 20 degrees from above), orthographic, the mesh centered and fitted
+// to 90% of the frame; Lambert shading from a key and a fill light plus
+// ambient and a little Blinn specular, a grey-blue material on a light
+// gradient background, 2x2 supersampled. Back faces (seen through holes of
+// an open surface) are drawn in a warmer tone so they are recognisable.
+// Smooth shading uses mesh.normals when present, else face normals.
+//
+// Thread-compatible: no shared state.
+#ifndef CSRBF_TOOLS_RENDER_H_
+#define CSRBF_TOOLS_RENDER_H_
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "csrbf/bytes.h"
+#include "csrbf/mesh.h"
+#include "csrbf/status.h"
+
+namespace csrbf::tools {
+
+inline constexpr int kMinRenderSize = 16;
+inline constexpr int kMaxRenderSize = 8192;
+
+struct RenderOptions {
+  int width = 800;
+  int height = 800;
+};
+
+// 8-bit RGB, rows top to bottom, 3 bytes per pixel.
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;
+};
+
+// The background colour at row y (a vertical gradient), for tests and for
+// callers that composite.
+std::array<uint8_t, 3> RenderBackground(int y, int height);
+
+// kInvalidArgument: width or height outside [kMinRenderSize, kMaxRenderSize],
+// no triangles, a triangle indexing past the vertices, normals of the wrong
+// size, or a non-finite vertex.
+Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& options = {});
+
+// PNG (8-bit RGB, no interlace) of an image. kInvalidArgument for a bad
+// size; kIoError if libpng fails.
+Result<Bytes> EncodePng(const RgbImage& image);
+
+// RenderMesh then EncodePng.
+Result<Bytes> RenderMeshPng(const TriangleMesh& mesh, const RenderOptions& options = {});
+
+}  // namespace csrbf::tools
+
+#endif  // CSRBF_TOOLS_RENDER_H_

@@ -1,0 +1,209 @@
+// csrbf-bench: reproduces the paper's figures against the baselines and
+// writes CSV, SVG plots, PNG renders and BENCHMARKS.md into a directory.
+//
+//   csrbf-bench [MODEL ...] -o DIR [--only LIST] [--repeats N] [--scaling-sizes LIST]
+//   csrbf-bench --quick -o DIR
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/bench/machine.h"
+#include "tools/bench/report.h"
+#include "tools/bench/sections.h"
+#include "tools/common/args.h"
+#include "tools/common/version.h"
+
+namespace {
+
+using namespace csrbf;
+using namespace csrbf::bench;
+
+constexpr char kTool[] = "csrbf-bench";
+const char* const kSections[] = {"kernels", "cost",    "subsamplers", "rate",
+                                 "timings", "coefficients", "renders", "scaling"};
+
+void Help() {
+  std::printf(
+      "Usage: csrbf-bench [MODEL ...] -o DIR [options]\n"
+      "Reproduces the figures of Kitago & Gopi 2006 against the baselines and writes\n"
+      "DIR/*.csv, DIR/*.svg, DIR/*.png, one DIR/<section>.md per section and\n"
+      "DIR/BENCHMARKS.md. MODEL is a PLY file or builtin:torus / builtin:sphere\n"
+      "(default builtin:torus). External baselines (draco_encoder, zstd, xz, 7z)\n"
+      "are optional: a missing one is named in the report.\n\n"
+      "  -o DIR              output directory (created)\n"
+      "  --quick             a reduced run on a small generated model (< 1 minute)\n"
+      "  --only LIST         comma-separated sections: kernels, cost, subsamplers,\n"
+      "                      rate, timings, coefficients, renders, scaling\n"
+      "  --repeats N         runs per timing (median reported; default 3, quick 2)\n"
+      "  --scaling-sizes L   comma-separated input sizes for the scaling section\n"
+      "                      (default 10000,100000,1000000,10000000; quick 2000,10000)\n"
+      "  -h, --help          this text\n");
+}
+
+std::vector<std::string> Split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string SelfExe(const char* argv0) {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : p.string();
+}
+
+std::string ShellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789-_./=:,") == std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tools::Args args(argc, argv, kTool);
+  std::vector<std::string> models;
+  std::string out_dir;
+  std::set<std::string> only;
+  BenchConfig cfg;
+  int repeats = 0;
+  std::vector<uint64_t> sizes;
+  while (!args.Done()) {
+    const std::string a = args.Next();
+    if (a == "-h" || a == "--help") {
+      Help();
+      return 0;
+    } else if (a == "-o") {
+      out_dir = args.Value();
+    } else if (a == "--quick") {
+      args.NoValue();
+      cfg.quick = true;
+    } else if (a == "--only") {
+      for (const std::string& s : Split(args.Value())) {
+        bool known = false;
+        for (const char* k : kSections) known |= s == k;
+        if (!known) args.Usage("unknown section '" + s + "'");
+        only.insert(s);
+      }
+    } else if (a == "--repeats") {
+      repeats = int(args.Integer(1, 100));
+    } else if (a == "--scaling-sizes") {
+      for (const std::string& s : Split(args.Value())) {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (*end != 0 || !(v >= 100 && v <= 1.6e7)) args.Usage("bad scaling size '" + s + "'");
+        sizes.push_back(uint64_t(v));
+      }
+    } else if (a == "--scaling-child") {  // hidden: one scaling measurement
+      return RunScalingChild(uint64_t(args.Integer(100, 16000000)));
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      args.Usage("unknown option " + a);
+    } else {
+      models.push_back(a);
+    }
+  }
+  if (out_dir.empty()) args.Usage("-o DIR is required");
+  if (cfg.quick && !models.empty()) args.Usage("--quick uses its own generated model");
+  cfg.repeats = repeats ? repeats : (cfg.quick ? 2 : 3);
+  cfg.scaling_sizes = !sizes.empty() ? sizes
+                      : cfg.quick    ? std::vector<uint64_t>{2000, 10000}
+                                     : std::vector<uint64_t>{10000, 100000, 1000000, 10000000};
+  cfg.self_exe = SelfExe(argv[0]);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  cfg.work_dir = out_dir + "/scratch";
+  std::filesystem::create_directories(cfg.work_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "%s: cannot create %s: %s\n", kTool, cfg.work_dir.c_str(), ec.message().c_str());
+    return tools::kExitError;
+  }
+  auto want = [&](const char* s) { return only.empty() || only.count(s) > 0; };
+
+  std::string command = "csrbf-bench";
+  for (int i = 1; i < argc; ++i) command += " " + ShellQuote(argv[i]);
+  Report report(out_dir);
+  int failures = 0;
+  auto check = [&](const Status& s) {
+    if (!s.ok()) {
+      std::fprintf(stderr, "%s: %s\n", kTool, s.ToString().c_str());
+      ++failures;
+    }
+  };
+
+  struct Input {
+    std::string spec, mesh_path;
+  };
+  std::vector<Input> inputs;
+  if (cfg.quick) inputs.push_back({"generated:torus-3000", ""});
+  else if (models.empty()) inputs.push_back({"builtin:torus", ""});
+  for (const std::string& m : models)
+    inputs.push_back({m, m.rfind("builtin:", 0) == 0 ? "" : m});
+
+  const bool per_model = want("kernels") || want("cost") || want("subsamplers") || want("rate") ||
+                         want("timings") || want("coefficients") || want("renders");
+  std::string model_lines;
+  if (per_model) {
+    for (const Input& in : inputs) {
+      std::fprintf(stderr, "%s: loading %s and estimating curvature\n", kTool, in.spec.c_str());
+      Result<Model> m = Status(ErrorCode::kInvalidArgument, "");
+      if (in.spec == "generated:torus-3000") {
+        std::vector<Vec3> p, n;
+        GenerateTorus(3000, &p, &n);
+        m = MakeModel("torus-3000", in.spec, std::move(p), std::move(n));
+      } else {
+        m = LoadModel(in.spec);
+      }
+      if (!m.ok()) {
+        std::fprintf(stderr, "%s: %s: %s\n", kTool, in.spec.c_str(), m.status().ToString().c_str());
+        ++failures;
+        continue;
+      }
+      model_lines += "- `" + in.spec + "`: " + std::to_string(m->positions.size()) + " points\n";
+      struct Step {
+        const char* id;
+        std::function<Status()> run;
+      };
+      const Step steps[] = {
+          {"kernels", [&] { return RunKernels(*m, cfg, &report); }},
+          {"cost", [&] { return RunCostHistogram(*m, cfg, &report); }},
+          {"subsamplers", [&] { return RunSubsamplers(*m, in.mesh_path, cfg, &report); }},
+          {"rate", [&] { return RunRateDistortion(*m, cfg, &report); }},
+          {"timings", [&] { return RunTimings(*m, cfg, &report); }},
+          {"coefficients", [&] { return RunCoefficientCoders(*m, cfg, &report); }},
+          {"renders", [&] { return RunRenders(*m, in.mesh_path, cfg, &report); }},
+      };
+      for (const Step& s : steps) {
+        if (!want(s.id)) continue;
+        std::fprintf(stderr, "%s: %s: %s\n", kTool, m->name.c_str(), s.id);
+        check(s.run());
+        check(report.FlushSection());
+      }
+    }
+  }
+  if (want("scaling")) {
+    std::fprintf(stderr, "%s: scaling\n", kTool);
+    check(RunScaling(cfg, &report));
+  }
+  std::string pre = "# libcsrbfcodec benchmarks\n\n";
+  pre += "Generated by csrbf-bench " + std::string(tools::kLibraryVersion) + " with\n\n    " +
+         command + "\n\n";
+  pre += "Inputs:\n\n" + (model_lines.empty() ? std::string("- (none)\n") : model_lines) + "\n";
+  pre += "Machine:\n\n" + DescribeMachine() + "\n";
+  check(report.Finish(pre));
+  std::filesystem::remove_all(cfg.work_dir, ec);
+  std::fprintf(stderr, "%s: wrote %s/BENCHMARKS.md\n", kTool, out_dir.c_str());
+  return failures ? tools::kExitError : 0;
+}

@@ -1,0 +1,253 @@
+// csrbf-dec: .csrbf -> points, centers, function values.
+#include <cstdio>
+#include <string>
+
+#include "csrbf/decoder.h"
+#include "csrbf/dump.h"
+#include "csrbf/mesh.h"
+#include "csrbf/ply.h"
+#include "tools/common/args.h"
+#include "tools/common/cli_io.h"
+#include "tools/common/json_writer.h"
+#include "tools/common/render.h"
+#include "tools/common/version.h"
+
+namespace csrbf::tools {
+namespace {
+
+constexpr char kHelp[] = R"(Usage: csrbf-dec INPUT.csrbf [-o OUT.ply] [--centers CENTERS.ply]
+                 [--eval QUERY.ply -o OUT.ply] [--mesh OUT.obj|OUT.ply]
+                 [--render OUT.png] [options]
+
+Decodes a .csrbf file. INPUT may be - for standard input.
+
+Outputs (at least one):
+  -o OUT.ply          the decoded surface points with their normals
+                      (x y z nx ny nz, model units); with --eval, the query
+                      points with f, fx, fy, fz instead
+  --centers FILE.ply  all 2N RBF centers in model units (binary64) with their
+                      coefficient as a float 'lambda' property (bit-exact as
+                      decoded) and 'comment kernel c2' / 'comment sigma <v>'
+                      lines, so any program can evaluate
+                      f(x) = sum lambda_i phi(|x - c_i| / sigma) from it alone
+  --eval QUERY.ply    evaluate f and its gradient at every vertex of QUERY
+                      (written to -o)
+  --dump FILE.txt     the canonical text dump of every decoded value as IEEE
+                      bit patterns (spec section 12.2), for conformance checks
+  --mesh OUT.obj|OUT.ply
+                      a closed, consistently oriented triangle mesh of the
+                      surface f = 0 (marching tetrahedra over the cells near
+                      the decoded points), with normals from grad f; the
+                      format follows the extension (.obj or .ply)
+  --resolution R      mesh grid cells along the longest side of the model
+                      (default 128, 8..2048; memory and time grow as R^2)
+  --render OUT.png    a shaded 800x800 picture of the surface (of the --mesh
+                      mesh, else of one extracted at --resolution)
+
+Options:
+  --ascii             write ASCII PLY (default binary_little_endian)
+  -f, --force         overwrite existing outputs
+  -q, --quiet         print nothing but errors
+  -v, --verbose       print what was decoded
+  --json              print a JSON summary (points, centers, sigma, bytes)
+  -h, --help          this help
+  --version           print the version
+
+Exit status: 0 on success, 1 if the input is damaged (no output is written),
+2 on a usage error.
+
+Examples:
+  csrbf-dec bunny.csrbf -o bunny-points.ply
+  csrbf-dec bunny.csrbf --centers centers.ply
+  csrbf-dec bunny.csrbf --mesh bunny.obj --resolution 256 --render bunny.png
+  cat bunny.csrbf | csrbf-dec - --eval grid.ply -o values.ply
+)";
+
+int Run(int argc, char** argv) {
+  Args args(argc, argv, "csrbf-dec");
+  std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
+  int resolution = 128;
+  bool force = false, quiet = false, verbose = false, json = false, ascii = false;
+  while (!args.Done()) {
+    std::string a = args.Next();
+    if (a == "-h" || a == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--version") {
+      std::printf("csrbf-dec %s (format %d.%d)\n", kLibraryVersion, kFormatMajor, kFormatMinor);
+      return 0;
+    } else if (a == "-o" || a == "--output") {
+      output = args.Value();
+    } else if (a == "--centers") {
+      centers_out = args.Value();
+    } else if (a == "--dump") {
+      dump_out = args.Value();
+    } else if (a == "--mesh") {
+      mesh_out = args.Value();
+    } else if (a == "--resolution") {
+      resolution = int(args.Integer(kMinMeshResolution, kMaxMeshResolution));
+    } else if (a == "--render") {
+      render_out = args.Value();
+    } else if (a == "--eval") {
+      eval_in = args.Value();
+    } else if (a == "--ascii") {
+      ascii = true;
+    } else if (a == "-f" || a == "--force") {
+      force = true;
+    } else if (a == "-q" || a == "--quiet") {
+      quiet = true;
+    } else if (a == "-v" || a == "--verbose") {
+      verbose = true;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      args.Usage("unknown option " + a);
+    } else if (input.empty()) {
+      input = a;
+    } else {
+      args.Usage("more than one input file");
+    }
+  }
+  if (input.empty()) args.Usage("no input file");
+  if (output.empty() && centers_out.empty() && dump_out.empty() && mesh_out.empty() &&
+      render_out.empty())
+    args.Usage("nothing to write (give -o, --centers, --dump, --mesh or --render)");
+  const bool mesh_obj = mesh_out.size() >= 4 && mesh_out.compare(mesh_out.size() - 4, 4, ".obj") == 0;
+  if (!mesh_out.empty() && !mesh_obj &&
+      !(mesh_out.size() >= 4 && mesh_out.compare(mesh_out.size() - 4, 4, ".ply") == 0))
+    args.Usage("--mesh needs a file name ending in .obj or .ply");
+  if (!eval_in.empty() && output.empty()) args.Usage("--eval needs -o for the values");
+  if ((output == "-") + (centers_out == "-") + (dump_out == "-") + (render_out == "-") > 1)
+    args.Usage("only one output can go to stdout");
+  for (const std::string* p : {&output, &centers_out, &dump_out, &mesh_out, &render_out})
+    if (!p->empty())
+      if (Status s = CheckWritable(*p, force); !s.ok()) return Fail("csrbf-dec", s);
+  InstallInterruptCleanup();
+
+  auto bytes = ReadInput(input);
+  if (!bytes.ok()) return Fail("csrbf-dec", bytes.status());
+  auto decoded = DecodeFile(*bytes);
+  if (!decoded.ok()) return Fail("csrbf-dec", decoded.status().WithContext(input));
+  const DecodedFile& f = *decoded;
+  PlyWriteOptions wo;
+  wo.format = ascii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian;
+
+  // Everything is produced in memory first; files are written only when all
+  // of it succeeded, each atomically.
+  Bytes main_ply, centers_ply;
+  if (!output.empty() && eval_in.empty()) {
+    PointCloud pc;
+    pc.positions = f.positions;
+    pc.normals = f.normals;
+    pc.normal_source = NormalSource::kFromFile;
+    wo.comments = {"decoded by csrbf-dec " + std::string(kLibraryVersion)};
+    auto b = WritePly(pc, wo);
+    if (!b.ok()) return Fail("csrbf-dec", b.status());
+    main_ply = std::move(b).value();
+  }
+  if (!eval_in.empty()) {
+    auto query = ReadPlyFile(eval_in, PlyReadOptions{.keep_extra_properties = false,
+                                                      .keep_triangles = false,
+                                                      .compute_normals = false});
+    if (!query.ok()) return Fail("csrbf-dec", query.status().WithContext(eval_in));
+    auto fx = f.MakeImplicit();
+    if (!fx.ok()) return Fail("csrbf-dec", fx.status());
+    const size_t q = query->positions.size();
+    std::vector<double> values(q);
+    std::vector<Vec3> grads(q);
+    if (Status s = fx->EvaluateMany(query->positions, values, grads, 2); !s.ok())
+      return Fail("csrbf-dec", s);
+    PointCloud pc;
+    pc.positions = query->positions;
+    pc.position_type = PlyScalarType::kFloat64;
+    PlyProperty pf{"f", PlyScalarType::kFloat64, values}, gx{"fx", PlyScalarType::kFloat64, {}},
+        gy{"fy", PlyScalarType::kFloat64, {}}, gz{"fz", PlyScalarType::kFloat64, {}};
+    for (const Vec3& g : grads) {
+      gx.values.push_back(g.x);
+      gy.values.push_back(g.y);
+      gz.values.push_back(g.z);
+    }
+    pc.extra = {pf, gx, gy, gz};
+    PlyWriteOptions eo = wo;
+    eo.positions_as_double = true;
+    eo.comments = {"f and its gradient (fx fy fz) of the CSRBF surface in " + input};
+    auto b = WritePly(pc, eo);
+    if (!b.ok()) return Fail("csrbf-dec", b.status());
+    main_ply = std::move(b).value();
+  }
+  if (!centers_out.empty()) {
+    PointCloud pc;
+    pc.positions = f.centers;
+    PlyProperty lambda{"lambda", PlyScalarType::kFloat32, {}};
+    for (float v : f.coefficients) lambda.values.push_back(v);
+    pc.extra = {lambda};
+    PlyWriteOptions co = wo;
+    co.positions_as_double = true;
+    char sigma[64];
+    std::snprintf(sigma, sizeof sigma, "sigma %.17g", f.header.sigma);
+    co.comments = {"kernel " + std::string(KernelName(f.header.kernel)), sigma,
+                   "f(x) = sum_i lambda_i * phi(|x - c_i| / sigma), Wendland phi, csrbf spec 5.4"};
+    auto b = WritePly(pc, co);
+    if (!b.ok()) return Fail("csrbf-dec", b.status());
+    centers_ply = std::move(b).value();
+  }
+  Bytes mesh_bytes, render_bytes;
+  if (!mesh_out.empty() || !render_out.empty()) {
+    auto fx = f.MakeImplicit();
+    if (!fx.ok()) return Fail("csrbf-dec", fx.status());
+    MeshOptions mo;
+    mo.resolution = resolution;
+    auto mesh = ExtractMesh(*fx, f.positions, mo);
+    if (!mesh.ok()) return Fail("csrbf-dec", mesh.status().WithContext(input));
+    if (!mesh_out.empty()) {
+      const std::string comment = "zero set of the CSRBF surface in " + input + ", resolution " +
+                                  std::to_string(resolution);
+      auto b = mesh_obj ? WriteMeshObj(*mesh) : WriteMeshPly(*mesh, ascii, {&comment, 1});
+      if (!b.ok()) return Fail("csrbf-dec", b.status());
+      mesh_bytes = std::move(b).value();
+    }
+    if (!render_out.empty()) {
+      auto b = RenderMeshPng(*mesh);
+      if (!b.ok()) return Fail("csrbf-dec", b.status().WithContext(input));
+      render_bytes = std::move(b).value();
+    }
+    if (verbose && !quiet)
+      std::fprintf(stderr, "%s: mesh of %zu vertices, %zu triangles at resolution %d\n",
+                   input.c_str(), mesh->vertices.size(), mesh->triangles.size(), resolution);
+  }
+  if (!dump_out.empty())
+    if (Status s = WriteOutput(dump_out, AsBytes(CanonicalDump(f)), force); !s.ok())
+      return Fail("csrbf-dec", s);
+  if (!output.empty())
+    if (Status s = WriteOutput(output, main_ply, force); !s.ok()) return Fail("csrbf-dec", s);
+  if (!centers_out.empty())
+    if (Status s = WriteOutput(centers_out, centers_ply, force); !s.ok()) return Fail("csrbf-dec", s);
+  if (!mesh_out.empty())
+    if (Status s = WriteOutput(mesh_out, mesh_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
+  if (!render_out.empty())
+    if (Status s = WriteOutput(render_out, render_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
+
+  FILE* info =
+      (output == "-" || centers_out == "-" || dump_out == "-" || render_out == "-") ? stderr : stdout;
+  if (json) {
+    JsonWriter j;
+    j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
+    j.Field("kernel", KernelName(f.header.kernel));
+    j.Field("points", f.header.point_count);
+    j.Field("centers", f.header.center_count);
+    j.Field("sigma", f.header.sigma);
+    j.Field("delta", f.header.delta);
+    j.Field("file_bytes", uint64_t(bytes->size()));
+    std::fputs(j.Finish().c_str(), info);
+  } else if (verbose && !quiet) {
+    std::fprintf(info, "%s: %u points, %u centers, kernel %s, sigma %.9g\n", input.c_str(),
+                 f.header.point_count, f.header.center_count, KernelName(f.header.kernel).data(),
+                 f.header.sigma);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace csrbf::tools
+
+int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }

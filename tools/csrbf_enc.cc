@@ -1,0 +1,224 @@
+// csrbf-enc: point set (.ply) -> .csrbf.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "csrbf/encoder.h"
+#include "tools/common/args.h"
+#include "tools/common/cli_io.h"
+#include "tools/common/encode_report.h"
+#include "tools/common/ply_input.h"
+#include "tools/common/version.h"
+
+namespace csrbf::tools {
+namespace {
+
+constexpr char kHelp[] = R"(Usage: csrbf-enc INPUT -o OUTPUT.csrbf [options]
+
+Encodes a point set with normals into a .csrbf file: MPU curvature on the
+input, prioritized subsampling (Kitago & Gopi 2006, eq. 9), quantization, a
+CSRBF fit on the quantized geometry the decoder will see, and entropy coding.
+
+INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
+faces, else estimated), - for standard input, or a built-in shape
+(builtin:torus, builtin:sphere). OUTPUT may be - for standard output.
+
+How many points to keep (default: all of them):
+  --points N          keep N points
+  --ratio R           keep the fraction R (0 < R <= 1) of the input
+  --min-density       subsample until every support holds only its own point
+  --target-psnr DB    the smallest file whose PSNR reaches DB (searches the
+                      point count; other knobs as given)
+  --target-size BYTES the best PSNR whose file fits in BYTES (searches the
+                      point count)
+
+Subsampling and reconstruction:
+  --alpha A           subsampling support factor (default 1.0)
+  --epsilon E         curvature weight, relative to the median curvature
+                      (default: the library's measured default)
+  --beta B            reconstruction support factor (default 1.5)
+  --kernel K          c0 | c2 | c4 | c6 (default c2)
+
+Coding:
+  --pos-bits V        bits per axis for positions, 1..24 (default 12)
+  --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
+  --scheme S          default | paper: 'paper' codes positions and normals
+                      per coordinate in input order, as the paper does
+  --coef MODE         lossless (PPM, default) | lossless-zstd | lossy:B
+                      (the paper's uniform B-bit scheme) | lossy-adaptive:B
+  --ppm-order K       PPM order for lossless coefficients, 0..8
+
+Output:
+  -f, --force         overwrite OUTPUT if it exists
+  -q, --quiet         print nothing but errors
+  -v, --verbose       print the stages and their timings
+  --json              print the run's figures as one JSON object on stdout
+                      (with -o -, the JSON goes to stderr)
+  -h, --help          this help
+  --version           print the version
+
+Exit status: 0 on success, 1 on an error (nothing is written), 2 on a usage
+error.
+
+Examples:
+  csrbf-enc bunny.ply -o bunny.csrbf --points 5000
+  csrbf-enc scan.ply -o - --ratio 0.1 --coef lossy:14 > scan.csrbf
+  csrbf-enc builtin:torus -o torus.csrbf --target-psnr 70 --json
+)";
+
+Kernel ParseKernel(Args& args, const std::string& v) {
+  if (v == "c0") return Kernel::kC0;
+  if (v == "c2") return Kernel::kC2;
+  if (v == "c4") return Kernel::kC4;
+  if (v == "c6") return Kernel::kC6;
+  args.Usage("--kernel must be c0, c2, c4 or c6, not '" + v + "'");
+}
+
+CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
+  CoefficientCoding c = DefaultCoefficientCoding();
+  auto bits_after = [&](size_t colon) {
+    std::string b = v.substr(colon + 1);
+    char* end = nullptr;
+    long n = std::strtol(b.c_str(), &end, 10);
+    if (b.empty() || *end || n < 2 || n > 24) args.Usage("--coef " + v + ": bits must be 2..24");
+    return int(n);
+  };
+  if (v == "lossless" || v == "lossless-ppm") {
+    c = {CoefficientMode::kLosslessPpm, 0, ppm_order >= 0 ? ppm_order : DefaultCoefficientCoding().ppm_order};
+    if (DefaultCoefficientCoding().mode != CoefficientMode::kLosslessPpm && ppm_order < 0)
+      c.ppm_order = 2;
+  } else if (v == "lossless-zstd") {
+    c = {CoefficientMode::kLosslessZstd, 0, 0};
+  } else if (v.rfind("lossy:", 0) == 0) {
+    c = {CoefficientMode::kLossyUniform, bits_after(5), 0};
+  } else if (v.rfind("lossy-adaptive:", 0) == 0) {
+    c = {CoefficientMode::kLossyAdaptive, bits_after(14), 0};
+  } else {
+    args.Usage("--coef must be lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" + v + "'");
+  }
+  return c;
+}
+
+int Run(int argc, char** argv) {
+  Args args(argc, argv, "csrbf-enc");
+  std::string input, output;
+  bool force = false, quiet = false, verbose = false, json = false;
+  double target_psnr = 0;
+  uint64_t target_size = 0;
+  int ppm_order = -1;
+  std::string coef_spec;
+  EncodeOptions opt;
+  while (!args.Done()) {
+    std::string a = args.Next();
+    if (a == "-h" || a == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--version") {
+      std::printf("csrbf-enc %s\n", kLibraryVersion);
+      return 0;
+    } else if (a == "-o" || a == "--output") {
+      output = args.Value();
+    } else if (a == "-f" || a == "--force") {
+      force = true;
+    } else if (a == "-q" || a == "--quiet") {
+      quiet = true;
+    } else if (a == "-v" || a == "--verbose") {
+      verbose = true;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--points") {
+      opt.target_points = uint32_t(args.Integer(1, kSpecMaxPoints));
+    } else if (a == "--ratio") {
+      opt.target_ratio = args.Number(1e-9, 1);
+    } else if (a == "--min-density") {
+      args.NoValue();
+      opt.min_density = true;
+    } else if (a == "--target-psnr") {
+      target_psnr = args.Number(1, 300);
+    } else if (a == "--target-size") {
+      target_size = uint64_t(args.Integer(64, 1L << 40));
+    } else if (a == "--alpha") {
+      opt.alpha = args.Number(0.05, 100);
+    } else if (a == "--beta") {
+      opt.beta = args.Number(0.05, 100);
+    } else if (a == "--epsilon") {
+      opt.epsilon_relative = args.Number(0, 1e12);
+    } else if (a == "--kernel") {
+      opt.kernel = ParseKernel(args, args.Value());
+    } else if (a == "--pos-bits") {
+      opt.position_bits = int(args.Integer(kSpecMinPositionBits, kSpecMaxPositionBits));
+    } else if (a == "--normal-bits") {
+      opt.normal_bits = int(args.Integer(kSpecMinNormalBits, kSpecMaxNormalBits));
+    } else if (a == "--scheme") {
+      std::string s = args.Value();
+      if (s == "paper") {
+        opt.position_scheme = PositionScheme::kPaper;
+        opt.normal_scheme = NormalScheme::kPaper;
+      } else if (s == "default") {
+        opt.position_scheme = PositionScheme::kSet;
+        opt.normal_scheme = NormalScheme::kPredicted;
+      } else {
+        args.Usage("--scheme must be default or paper, not '" + s + "'");
+      }
+    } else if (a == "--coef") {
+      coef_spec = args.Value();
+    } else if (a == "--ppm-order") {
+      ppm_order = int(args.Integer(0, kSpecMaxPpmOrder));
+    } else if (a.size() > 1 && a[0] == '-') {
+      args.Usage("unknown option " + a);
+    } else if (input.empty()) {
+      input = a;
+    } else {
+      args.Usage("more than one input (did you forget -o?)");
+    }
+  }
+  if (input.empty()) args.Usage("no input (a .ply file, -, or builtin:torus)");
+  if (output.empty()) args.Usage("no output file (-o OUTPUT.csrbf, or -o - for stdout)");
+  if (target_psnr > 0 && target_size > 0) args.Usage("--target-psnr and --target-size exclude each other");
+  if ((target_psnr > 0 || target_size > 0) && (opt.target_points || opt.target_ratio > 0 || opt.min_density))
+    args.Usage("--target-psnr/--target-size choose the point count; drop --points/--ratio/--min-density");
+  if (!coef_spec.empty()) {
+    opt.coefficients = ParseCoef(args, coef_spec, ppm_order);
+  } else if (ppm_order >= 0) {
+    opt.coefficients = {CoefficientMode::kLosslessPpm, 0, ppm_order};
+  }
+  if (ppm_order >= 0 && opt.coefficients.mode != CoefficientMode::kLosslessPpm)
+    args.Usage("--ppm-order applies to lossless PPM coefficients only");
+
+  // Refuse before the long work, not after it.
+  if (Status s = CheckWritable(output, force); !s.ok()) return Fail("csrbf-enc", s);
+  InstallInterruptCleanup();
+  FILE* info = output == "-" ? stderr : stdout;
+  Progress progress(!quiet && StderrIsTerminal());
+  opt.progress = progress.Callback();
+
+  auto cloud = LoadPointCloud(input);
+  if (!cloud.ok()) return Fail("csrbf-enc", cloud.status());
+  if (verbose) std::fprintf(stderr, "csrbf-enc: input %s\n", cloud->description.c_str());
+
+  EncodeReport rep;
+  Result<Bytes> file = Status(ErrorCode::kInvalidArgument, "unreachable");
+  std::string search_note;
+  if (target_psnr > 0 || target_size > 0) {
+    file = EncodeToTarget(cloud->positions, cloud->normals, opt, target_psnr, target_size, &rep,
+                          &search_note);
+  } else {
+    file = Encode(cloud->positions, cloud->normals, opt, &rep);
+  }
+  progress.Clear();
+  if (!file.ok()) return Fail("csrbf-enc", file.status().WithContext(input));
+  if (Status s = WriteOutput(output, *file, force); !s.ok()) return Fail("csrbf-enc", s);
+
+  if (json) {
+    std::fputs(EncodeReportJson(rep, opt).c_str(), info);
+  } else if (!quiet) {
+    PrintEncodeSummary(info, rep, output, verbose);
+    if (!search_note.empty()) std::fprintf(info, "  %s\n", search_note.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace csrbf::tools
+
+int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }

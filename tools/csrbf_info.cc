@@ -1,0 +1,191 @@
+// csrbf-info: what a .csrbf file holds, and how good its surface is.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "csrbf/container.h"
+#include "csrbf/decoder.h"
+#include "csrbf/psnr.h"
+#include "tools/common/args.h"
+#include "tools/common/cli_io.h"
+#include "tools/common/json_writer.h"
+#include "tools/common/ply_input.h"
+#include "tools/common/version.h"
+
+namespace csrbf::tools {
+namespace {
+
+constexpr char kHelp[] = R"(Usage: csrbf-info FILE.csrbf [options]
+
+Prints what a .csrbf file holds: format version, kernel, counts, sigma, delta,
+bounding box, quantization, every chunk with its size and checksum status, and
+bits per point per stream. FILE may be - for standard input.
+
+Options:
+  --psnr ORIGINAL.ply  also measure the decoded surface against the original
+                       points: the paper's Taubin-distance PSNR (eq. 5-6), the
+                       same over points that are not centers, and MPEG's D1
+                       (point-to-point) and D2 (point-to-plane) PSNR between
+                       the original points and the decoded surface points
+  --json               print one JSON object (a stable interface, see README)
+  -h, --help           this help
+  --version            print the version
+
+Exit status: 0 on success, 1 if the file is damaged or unreadable, 2 on a
+usage error.
+
+Examples:
+  csrbf-info bunny.csrbf
+  csrbf-info bunny.csrbf --psnr bunny.ply --json
+)";
+
+const char* StreamKey(ChunkTag t) {
+  if (t == kTagPositions) return "positions";
+  if (t == kTagNormals) return "normals";
+  if (t == kTagHalvings) return "halvings";
+  if (t == kTagCoefficients) return "coefficients";
+  if (t == kTagHead) return "header";
+  if (t == kTagMeta) return "meta";
+  return nullptr;
+}
+
+int Run(int argc, char** argv) {
+  Args args(argc, argv, "csrbf-info");
+  std::string input, original;
+  bool json = false;
+  while (!args.Done()) {
+    std::string a = args.Next();
+    if (a == "-h" || a == "--help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--version") {
+      std::printf("csrbf-info %s (format %d.%d)\n", kLibraryVersion, kFormatMajor, kFormatMinor);
+      return 0;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--psnr") {
+      original = args.Value();
+    } else if (a.size() > 1 && a[0] == '-') {
+      args.Usage("unknown option " + a);
+    } else if (input.empty()) {
+      input = a;
+    } else {
+      args.Usage("more than one input file");
+    }
+  }
+  if (input.empty()) args.Usage("no input file");
+
+  auto bytes = ReadInput(input);
+  if (!bytes.ok()) return Fail("csrbf-info", bytes.status());
+  ContainerSummary listing = ListChunks(*bytes);
+  auto decoded = DecodeFile(*bytes);
+  if (!decoded.ok()) {
+    // Still show the chunk listing: it says where the damage is.
+    if (!json) {
+      for (const ChunkInfo& c : listing.chunks)
+        std::fprintf(stderr, "  chunk %s at %llu: %u bytes, crc %s\n", TagName(c.tag).c_str(),
+                     (unsigned long long)c.offset, c.payload_bytes, c.crc_ok ? "ok" : "BAD");
+    }
+    return Fail("csrbf-info", decoded.status().WithContext(input));
+  }
+  const DecodedFile& f = *decoded;
+  const Header& h = f.header;
+  const double n = h.point_count;
+
+  QualityReport q;
+  PointToSurfaceReport pq;
+  bool have_quality = false;
+  if (!original.empty()) {
+    auto cloud = LoadPointCloud(original);
+    if (!cloud.ok()) return Fail("csrbf-info", cloud.status());
+    auto fx = f.MakeImplicit();
+    if (!fx.ok()) return Fail("csrbf-info", fx.status());
+    const double peak = BoundingBoxDiagonal(cloud->positions);
+    q = MeasureQuality(*fx, cloud->positions, peak, {});
+    pq = MeasurePointToSurface(cloud->positions, f.positions, f.normals, peak, cloud->normals);
+    have_quality = true;
+  }
+
+  if (json) {
+    JsonWriter j;
+    j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
+    j.Field("kernel", KernelName(h.kernel));
+    j.Field("points", h.point_count);
+    j.Field("centers", h.center_count);
+    j.Field("sigma", h.sigma);
+    j.Field("delta", h.delta);
+    j.Field("position_bits", int(h.position_bits));
+    j.Field("normal_bits", int(h.normal_bits));
+    j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
+    j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
+                             : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
+                                                                            : "predicted");
+    j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
+    j.Field("coefficient_bits", int(h.coefficient_bits));
+    j.Field("ppm_order", int(h.ppm_order));
+    j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
+    j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
+    j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+    j.Field("file_bytes", uint64_t(bytes->size()));
+    j.Field("bits_per_point", 8.0 * bytes->size() / n);
+    j.BeginObject("streams");
+    for (const ChunkInfo& c : listing.chunks) {
+      const char* key = StreamKey(c.tag);
+      if (!key) continue;
+      j.BeginObject(key);
+      j.Field("bytes", uint64_t(c.payload_bytes));
+      j.Field("bits_per_point", 8.0 * c.payload_bytes / n);
+      j.Field("crc_ok", c.crc_ok);
+      j.EndObject();
+    }
+    j.EndObject();
+    if (have_quality) {
+      j.Field("psnr_db", q.psnr_db);
+      j.Field("psnr_between_centers_db", q.psnr_between_centers_db);
+      j.Field("holes", uint64_t(q.holes));
+      j.Field("d1_psnr_db", pq.d1_psnr_db);
+      j.Field("d2_psnr_db", pq.d2_psnr_db);
+    }
+    std::string out = j.Finish();
+    std::fputs(out.c_str(), stdout);
+    return 0;
+  }
+
+  std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
+              (unsigned long long)bytes->size());
+  std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
+              KernelName(h.kernel).data(), h.sigma, h.delta,
+              h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
+  std::printf("  points          %u surface points, %u centers\n", h.point_count, h.center_count);
+  std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
+              h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+  std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",
+              h.position_bits, h.position_scheme == PositionScheme::kSet ? "set" : "paper",
+              h.normal_bits,
+              h.normal_scheme == NormalScheme::kPaper ? "paper"
+              : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral" : "predicted");
+  std::printf("  coefficients    %s", CoefficientModeName(h.coefficient_mode).data());
+  if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
+  if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);
+  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes->size() / n);
+  std::printf("  chunks:\n");
+  for (const ChunkInfo& c : listing.chunks)
+    std::printf("    %-4s at %8llu  %9u bytes  %7.2f bits/point  crc %s\n", TagName(c.tag).c_str(),
+                (unsigned long long)c.offset, c.payload_bytes, 8.0 * c.payload_bytes / n,
+                c.crc_ok ? "ok" : "BAD");
+  if (have_quality) {
+    std::printf("  quality against %s:\n", original.c_str());
+    std::printf("    PSNR (paper, Taubin distance)    %.2f dB\n", q.psnr_db);
+    std::printf("    PSNR between centers             %.2f dB\n", q.psnr_between_centers_db);
+    std::printf("    holes (no center within sigma)   %llu of %llu points\n",
+                (unsigned long long)q.holes, (unsigned long long)q.evaluated);
+    std::printf("    D1 PSNR (point to point)         %.2f dB\n", pq.d1_psnr_db);
+    std::printf("    D2 PSNR (point to plane)         %.2f dB\n", pq.d2_psnr_db);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace csrbf::tools
+
+int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
