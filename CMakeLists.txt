@@ -138,5 +138,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/csrbfcodecConfigVersion.c
 install(FILES ${PROJECT_BINARY_DIR}/csrbfcodecConfig.cmake
   ${PROJECT_BINARY_DIR}/csrbfcodecConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/csrbfcodec)
+# The .pc file finds its prefix from its own location, so an install moved to
+# another prefix (or installed with --prefix) still works.
+file(RELATIVE_PATH CSRBF_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(scripts/csrbfcodec.pc.in ${PROJECT_BINARY_DIR}/csrbfcodec.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/csrbfcodec.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,5 +1,7 @@
 // Fuzz target: the container reader (spec §2-§4). Invariant: splitting the
-// input at points chosen by the input's last byte gives the same events.
+// input at points chosen by the input's last byte gives the same events and
+// the same outcome (a reader fed in pieces keeps reading after DONE, so that
+// trailing data fails there too).
 #include <string>
 
 #include "csrbf/container.h"
@@ -25,7 +27,11 @@ std::string Read(csrbf::ByteView data, size_t step) {
       auto e = r.Next();
       if (!e.ok()) return log + "E" + std::to_string(int(e.status().code()));
       if (*e == csrbf::ContainerEvent::kNeedMoreInput) break;
-      if (*e == csrbf::ContainerEvent::kDone) return log + "D";
+      if (*e == csrbf::ContainerEvent::kDone) {
+        // DONE seen; bytes still to come must turn into "trailing data".
+        if (pos >= data.size()) return log + "D";
+        break;
+      }
       log += csrbf::TagName(r.chunk().tag) + std::to_string(r.chunk().payload.size()) + ";";
     }
   }

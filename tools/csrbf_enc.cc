@@ -33,9 +33,13 @@ How many points to keep (default: all of them):
                       point count)
 
 Subsampling and reconstruction:
-  --alpha A           subsampling support factor (default 1.0)
-  --epsilon E         curvature weight, relative to the median curvature
-                      (default: the library's measured default)
+  --alpha A           subsampling support factor (default: chosen from the
+                      target so the paper's minimal density lands just below
+                      it; 1.58 / 1.0 / 0.71 for 2k / 5k / 10k bunny points)
+  --epsilon E         curvature weight epsilon of eq. 9 as a multiple of the
+                      median curvature (default 100: a weak curvature term,
+                      2 to 3 dB better than the paper's epsilon = 1 per metre
+                      on the bunny below 5k points)
   --beta B            reconstruction support factor (default 1.5)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
 
@@ -44,9 +48,12 @@ Coding:
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
-  --coef MODE         lossless (PPM, default) | lossless-zstd | lossy:B
-                      (the paper's uniform B-bit scheme) | lossy-adaptive:B
-  --ppm-order K       PPM order for lossless coefficients, 0..8
+  --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
+                      most 0.003 dB against lossless on the bunny, at 11 bits
+                      per coefficient instead of 25) | lossless (PPM, the
+                      paper's choice) | lossless-zstd (fast) | lossy:B (the
+                      paper's uniform B-bit scheme)
+  --ppm-order K       PPM order for lossless coefficients, 0..8 (default 1)
 
 Output:
   -f, --force         overwrite OUTPUT if it exists
@@ -74,8 +81,10 @@ Kernel ParseKernel(Args& args, const std::string& v) {
   args.Usage("--kernel must be c0, c2, c4 or c6, not '" + v + "'");
 }
 
+// The PPM order measured best on every model tried (spec §10.11).
+constexpr int kDefaultPpmOrder = 1;
+
 CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
-  CoefficientCoding c = DefaultCoefficientCoding();
   auto bits_after = [&](size_t colon) {
     std::string b = v.substr(colon + 1);
     char* end = nullptr;
@@ -83,20 +92,12 @@ CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
     if (b.empty() || *end || n < 2 || n > 24) args.Usage("--coef " + v + ": bits must be 2..24");
     return int(n);
   };
-  if (v == "lossless" || v == "lossless-ppm") {
-    c = {CoefficientMode::kLosslessPpm, 0, ppm_order >= 0 ? ppm_order : DefaultCoefficientCoding().ppm_order};
-    if (DefaultCoefficientCoding().mode != CoefficientMode::kLosslessPpm && ppm_order < 0)
-      c.ppm_order = 2;
-  } else if (v == "lossless-zstd") {
-    c = {CoefficientMode::kLosslessZstd, 0, 0};
-  } else if (v.rfind("lossy:", 0) == 0) {
-    c = {CoefficientMode::kLossyUniform, bits_after(5), 0};
-  } else if (v.rfind("lossy-adaptive:", 0) == 0) {
-    c = {CoefficientMode::kLossyAdaptive, bits_after(14), 0};
-  } else {
-    args.Usage("--coef must be lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" + v + "'");
-  }
-  return c;
+  if (v == "lossless" || v == "lossless-ppm")
+    return {CoefficientMode::kLosslessPpm, 0, ppm_order >= 0 ? ppm_order : kDefaultPpmOrder};
+  if (v == "lossless-zstd") return {CoefficientMode::kLosslessZstd, 0, 0};
+  if (v.rfind("lossy:", 0) == 0) return {CoefficientMode::kLossyUniform, bits_after(5), 0};
+  if (v.rfind("lossy-adaptive:", 0) == 0) return {CoefficientMode::kLossyAdaptive, bits_after(14), 0};
+  args.Usage("--coef must be lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" + v + "'");
 }
 
 int Run(int argc, char** argv) {

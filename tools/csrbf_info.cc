@@ -6,6 +6,7 @@
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
 #include "csrbf/psnr.h"
+#include "csrbf/support_size.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
@@ -91,6 +92,10 @@ int Run(int argc, char** argv) {
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
   const double n = h.point_count;
+  // The density rule sigma is scaled from (fit/include/csrbf/support_size.h),
+  // on the decoded points: sigma / sigma_rec is the encoder's beta.
+  auto sigma_rec = RecommendedSupportSize(f.positions);
+  const double rec = sigma_rec.ok() ? *sigma_rec : 0.0;
 
   QualityReport q;
   PointToSurfaceReport pq;
@@ -114,6 +119,8 @@ int Run(int argc, char** argv) {
     j.Field("centers", h.center_count);
     j.Field("sigma", h.sigma);
     j.Field("delta", h.delta);
+    j.Field("recommended_support", rec);
+    j.Field("beta", rec > 0 ? h.sigma / rec : 0.0);
     j.Field("position_bits", int(h.position_bits));
     j.Field("normal_bits", int(h.normal_bits));
     j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
@@ -157,6 +164,9 @@ int Run(int argc, char** argv) {
               KernelName(h.kernel).data(), h.sigma, h.delta,
               h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
   std::printf("  points          %u surface points, %u centers\n", h.point_count, h.center_count);
+  if (rec > 0)
+    std::printf("  support         recommended support of the points %.9g, so beta = sigma / it = %.3f\n",
+                rec, h.sigma / rec);
   std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
               h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
   std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",

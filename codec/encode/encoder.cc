@@ -78,57 +78,65 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
     return Status(ErrorCode::kInvalidArgument, "encoder: position bits must be 1..24");
   if (opt.normal_bits < kSpecMinNormalBits || opt.normal_bits > kSpecMaxNormalBits)
     return Status(ErrorCode::kInvalidArgument, "encoder: normal bits must be 2..16");
-  if (!(opt.alpha > 0) || !(opt.beta > 0) || !std::isfinite(opt.alpha) || !std::isfinite(opt.beta))
-    return Status(ErrorCode::kInvalidArgument, "encoder: alpha and beta must be finite and > 0");
+  if (!(opt.alpha >= 0) || !(opt.beta > 0) || !std::isfinite(opt.alpha) || !std::isfinite(opt.beta))
+    return Status(ErrorCode::kInvalidArgument,
+                  "encoder: alpha must be finite and >= 0 (0 = automatic), beta finite and > 0");
   if (uint8_t(opt.kernel) > uint8_t(Kernel::kC6))
     return Status(ErrorCode::kInvalidArgument, "encoder: unknown kernel");
   return Status::Ok();
 }
 
-Result<std::vector<uint32_t>> ChooseKept(std::span<const Vec3> positions,
-                                         std::span<const Vec3> normals, const EncodeOptions& opt,
-                                         bool to_minimal_density,
-                                         std::vector<uint32_t>* removal_order, EncodeReport* rep) {
-  std::vector<uint32_t> kept;
-  const bool subsample =
-      to_minimal_density || opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
-  if (!subsample || positions.size() < 2 ||
-      (opt.target_points >= positions.size() && !opt.min_density && !to_minimal_density)) {
-    kept.resize(positions.size());
-    std::iota(kept.begin(), kept.end(), 0u);
-    rep->stop_reason = "all-points";
-    if (removal_order) removal_order->clear();
-    return kept;
-  }
-  // Curvature and eq. 9 in normalized coordinates (bbox diagonal 1), so that
-  // alpha and epsilon mean the same on every model.
-  const NormalizeTransform t = ComputeNormalization(positions);
-  const std::vector<Vec3> norm = ApplyNormalization(t, positions);
+Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                                   const EncodeOptions& opt, EncodeReport* rep) {
+  // Curvature and eq. 9 run in normalized coordinates (bbox diagonal 1), so
+  // that alpha and epsilon mean the same on every model.
+  Selection s;
+  s.transform = ComputeNormalization(positions);
+  s.normalized = ApplyNormalization(s.transform, positions);
   std::vector<Vec3> unit(positions.size());
   for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
   if (opt.progress) opt.progress("curvature", 0.0);
   auto t0 = Clock::now();
   CSRBF_ASSIGN_OR_RETURN(std::vector<PrincipalCurvatures> k,
-                         EstimateCurvatures(norm, unit, MpuOptions()));
+                         EstimateCurvatures(s.normalized, unit, MpuOptions()));
+  s.max_curvature = MaxAbsCurvatures(k);
   rep->t_curvature = Since(t0);
+  return s;
+}
+
+Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptions& opt,
+                                           uint32_t target_points, EncodeReport* rep) {
   if (opt.progress) opt.progress("subsampling", 0.3);
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   SubsampleOptions so;
-  so.alpha = opt.alpha;
+  so.alpha = opt.alpha;  // 0: the subsampler picks alpha from the target
   if (opt.epsilon_relative >= 0) so.epsilon_relative = opt.epsilon_relative;
-  if (to_minimal_density) {
-    so.min_density = true;
+  if (target_points > 0) {
+    so.target_points = target_points;
   } else {
     so.target_points = opt.target_points;
-    so.target_ratio = opt.target_ratio;
-    so.min_density = opt.min_density;
+    so.target_ratio = opt.target_points ? 0 : opt.target_ratio;
   }
-  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(norm, MaxAbsCurvatures(k), so));
+  // Points alone in their support are kept (the paper's minimal density):
+  // removing them opens holes. The run may then stop above the target, and
+  // the report says so.
+  so.min_density = true;
+  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
+  // The automatic alpha aims the minimal density just below the target but
+  // can land a little above it; then widen the support (the minimal-density
+  // count falls as 1 / alpha^2) so that the count asked for is met.
+  const uint64_t want = so.target_points ? so.target_points
+                        : uint64_t(std::ceil(so.target_ratio * double(s.normalized.size())));
+  for (int retry = 0; retry < 4 && opt.alpha == 0 && want > 0 && sr.kept.size() > want &&
+                      sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity;
+       ++retry) {
+    so.alpha = sr.alpha * std::sqrt(double(sr.kept.size()) / double(want)) * 1.05;
+    CSRBF_ASSIGN_OR_RETURN(sr, Subsample(s.normalized, s.max_curvature, so));
+  }
   rep->t_subsample = Since(t0);
   rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
                          ? "minimal-density" : "target";
-  rep->sigma_subsample = t.InvertLength(sr.sigma);
-  if (removal_order) *removal_order = std::move(sr.removal_order);
+  rep->sigma_subsample = s.transform.InvertLength(sr.sigma);
   return std::move(sr.kept);
 }
 
@@ -276,8 +284,16 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   const auto t_start = Clock::now();
   EncodeReport rep;
   CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, opt));
-  CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> kept,
-                         ChooseKept(positions, normals, opt, false, nullptr, &rep));
+  const bool subsample = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  std::vector<uint32_t> kept;
+  if (subsample && positions.size() > 1 && opt.target_points < positions.size()) {
+    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &rep));
+    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(s, opt, 0, &rep));
+  } else {
+    kept.resize(positions.size());
+    std::iota(kept.begin(), kept.end(), 0u);
+    rep.stop_reason = "all-points";
+  }
   CSRBF_ASSIGN_OR_RETURN(Bytes out, EncodeKept(positions, normals, kept, opt, &rep));
   rep.t_total = Since(t_start);
   if (opt.progress) opt.progress("done", 1.0);

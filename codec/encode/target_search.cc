@@ -1,14 +1,14 @@
 // EncodeToTarget: search the point count for a PSNR or size goal.
 //
-// The subsampler's removal order defines strictly nested levels of detail
-// (paper §4.1): the level with n points is the minimal-density set plus the
-// last (n - n_min) removed points. Curvature and the removal order are
-// computed once; each probe only re-runs quantization, fit and coding.
-// PSNR and size both grow (nearly) monotonically with n, so a bisection over
-// n finds the boundary in about log2(N) probes; the probes are kept so the
-// answer is the best probe that meets the goal, never an extrapolation.
+// Curvature is computed once; each probe subsamples to its count (the
+// subsampler picks alpha from the target, so each count gets its best
+// support) and encodes. PSNR and size both grow (nearly) monotonically with
+// n, so doubling then bisection finds the boundary in about 2 log2(N / n_min)
+// probes; the answer is the best probe that met the goal, never an
+// extrapolation.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <string>
 
@@ -30,18 +30,16 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   opt.progress = nullptr;  // per-probe stages would make the bar jump back
 
   EncodeReport base;
-  std::vector<uint32_t> removal;
-  if (progress) progress("ranking points", 0.0);
-  CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> minimal,
-                         ChooseKept(positions, normals, opt, true, &removal, &base));
-  const size_t n_min = minimal.size(), n_max = minimal.size() + removal.size();
+  if (progress) progress("curvature", 0.0);
+  const size_t n_max = positions.size();
+  std::optional<Selection> selection;
+  if (n_max > 1) {
+    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &base));
+    selection = std::move(s);
+  }
+  // The search starts small (cheap probes first: the solve grows with n).
+  const size_t n_min = std::min(n_max, std::max<size_t>(64, n_max / 256));
 
-  auto level = [&](size_t n) {
-    std::vector<uint32_t> kept = minimal;
-    for (size_t k = 0; k < n - n_min; ++k) kept.push_back(removal[removal.size() - 1 - k]);
-    std::sort(kept.begin(), kept.end());
-    return kept;
-  };
   struct Probe {
     size_t n;
     Bytes file;
@@ -49,7 +47,13 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   };
   auto probe = [&](size_t n) -> Result<Probe> {
     EncodeReport rep = base;
-    std::vector<uint32_t> kept = level(n);
+    std::vector<uint32_t> kept;
+    if (n >= n_max || !selection) {
+      kept.resize(n_max);
+      for (size_t i = 0; i < n_max; ++i) kept[i] = uint32_t(i);
+    } else {
+      CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*selection, opt, uint32_t(n), &rep));
+    }
     CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep));
     rep.stop_reason = "target-search";
     return Probe{n, std::move(file), rep};
@@ -58,10 +62,9 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
     return target_psnr_db > 0 ? p.rep.psnr_db >= target_psnr_db : p.file.size() <= target_bytes;
   };
 
-  // Both goals are monotone in n the same way: a PSNR goal is met from some
-  // n up, a size goal up to some n. Find a bracket [lo, hi] by doubling from
-  // the minimal density (cheap probes first: the solve grows with n), then
-  // bisect it in log n (the levels' PSNR grows about linearly in log n).
+  // Both goals are monotone in n: a PSNR goal is met from some n up, a size
+  // goal up to some n. Find a bracket [lo, hi] by doubling from n_min, then
+  // bisect it in log n (PSNR grows about linearly in log n).
   const bool grow_meets = target_psnr_db > 0;
   int probes = 0;
   auto run = [&](size_t n) -> Result<Probe> {
@@ -73,12 +76,12 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   std::optional<Probe> good;  // the best probe meeting the goal so far
   size_t lo = n_min, hi = n_min;
   if (meets(first) == grow_meets) {
-    good = std::move(first);  // PSNR met at minimal density, or size exceeded there
+    good = std::move(first);  // PSNR met at n_min already, or the size exceeded there
     if (!grow_meets) {
       return Status(ErrorCode::kInvalidArgument,
                     "no point count fits " + std::to_string(target_bytes) +
                         " bytes; the smallest file is " + std::to_string(good->file.size()) +
-                        " bytes at " + std::to_string(n_min) + " points (minimal density)");
+                        " bytes at " + std::to_string(n_min) + " points");
     }
   } else {
     if (!grow_meets) good = std::move(first);

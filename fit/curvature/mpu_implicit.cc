@@ -16,7 +16,7 @@
 
 #include "csrbf/curvature.h"
 #include "fit/curvature/mpu_local_fit.h"
-#include "fit/curvature/point_index.h"
+#include "fit/io/point_index.h"
 
 namespace csrbf {
 
@@ -24,7 +24,7 @@ using curvature_internal::BSpline;
 using curvature_internal::CellFitInput;
 using curvature_internal::FitCell;
 using curvature_internal::LocalQuadric;
-using curvature_internal::PointIndex;
+using fit_internal::PointIndex;
 
 namespace {
 

@@ -12,9 +12,11 @@
 #include <vector>
 
 #include "csrbf/vec3.h"
-#include "fit/curvature/point_index.h"
+#include "fit/io/point_index.h"
 
 namespace csrbf::curvature_internal {
+
+using fit_internal::PointIndex;
 
 // Q(x) = y^T A y + b^T y + c0 with y = x - center: every local fit is stored
 // in this one form so that evaluation has a single code path. The centre is

@@ -1,31 +1,79 @@
 // All pairs closer than a fixed radius, through a uniform grid of cells of
-// that size (a kd-tree query per point was half of the subsampler's time).
-// Internal to csrbf_fit_subsample.
+// (at least) that size: a kd-tree query per point was half of the
+// subsampler's time. Internal to csrbf_fit_subsample.
 #ifndef CSRBF_FIT_SUBSAMPLE_FIXED_RADIUS_NEIGHBOURS_H_
 #define CSRBF_FIT_SUBSAMPLE_FIXED_RADIUS_NEIGHBOURS_H_
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "csrbf/vec3.h"
 
 namespace csrbf::subsample_internal {
 
-// Adjacency: the neighbours of i are indices[start[i] .. start[i] + count[i]),
-// ascending, i itself excluded. Lists are stored in grid-cell order (that is
-// where they are found), so start is not monotone in i.
+// j is a neighbour of i when j != i and
+// sqrt(SquaredDistance(p_i, p_j)) * (1 / radius) < 1, evaluated exactly so;
+// the relation is symmetric because SquaredDistance is. Preconditions: finite
+// points, radius > 0, fewer than 2^32 points. Memory: 24 bytes per point.
+class NeighbourGrid {
+ public:
+  NeighbourGrid(std::span<const Vec3> points, double radius);
+
+  // Calls f(j) for every neighbour j of i, in a deterministic order (by cell,
+  // then by index).
+  template <typename F>
+  void ForEach(uint32_t i, F&& f) const {
+    const Vec3 pi = points_[i];
+    const uint64_t key = keyed_[slot_[i]].first;
+    const uint64_t cx = key >> (2 * kAxisBits), cy = (key >> kAxisBits) & kMask, cz = key & kMask;
+    for (uint64_t x = cx - 1; x <= cx + 1; ++x) {
+      for (uint64_t y = cy - 1; y <= cy + 1; ++y) {
+        // The three z-neighbours are consecutive keys: one search finds them.
+        const uint64_t last = Pack(x, y, cz + 1);
+        auto it = std::lower_bound(cells_.begin(), cells_.end(), Pack(x, y, cz - 1));
+        for (; it != cells_.end() && *it <= last; ++it) {
+          const size_t c = static_cast<size_t>(it - cells_.begin());
+          for (uint32_t t = cell_start_[c]; t < cell_start_[c + 1]; ++t) {
+            const uint32_t j = keyed_[t].second;
+            const double d2 = SquaredDistance(pi, points_[j]);
+            // Clear cases skip the square root; near the rim the exact test
+            // of the contract decides.
+            if (j == i || d2 > 1.01 * r2_) continue;
+            if (d2 < 0.99 * r2_ || std::sqrt(d2) * inv_radius_ < 1.0) f(j);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr int kAxisBits = 21;
+  static constexpr uint64_t kMask = (uint64_t{1} << kAxisBits) - 1;
+  static uint64_t Pack(uint64_t x, uint64_t y, uint64_t z) {
+    return (x << (2 * kAxisBits)) | (y << kAxisBits) | z;
+  }
+
+  std::span<const Vec3> points_;
+  double r2_ = 0, inv_radius_ = 0;
+  std::vector<std::pair<uint64_t, uint32_t>> keyed_;  // (cell key, index), sorted
+  std::vector<uint32_t> slot_;                        // i -> position in keyed_
+  std::vector<uint64_t> cells_;                       // occupied cell keys, sorted
+  std::vector<uint32_t> cell_start_;                  // cell c = keyed_[start[c], start[c+1])
+};
+
+// Stored adjacency: the neighbours of i are
+// indices[start[i] .. start[i] + count[i]), ascending.
 struct NeighbourLists {
   std::vector<uint64_t> start;
   std::vector<uint32_t> count;
   std::vector<uint32_t> indices;
 };
 
-// j is a neighbour of i when sqrt(SquaredDistance(p_i, p_j)) * (1 / radius)
-// < 1, evaluated exactly so; the relation is symmetric because
-// SquaredDistance is. Preconditions: finite points, radius > 0, fewer than
-// 2^32 points. Memory: O(n) besides the output.
-NeighbourLists FindNeighbours(std::span<const Vec3> points, double radius);
+NeighbourLists FindNeighbours(const NeighbourGrid& grid, uint32_t n);
 
 }  // namespace csrbf::subsample_internal
 

@@ -72,23 +72,45 @@ namespace {
 
 // One greedy run of eq. 9 with result->sigma and result->epsilon already set.
 void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
-             uint64_t target, bool min_density, SubsampleResult* result) {
+             uint64_t target, bool min_density, uint64_t max_list_bytes,
+             SubsampleResult* result) {
   const uint32_t n = static_cast<uint32_t>(points.size());
-  // Neighbour lists (self excluded) and the initial sums of eq. 9.
+  // Neighbours (self excluded): stored lists when they fit the budget (the
+  // fast path), else enumerated from the grid at each use, so memory stays
+  // O(n) at any alpha. The list size is estimated from a strided sample.
   const double sigma = result->sigma;
   const double inv_sigma = 1.0 / sigma;
-  const subsample_internal::NeighbourLists lists = subsample_internal::FindNeighbours(points, sigma);
+  const subsample_internal::NeighbourGrid grid(points, sigma);
+  uint64_t sampled = 0, sample_count = 0;
+  for (uint32_t i = 0; i < n; i += std::max<uint32_t>(1, n / 1024)) {
+    grid.ForEach(i, [&](uint32_t) { ++sampled; });
+    ++sample_count;
+  }
+  const double list_bytes =
+      4.0 * static_cast<double>(sampled) / static_cast<double>(sample_count) * n;
+  const bool stored = list_bytes <= static_cast<double>(max_list_bytes);
+  subsample_internal::NeighbourLists lists;
+  if (stored) lists = subsample_internal::FindNeighbours(grid, n);
+  auto for_each = [&](uint32_t i, auto&& f) {
+    if (stored) {
+      const uint32_t* nb = lists.indices.data() + lists.start[i];
+      for (uint32_t e = 0; e < lists.count[i]; ++e) f(nb[e]);
+    } else {
+      grid.ForEach(i, f);
+    }
+  };
   std::vector<uint32_t> count(n);
   std::vector<double> sum(n);
   for (uint32_t i = 0; i < n; ++i) {
     double s = 1.0;  // phi(0): the point itself
-    const uint32_t* nb = lists.indices.data() + lists.start[i];
-    for (uint32_t e = 0; e < lists.count[i]; ++e) {
-      const double r = std::sqrt(SquaredDistance(points[i], points[nb[e]])) * inv_sigma;
+    uint32_t c = 1;
+    for_each(i, [&](uint32_t j) {
+      const double r = std::sqrt(SquaredDistance(points[i], points[j])) * inv_sigma;
       s += KernelValue(Kernel::kC2, r);
-    }
+      ++c;
+    });
     sum[i] = s;
-    count[i] = lists.count[i] + 1;
+    count[i] = c;
   }
   {
     std::vector<double> counts(count.begin(), count.end());
@@ -119,21 +141,19 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     heap.Pop();
     alive[m] = 0;
     --live;
-    const uint32_t* nb = lists.indices.data() + lists.start[m];
-    for (uint32_t e = 0; e < lists.count[m]; ++e) {
-      const uint32_t j = nb[e];
-      if (!alive[j]) continue;
+    for_each(m, [&](uint32_t j) {
+      if (!alive[j]) return;
       // Same operands, same order as at initialization: the exact term leaves.
       const double r = std::sqrt(SquaredDistance(points[j], points[m])) * inv_sigma;
       sum[j] -= KernelValue(Kernel::kC2, r);
-      // --count[j];
-      if (!heap.contains(j)) continue;
+      --count[j];
+      if (!heap.contains(j)) return;
       if (min_density && count[j] == 1) {
         heap.Erase(j);  // alone in its support: kept for good
       } else {
         heap.Decrease(j, static_cast<double>(count[j]) * sum[j] / k[j]);
       }
-    }
+    });
   }
   result->kept.reserve(live);
   for (uint32_t i = 0; i < n; ++i) {
@@ -189,14 +209,16 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     if (target == 0 || target >= n) {
       result.alpha = 1.0;
     } else {
-      RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true, &probe);
+      RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
+              options.max_neighbour_list_bytes, &probe);
       const double m1 = static_cast<double>(probe.kept.size());
       result.alpha = std::clamp(std::sqrt(m1 / (kAutoAlphaMargin * static_cast<double>(target))),
                                 kAutoAlphaMin, kAutoAlphaMax);
     }
   }
   if (!(options.sigma > 0)) result.sigma = result.alpha * rec;
-  RunCore(points, max_abs_curvature, target, options.min_density, &result);
+  RunCore(points, max_abs_curvature, target, options.min_density,
+          options.max_neighbour_list_bytes, &result);
   return result;
 }
 

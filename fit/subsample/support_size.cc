@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "fit/subsample/point_index.h"
+#include "fit/io/point_index.h"
 
 namespace csrbf {
 
@@ -22,7 +22,7 @@ Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
                     "support size: non-finite point at index " + std::to_string(i));
     }
   }
-  const subsample_internal::PointIndex index(points);
+  const fit_internal::PointIndex index(points);
   const size_t stride = (points.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
   uint32_t idx[k];
   double d2[k];

@@ -217,6 +217,26 @@ TEST(SubsampleTest, AutomaticAlphaPutsMinimalDensityJustUnderTheTarget) {
   }
 }
 
+TEST(SubsampleTest, GridModeMatchesStoredLists) {
+  // max_neighbour_list_bytes = 0 forces the O(n)-memory path.
+  const auto s = testing::Torus(3, 1, 5000, testing::TestSeed(19));
+  const auto k = MaxAbs(s);
+  SubsampleOptions o;
+  o.alpha = 2;
+  o.epsilon_relative = 0.5;
+  o.target_points = 600;
+  auto a = Subsample(s.points, k, o);
+  o.max_neighbour_list_bytes = 0;
+  auto b = Subsample(s.points, k, o);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(a->removal_order, b->removal_order);
+  ASSERT_EQ(a->removal_cost.size(), b->removal_cost.size());
+  for (size_t t = 0; t < a->removal_cost.size(); ++t) {
+    ASSERT_NEAR(a->removal_cost[t], b->removal_cost[t], 1e-12 * a->removal_cost[t]);
+  }
+}
+
 TEST(SubsampleTest, RejectsBadOptions) {
   const auto s = testing::Sphere(1, 100, 17);
   const auto k = MaxAbs(s);

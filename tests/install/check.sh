@@ -13,7 +13,8 @@ cmake --build "$work/consumer" >/dev/null
 PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig:$work/prefix/lib/x86_64-linux-gnu/pkgconfig" \
   c++ -std=c++20 "$src/consumer.cc" -o "$work/pc_consumer" \
   $(PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig:$work/prefix/lib/x86_64-linux-gnu/pkgconfig" pkg-config --cflags --libs --static csrbfcodec)
-"$work/pc_consumer"
+# Linked against libcsrbfcodec.so in a non-system prefix: tell the loader where.
+LD_LIBRARY_PATH="$work/prefix/lib:$work/prefix/lib/x86_64-linux-gnu" "$work/pc_consumer"
 for t in csrbf-enc csrbf-dec csrbf-info; do
   if [ -e "$build/tools/$t" ] && [ ! -x "$work/prefix/bin/$t" ]; then echo "missing installed tool $t"; exit 1; fi
 done

@@ -25,7 +25,7 @@ struct Model {
   std::string spec;  // what was loaded (path or "generated")
   std::vector<Vec3> positions, normals;  // model units, unit normals
   // Normalized coordinates (bbox diagonal 1) and max(|k1|, |k2|) there, as
-  // the encoder computes them (codec/encode/encoder.cc ChooseKept).
+  // the encoder computes them (codec/encode/encoder.cc PrepareSelection).
   NormalizeTransform transform;
   std::vector<Vec3> normalized;
   std::vector<double> max_abs_curvature;

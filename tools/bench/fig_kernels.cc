@@ -32,7 +32,7 @@ Status RunKernels(const Model& m, const BenchConfig& c, Report* r) {
   }
   r->Text("Our subsampling (alpha = 1.0), the same subsets for every kernel; reconstruction "
           "support sigma = 1.5 x the recommended support size of the kept points (beta = 1.5); "
-          "V = 12, N = 8 bits, lossless coefficients. PSNR is the paper's eq. 5 over all " +
+          "V = 12, N = 8 bits, default coefficient coding (lossy-adaptive, 16 bits). PSNR is the paper's eq. 5 over all " +
           std::to_string(m.positions.size()) +
           " input points; \"between centers\" leaves out the kept points themselves, where the "
           "fit interpolates and collects free zeros.");

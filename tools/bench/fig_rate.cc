@@ -48,11 +48,21 @@ Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r) {
     }
     add(s, scheme, v, n, coef, row.file.size(), row.report);
   };
-  const CoefficientCoding lossless = DefaultCoefficientCoding();
+  // The library default is lossy-adaptive (README, "Coefficients: why the
+  // default is lossy"); lossless PPM is the paper's choice. Both are plotted.
+  const CoefficientCoding deflt = DefaultCoefficientCoding();
+  const CoefficientCoding lossless{CoefficientMode::kLosslessPpm, 0, 1};
   const CoefficientCoding lossy{CoefficientMode::kLossyUniform, 12, 0};
+  const std::string deflt_name = "default (" + std::string(CoefficientModeName(deflt.mode)) + " " +
+                                 std::to_string(deflt.bits) + " bits)";
   {
-    PlotSeries s{"ours V12 N8, lossless", {}, {}};
-    for (uint32_t k : counts) ours(&s, s.name, k, 12, 8, lossless, "lossless (default)");
+    PlotSeries s{"ours V12 N8, " + deflt_name, {}, {}};
+    for (uint32_t k : counts) ours(&s, s.name, k, 12, 8, deflt, deflt_name);
+    plot.Add(std::move(s));
+  }
+  {
+    PlotSeries s{"ours V12 N8, lossless PPM", {}, {}};
+    for (uint32_t k : counts) ours(&s, s.name, k, 12, 8, lossless, "lossless PPM k=1");
     plot.Add(std::move(s));
   }
   {
@@ -65,12 +75,12 @@ Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r) {
   const std::vector<int> ns = c.quick ? std::vector<int>{4, 7, 10} : std::vector<int>{4, 5, 6, 7, 8, 9, 10};
   {
     PlotSeries s{"ours V 8..14 (N8), " + std::to_string(mid) + " pts", {}, {}};
-    for (int v : vs) ours(&s, "ours V sweep", mid, v, 8, lossless, "lossless (default)");
+    for (int v : vs) ours(&s, "ours V sweep", mid, v, 8, deflt, deflt_name);
     plot.Add(std::move(s));
   }
   {
     PlotSeries s{"ours N 4..10 (V12), " + std::to_string(mid) + " pts", {}, {}};
-    for (int n : ns) ours(&s, "ours N sweep", mid, 12, n, lossless, "lossless (default)");
+    for (int n : ns) ours(&s, "ours N sweep", mid, 12, n, deflt, deflt_name);
     plot.Add(std::move(s));
   }
   std::string draco_note;
@@ -90,6 +100,8 @@ Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r) {
       }
       EncodeOptions o;
       o.position_bits = 16;  // re-quantizing Draco's 12-bit grid costs nothing measurable
+      // Lossless, so the zstd input is the fit's real float32 coefficients.
+      o.coefficients = lossless;
       EncodeRow row = EncodeForeign(m, dr->positions, dr->normals, o);
       if (!row.ok) {
         t.AddRow({"draco+zstd", std::to_string(k), "12", "8", "zstd -19", "failed: " + row.error});

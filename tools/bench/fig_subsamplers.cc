@@ -1,7 +1,10 @@
 // Paper Figure 4: PSNR against point count for our subsampling (alpha = 1.0,
 // 1.5, 2.5; beta = 1.5 for all), a uniform random subset, and the four VTK
 // mesh decimations, every point set fitted by the same CSRBF fitter
-// (EncodeKept: C2, V = 12, N = 8, lossless coefficients).
+// (EncodeKept: C2, V = 12, N = 8, default coefficient coding).
+#include <chrono>
+
+#include "codec/encode/pipeline.h"
 #include "csrbf/ply.h"
 #include "tools/bench/mesh_decimate.h"
 #include "tools/bench/sections.h"
@@ -38,7 +41,7 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
           {"method", "target_points", "points", "psnr_db", "psnr_between_centers_db", "holes",
            "file_bytes", "selection_s"}, {}};
   SvgPlot plot({"Figure 4 (" + m.name + "): PSNR vs points", "points", "PSNR [dB]", false, false});
-  const EncodeOptions o;  // C2, beta 1.5, V12 N8, lossless
+  const EncodeOptions o;  // the library defaults: C2, beta 1.5, V12 N8, default coefficients
   for (double alpha : {1.0, 1.5, 2.5}) {
     const std::string name = "ours, alpha = " + FormatNumber(alpha, 1);
     PlotSeries s{name, {}, {}};
@@ -49,6 +52,25 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
     }
     for (uint32_t count : counts)
       AddRow(&t, &s, name, count, EncodeSubset(m, KeptAt(*ladder, count), o), ladder->seconds);
+    plot.Add(std::move(s));
+  }
+  {
+    // The library's default: alpha chosen from each target by the subsampler
+    // (SubsampleOptions::alpha = 0), as csrbf-enc --points does.
+    const std::string name = "ours, automatic alpha (default)";
+    PlotSeries s{name, {}, {}};
+    encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
+    for (uint32_t count : counts) {
+      EncodeReport rep;
+      auto t0 = std::chrono::steady_clock::now();
+      auto kept = encode_internal::SelectPoints(sel, o, count, &rep);
+      double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!kept.ok()) {
+        t.AddRow({name, std::to_string(count), "", "failed: " + kept.status().ToString()});
+        continue;
+      }
+      AddRow(&t, &s, name, count, EncodeSubset(m, *kept, o), secs);
+    }
     plot.Add(std::move(s));
   }
   {
@@ -91,7 +113,7 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
     }
   }
   r->Text("Every point set is fitted by the same fitter (Wendland C2, beta = 1.5, V = 12, N = 8, "
-          "lossless coefficients); PSNR (eq. 5) over all input points. For the subset methods "
+          "default coefficient coding: lossy-adaptive, 16 bits); PSNR (eq. 5) over all input points. For the subset methods "
           "the between-centers PSNR leaves out the kept points (they are interpolated exactly, "
           "a free advantage a decimated mesh's new vertices do not get). " + vtk_note);
   CSRBF_RETURN_IF_ERROR(r->AddTable(t));

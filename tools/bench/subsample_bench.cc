@@ -377,6 +377,7 @@ int main(int argc, char** argv) {
     return csrbf::CurvatureStats();
   }
   if (argc >= 3 && std::strcmp(argv[1], "--scale") == 0) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines as they come
     return csrbf::Scale(std::strtoull(argv[2], nullptr, 10));
   }
   benchmark::Initialize(&argc, argv);

@@ -177,6 +177,9 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
   EncodeOptions o;
   o.target_points = target;
   o.measure_quality = false;
+  // Lossless, so that the array is the fit's float32 output, not values
+  // already quantized by a lossy mode (which every coder would find easy).
+  o.coefficients = {CoefficientMode::kLosslessPpm, 0, 1};
   auto out = Encode(m.positions, m.normals, o, nullptr);
   if (!out.ok()) {
     r->Text("Encode failed: " + out.status().ToString());
@@ -200,10 +203,12 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
     bool lossless;
   };
   const Ours ours[] = {
-      {"ours: PPM (default)", DefaultCoefficientCoding(), true},
+      {"ours: lossless PPM k=1", {CoefficientMode::kLosslessPpm, 0, 1}, true},
+      {"ours: lossless PPM k=2", {CoefficientMode::kLosslessPpm, 0, 2}, true},
       {"ours: byte shuffle + zstd", {CoefficientMode::kLosslessZstd, 0, 0}, true},
       {"ours: lossy uniform 12 bits (paper)", {CoefficientMode::kLossyUniform, 12, 0}, false},
       {"ours: lossy adaptive 12 bits", {CoefficientMode::kLossyAdaptive, 12, 0}, false},
+      {"ours: lossy adaptive 16 bits (library default)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
   };
   for (const Ours& k : ours) {
     auto bytes = EncodeCoefficients(k.coding, lambda, d->positions, nullptr);

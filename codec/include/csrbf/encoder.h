@@ -39,7 +39,8 @@ struct EncodeOptions {
   // With none set, the encoder keeps every input point.
 
   // --- Subsampling (paper eq. 9); lengths are relative to the model ---
-  double alpha = 1.0;             // subsampling support factor
+  double alpha = 0;               // subsampling support factor; 0 = chosen from the target
+                                  // by the subsampler (fit/include/csrbf/subsample.h)
   double epsilon_relative = -1;   // curvature weight; < 0 = the library default
 
   // --- Reconstruction ---
@@ -90,10 +91,9 @@ struct EncodeReport {
 Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
                      const EncodeOptions& options, EncodeReport* report);
 
-// Goals instead of knobs. Curvature and the full removal order are computed
-// once; the point count is then searched (bisection over the nested levels of
-// detail the subsampler defines, from its minimal density to every point)
-// with every other option as given:
+// Goals instead of knobs. Curvature is computed once; the point count is then
+// searched (doubling from a small count, then bisection in log n; each probe
+// subsamples to its count and encodes) with every other option as given:
 //  - target_psnr_db > 0: the smallest file whose PSNR is >= the target;
 //    kInvalidArgument naming the best PSNR reached when no count reaches it.
 //  - target_bytes > 0: the highest PSNR whose file is <= target_bytes;

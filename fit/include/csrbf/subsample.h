@@ -21,8 +21,9 @@
 // RecommendedSupportSize (support_size.h) and epsilon is relative to the
 // median curvature, so scaling the input by s (and the curvatures by 1/s)
 // keeps the same removal order up to floating-point ties.
-// Memory: about 70 + 4 * (mean N_i) bytes per point besides the input and the
-// result (neighbour lists, sums, heap); automatic alpha runs twice, serially.
+// Memory: about 90 bytes per point besides the input and the result, plus
+// 4 * (mean N_i) per point for stored neighbour lists up to
+// max_neighbour_list_bytes; automatic alpha runs twice, serially.
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
@@ -72,6 +73,11 @@ struct SubsampleOptions {
   // even before the target. false: such points stay removable (they then have
   // c = 1 / K_i), so any target is reached; requires a target.
   bool min_density = true;
+  // Neighbour lists are stored (fast) when their estimated size is at most
+  // this, else neighbours are enumerated from a grid at each use (about 3x
+  // slower per removal, O(n) memory): large alpha on large inputs (alpha 3.7
+  // at a 1% target holds ~230 neighbours per point: 9 GB at 10M points).
+  uint64_t max_neighbour_list_bytes = uint64_t{1} << 30;
 };
 
 struct SubsampleResult {
