@@ -3,6 +3,7 @@
 // (or, without VTK, on a uniform random subset), at two or three sizes.
 // Meshed with ExtractMesh (fit/implicit mesh.h) and drawn by the tools'
 // software renderer (tools/common/render.h).
+#include "codec/encode/pipeline.h"
 #include "csrbf/decoder.h"
 #include "csrbf/mesh.h"
 #include "csrbf/ply.h"
@@ -39,11 +40,9 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
   std::vector<uint32_t> counts = CurveCounts(m, c);
   if (counts.size() > 3) counts = {counts[0], counts[2], counts[4]};
   if (counts.empty()) return Status::Ok();
-  auto ladder = MakeLadder(m, 1.0, counts.front());
-  if (!ladder.ok()) {
-    r->Text("Subsampling failed: " + ladder.status().ToString());
-    return Status::Ok();
-  }
+  // Ours with the library default (alpha chosen from each target), as
+  // csrbf-enc --points does.
+  const encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
   std::vector<std::array<uint32_t, 3>> tris;
   if (DecimatorsAvailable() && !mesh_path.empty()) {
     PlyReadOptions ro;
@@ -53,12 +52,16 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
   }
   const bool vtk = !tris.empty();
   const std::string other = vtk ? "quadric decimation" : "uniform random";
-  Table t{"renders_" + m.name, "", {"points", "ours (alpha 1.0)", other}, {}};
+  Table t{"renders_" + m.name, "", {"points", "ours (default, automatic alpha)", other}, {}};
   std::string errors;
   for (uint32_t k : counts) {
     EncodeOptions o;
     std::vector<std::string> row{std::to_string(k)};
-    EncodeRow ours = EncodeSubset(m, KeptAt(*ladder, k), o);
+    EncodeReport sel_rep;
+    auto kept = encode_internal::SelectPoints(sel, o, k, &sel_rep);
+    EncodeRow ours;
+    if (kept.ok()) ours = EncodeSubset(m, *kept, o);
+    else ours.error = kept.status().ToString();
     EncodeRow theirs;
     if (vtk) {
       auto dec = Decimate(Decimator::kQuadricDecimation, m.positions, tris, m.normals, k);
