@@ -28,9 +28,10 @@ How many points to keep (default: all of them):
   --ratio R           keep the fraction R (0 < R <= 1) of the input
   --min-density       subsample until every support holds only its own point
   --target-psnr DB    the smallest file whose PSNR reaches DB (searches the
-                      point count; other knobs as given)
-  --target-size BYTES the best PSNR whose file fits in BYTES (searches the
-                      point count)
+                      point count, and the bit depths unless --pos-bits or
+                      --normal-bits is given; says what it chose)
+  --target-size BYTES the best PSNR whose file fits in BYTES (searched the
+                      same way)
 
 Subsampling and reconstruction:
   --alpha A           subsampling support factor (default: chosen from the
@@ -148,8 +149,10 @@ int Run(int argc, char** argv) {
       opt.kernel = ParseKernel(args, args.Value());
     } else if (a == "--pos-bits") {
       opt.position_bits = int(args.Integer(kSpecMinPositionBits, kSpecMaxPositionBits));
+      opt.search_bit_depths = false;  // the user's choice, not the search's
     } else if (a == "--normal-bits") {
       opt.normal_bits = int(args.Integer(kSpecMinNormalBits, kSpecMaxNormalBits));
+      opt.search_bit_depths = false;
     } else if (a == "--scheme") {
       std::string s = args.Value();
       if (s == "paper") {

@@ -301,4 +301,10 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   return out;
 }
 
+Status Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+              const EncodeOptions& opt, const ByteSink& sink, EncodeReport* report) {
+  CSRBF_ASSIGN_OR_RETURN(Bytes file, Encode(positions, normals, opt, report));
+  return sink(file);
+}
+
 }  // namespace csrbf

@@ -8,6 +8,7 @@
 // extrapolation.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -16,43 +17,47 @@
 #include "csrbf/encoder.h"
 
 namespace csrbf {
+namespace {
 
-Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                             const EncodeOptions& options, double target_psnr_db,
-                             uint64_t target_bytes, EncodeReport* report, std::string* choice) {
-  using namespace encode_internal;
-  if ((target_psnr_db > 0) == (target_bytes > 0))
-    return Status(ErrorCode::kInvalidArgument, "EncodeToTarget: set exactly one target");
-  CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, options));
-  EncodeOptions opt = options;
-  opt.measure_quality = target_psnr_db > 0 || options.measure_quality;
-  auto progress = opt.progress;
-  opt.progress = nullptr;  // per-probe stages would make the bar jump back
+using encode_internal::EncodeKept;
+using encode_internal::Selection;
+using encode_internal::SelectPoints;
 
-  EncodeReport base;
-  if (progress) progress("curvature", 0.0);
+struct Probe {
+  size_t n = 0;
+  Bytes file;
+  EncodeReport rep;
+};
+
+// What one count search needs; shared by the searches at each bit depth.
+struct SearchContext {
+  std::span<const Vec3> positions, normals;
+  const Selection* selection = nullptr;  // null for a one-point input
+  EncodeReport base;                     // curvature timings
+  double target_psnr_db = 0;
+  uint64_t target_bytes = 0;
+  std::function<void(const char*, double)> progress;
+  int probes = 0;
+  int expected_probes = 16;
+};
+
+// The best probe over the point count for the goal, with `opt`'s bit depths.
+Result<Probe> SearchCount(SearchContext& ctx, const EncodeOptions& opt) {
+  const std::span<const Vec3> positions = ctx.positions, normals = ctx.normals;
+  const double target_psnr_db = ctx.target_psnr_db;
+  const uint64_t target_bytes = ctx.target_bytes;
   const size_t n_max = positions.size();
-  std::optional<Selection> selection;
-  if (n_max > 1) {
-    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &base));
-    selection = std::move(s);
-  }
   // The search starts small (cheap probes first: the solve grows with n).
   const size_t n_min = std::min(n_max, std::max<size_t>(64, n_max / 256));
 
-  struct Probe {
-    size_t n;
-    Bytes file;
-    EncodeReport rep;
-  };
   auto probe = [&](size_t n) -> Result<Probe> {
-    EncodeReport rep = base;
+    EncodeReport rep = ctx.base;
     std::vector<uint32_t> kept;
-    if (n >= n_max || !selection) {
+    if (n >= n_max || !ctx.selection) {
       kept.resize(n_max);
       for (size_t i = 0; i < n_max; ++i) kept[i] = uint32_t(i);
     } else {
-      CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*selection, opt, uint32_t(n), &rep));
+      CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*ctx.selection, opt, uint32_t(n), &rep));
     }
     CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep));
     rep.stop_reason = "target-search";
@@ -66,10 +71,10 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   // goal up to some n. Find a bracket [lo, hi] by doubling from n_min, then
   // bisect it in log n (PSNR grows about linearly in log n).
   const bool grow_meets = target_psnr_db > 0;
-  int probes = 0;
   auto run = [&](size_t n) -> Result<Probe> {
-    ++probes;
-    if (progress) progress("searching point count", std::min(0.95, probes / 16.0));
+    ++ctx.probes;
+    if (ctx.progress)
+      ctx.progress("searching point count", std::min(0.95, double(ctx.probes) / ctx.expected_probes));
     return probe(n);
   };
   CSRBF_ASSIGN_OR_RETURN(Probe first, run(n_min));
@@ -116,15 +121,78 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
       }
     }
   }
-  Probe* best = &*good;
+  return std::move(*good);
+}
+
+}  // namespace
+
+Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                             const EncodeOptions& options, double target_psnr_db,
+                             uint64_t target_bytes, EncodeReport* report, std::string* choice) {
+  using namespace encode_internal;
+  if ((target_psnr_db > 0) == (target_bytes > 0))
+    return Status(ErrorCode::kInvalidArgument, "EncodeToTarget: set exactly one target");
+  CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, options));
+  EncodeOptions opt = options;
+  opt.measure_quality = target_psnr_db > 0 || options.measure_quality;
+  opt.progress = nullptr;  // per-probe stages would make the bar jump back
+
+  SearchContext ctx;
+  ctx.positions = positions;
+  ctx.normals = normals;
+  ctx.target_psnr_db = target_psnr_db;
+  ctx.target_bytes = target_bytes;
+  ctx.progress = options.progress;
+  if (ctx.progress) ctx.progress("curvature", 0.0);
+  std::optional<Selection> selection;
+  if (positions.size() > 1) {
+    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &ctx.base));
+    selection = std::move(s);
+    ctx.selection = &*selection;
+  }
+
+  // Bit depths to try: the given ones and, unless told not to, two cheaper
+  // settings (measured on the bunny: normal bits below 8 and a position bit
+  // less often cost nothing visible at low point counts).
+  std::vector<std::pair<int, int>> depths = {{opt.position_bits, opt.normal_bits}};
+  if (opt.search_bit_depths) {
+    const int n2 = std::max(kSpecMinNormalBits, opt.normal_bits - 2);
+    const int v1 = std::max(kSpecMinPositionBits, opt.position_bits - 1);
+    for (std::pair<int, int> d : {std::pair{opt.position_bits, n2}, std::pair{v1, n2}})
+      if (std::find(depths.begin(), depths.end(), d) == depths.end()) depths.push_back(d);
+  }
+  ctx.expected_probes = 14 * int(depths.size());
+  std::optional<Probe> best;
+  std::pair<int, int> best_depth;
+  Status first_error;
+  for (const auto& [v, nb] : depths) {
+    EncodeOptions o = opt;
+    o.position_bits = v;
+    o.normal_bits = nb;
+    Result<Probe> p = SearchCount(ctx, o);
+    if (!p.ok()) {
+      if (first_error.ok()) first_error = p.status();
+      continue;
+    }
+    const bool better = !best || (target_psnr_db > 0 ? p->file.size() < best->file.size()
+                                                     : p->rep.psnr_db > best->rep.psnr_db);
+    if (better) {
+      best = std::move(p).value();
+      best_depth = {v, nb};
+    }
+  }
+  if (!best) return first_error;
   if (choice) {
-    char m[200];
-    std::snprintf(m, sizeof m, "target search: %zu points (of %zu..%zu) after %d probes: %.2f dB, %zu bytes",
-                  best->n, n_min, n_max, probes, best->rep.psnr_db, best->file.size());
+    char m[240];
+    std::snprintf(m, sizeof m,
+                  "target search: %zu of %zu points, %d-bit positions, %d-bit normals "
+                  "(%d probes over %zu bit depths): %.2f dB, %zu bytes",
+                  best->n, positions.size(), best_depth.first, best_depth.second, ctx.probes,
+                  depths.size(), best->rep.psnr_db, best->file.size());
     *choice = m;
   }
   if (report) *report = best->rep;
-  if (progress) progress("done", 1.0);
+  if (ctx.progress) ctx.progress("done", 1.0);
   return std::move(best->file);
 }
 

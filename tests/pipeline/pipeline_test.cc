@@ -4,6 +4,7 @@
 // reports is reproduced bit for bit from the file alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include "csrbf/decoder.h"
 #include "csrbf/encoder.h"
 #include "csrbf/position_coder.h"
+#include "csrbf/principal_curvatures.h"
 #include "csrbf/psnr.h"
 #include "tools/common/ply_input.h"
 
@@ -92,6 +94,19 @@ TEST(Pipeline, DecodedPositionsAreTheQuantizedKeptSet) {
       EXPECT_LE(p[a], h.bbox_min[a] + h.bbox_extent[a]);
     }
   for (const Vec3& n : dec->normals) EXPECT_NEAR(Norm(n), 1.0, 1e-12);
+}
+
+TEST(Pipeline, EncodeToASinkGivesTheSameBytes) {
+  auto torus = Builtin("torus");
+  auto bytes = Encode(torus.positions, torus.normals, SmallOptions(300), nullptr);
+  ASSERT_TRUE(bytes.ok());
+  Bytes sunk;
+  ASSERT_TRUE(Encode(torus.positions, torus.normals, SmallOptions(300), AppendTo(&sunk), nullptr).ok());
+  EXPECT_EQ(sunk, *bytes);
+  Bytes untouched;
+  std::vector<Vec3> none;
+  EXPECT_FALSE(Encode(none, none, {}, AppendTo(&untouched), nullptr).ok());
+  EXPECT_TRUE(untouched.empty());
 }
 
 TEST(Pipeline, StreamingDecodeMatchesOneShotForAnySplit) {
@@ -214,6 +229,64 @@ TEST(Pipeline, BunnyAt5000PointsReachesTheReferenceQuality) {
   std::printf("bunny 5000: %llu bytes, %.2f bits/point, PSNR %.2f dB (between centers %.2f)\n",
               (unsigned long long)rep.file_bytes, 8.0 * rep.file_bytes / rep.points, rep.psnr_db,
               rep.psnr_between_centers_db);
+}
+
+}  // namespace
+}  // namespace csrbf
+
+namespace csrbf {
+namespace {
+
+// The decoded function's own curvature (paper eq. 8 on f), decoder side.
+// One Wendland center: the level sets of f are spheres around it, so the
+// level set through a point at distance r has |k1| = |k2| = 1 / r.
+TEST(Pipeline, CurvatureOfALevelSetIsExact) {
+  for (Kernel k : {Kernel::kC2, Kernel::kC4, Kernel::kC6}) {
+    auto f = Implicit::Create(k, 1.0, {Vec3{0, 0, 0}}, std::vector<float>{1.0f});
+    ASSERT_TRUE(f.ok());
+    for (double r : {0.2, 0.5, 0.8}) {
+      auto c = SurfaceCurvatures(*f, Vec3{r * 0.6, r * 0.8, 0});
+      ASSERT_TRUE(c.ok()) << c.status().ToString();
+      EXPECT_NEAR(std::abs(c->k1), 1 / r, 1e-9 / r);
+      EXPECT_NEAR(std::abs(c->k2), 1 / r, 1e-9 / r);
+    }
+  }
+}
+
+// On a decoded file, k1 + k2 equals the divergence of the unit normal
+// grad f / |grad f| by finite differences (guards the Hessian of the sum).
+// Note what it shows about CSRBF surfaces: at its own centers the fitted
+// sphere of radius 1 is about 1.5 times as curved as the sphere (the zero set
+// is pinned at the centers and dimpled between them), so curvature of the
+// decoded surface is a local, not a global, measure.
+TEST(Pipeline, DecodedCurvatureMatchesFiniteDifferences) {
+  auto sphere = FibonacciSphere(3000);
+  EncodeOptions o;
+  o.target_points = 800;
+  auto file = Encode(sphere.positions, sphere.normals, o, nullptr);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  auto dec = DecodeFile(*file);
+  ASSERT_TRUE(dec.ok());
+  auto f = dec->MakeImplicit();
+  ASSERT_TRUE(f.ok());
+  for (size_t i = 0; i < dec->positions.size(); i += 97) {
+    const Vec3 p = dec->positions[i];
+    auto c = SurfaceCurvatures(*f, p);
+    ASSERT_TRUE(c.ok()) << c.status().ToString();
+    const double h = 1e-5;
+    double div = 0;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 e;
+      e[a] = h;
+      Vec3 g1, g2;
+      f->ValueAndGradient(p + e, &g1);
+      f->ValueAndGradient(p - e, &g2);
+      div += (g1[a] / Norm(g1) - g2[a] / Norm(g2)) / (2 * h);
+    }
+    EXPECT_NEAR(c->k1 + c->k2, div, 1e-3 * (1 + std::abs(div))) << "point " << i;
+    EXPECT_GT(c->k2, 0.5);  // convex everywhere, and of the sphere's order
+    EXPECT_LT(c->k1, 4.0);
+  }
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 
 #include "csrbf/bytes.h"
 #include "csrbf/coefficient_coder.h"
+#include "csrbf/container.h"
 #include "csrbf/header.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
@@ -53,6 +54,9 @@ struct EncodeOptions {
   NormalScheme normal_scheme = NormalScheme::kPredicted;
   int normal_bits = 8;
   CoefficientCoding coefficients = DefaultCoefficientCoding();
+  // EncodeToTarget only: also try one position bit and two normal bits less
+  // than the above, and keep whichever meets the goal best.
+  bool search_bit_depths = true;
 
   // --- Reporting ---
   bool measure_quality = true;    // PSNR of the decoded function against the input
@@ -91,9 +95,16 @@ struct EncodeReport {
 Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
                      const EncodeOptions& options, EncodeReport* report);
 
+// The same, delivered to a sink (a file, a socket): the sink receives the
+// whole file, in order, only once encoding has succeeded, so a failed encode
+// writes nothing.
+Status Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+              const EncodeOptions& options, const ByteSink& sink, EncodeReport* report);
+
 // Goals instead of knobs. Curvature is computed once; the point count is then
 // searched (doubling from a small count, then bisection in log n; each probe
-// subsamples to its count and encodes) with every other option as given:
+// subsamples to its count and encodes) at the given bit depths and, with
+// options.search_bit_depths, at cheaper ones; every other option as given:
 //  - target_psnr_db > 0: the smallest file whose PSNR is >= the target;
 //    kInvalidArgument naming the best PSNR reached when no count reaches it.
 //  - target_bytes > 0: the highest PSNR whose file is <= target_bytes;

@@ -1,7 +1,7 @@
 // Shape operator of an implicit (paper eq. 8, algorithms.md §2.7).
-#include <cmath>
+#include "csrbf/principal_curvatures.h"
 
-#include "csrbf/curvature.h"
+#include <cmath>
 
 namespace csrbf {
 
@@ -37,10 +37,14 @@ Result<PrincipalCurvatures> CurvaturesFromJet(const Vec3& g, const std::array<do
   return PrincipalCurvatures{mean + disc, mean - disc};
 }
 
-std::vector<double> MaxAbsCurvatures(std::span<const PrincipalCurvatures> curvatures) {
-  std::vector<double> out(curvatures.size());
-  for (size_t i = 0; i < curvatures.size(); ++i) out[i] = MaxAbsCurvature(curvatures[i]);
-  return out;
+Result<PrincipalCurvatures> SurfaceCurvatures(const Implicit& f, const Vec3& x) {
+  Vec3 g;
+  Mat3 h;
+  f.ValueGradientHessian(x, &g, &h);
+  std::array<double, 9> flat;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) flat[3 * r + c] = h[r][c];
+  return CurvaturesFromJet(g, flat);
 }
 
 }  // namespace csrbf
