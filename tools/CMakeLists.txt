@@ -14,6 +14,8 @@ foreach(tool enc dec info)
   target_link_libraries(csrbf-${tool} PRIVATE csrbf_tool_common)
   install(TARGETS csrbf-${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+# csrbf-info matches original points to decoded ones (kd-tree, header only).
+target_link_libraries(csrbf-info PRIVATE nanoflann::nanoflann)
 # Google Benchmark throughput benchmarks: every tools/bench/*_bench.cc is one
 # executable linked against the whole library (and Draco where the benchmark
 # compares against it).

@@ -7,6 +7,7 @@
 #include "csrbf/decoder.h"
 #include "csrbf/psnr.h"
 #include "csrbf/support_size.h"
+#include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
@@ -48,6 +49,26 @@ const char* StreamKey(ChunkTag t) {
   if (t == kTagHead) return "header";
   if (t == kTagMeta) return "meta";
   return nullptr;
+}
+
+// Which original points became centers: those within half a quantization
+// cell of a decoded surface point (the file does not say which input points
+// were kept, but every kept point was quantized to a cell centre).
+std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f) {
+  const Header& h = f.header;
+  double half_cell2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double half = 0.5 * std::ldexp(h.bbox_extent[a], -int(h.position_bits));
+    half_cell2 += half * half;
+  }
+  KdTree tree(f.positions);
+  std::vector<uint8_t> kept(original.size(), 0);
+  for (size_t i = 0; i < original.size(); ++i) {
+    uint32_t k = 0;
+    double d2 = 0;
+    if (tree.Knn(original[i], 1, &k, &d2) == 1) kept[i] = d2 <= half_cell2 * (1 + 1e-9);
+  }
+  return kept;
 }
 
 int Run(int argc, char** argv) {
@@ -106,7 +127,7 @@ int Run(int argc, char** argv) {
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-info", fx.status());
     const double peak = BoundingBoxDiagonal(cloud->positions);
-    q = MeasureQuality(*fx, cloud->positions, peak, {});
+    q = MeasureQuality(*fx, cloud->positions, peak, KeptInputPoints(cloud->positions, f));
     pq = MeasurePointToSurface(cloud->positions, f.positions, f.normals, peak, cloud->normals);
     have_quality = true;
   }
