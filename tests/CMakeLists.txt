@@ -47,6 +47,12 @@ csrbf_add_test_suite(conformance_tests DIR conformance
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode
   LINK PkgConfig::ZSTD)
 
+# The decoder's memory and work bounds (spec §11.3), measured with a counting
+# operator new: decoder-side modules only.
+csrbf_add_test_suite(resource_tests DIR resources
+  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode
+  LINK PkgConfig::ZSTD)
+
 # End to end through the whole library (and the tools' input helpers).
 if(TARGET csrbf_tool_common)
   csrbf_add_test_suite(pipeline_tests DIR pipeline MODULES csrbf_tool_common)

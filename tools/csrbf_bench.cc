@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
         sizes.push_back(uint64_t(v));
       }
     } else if (a == "--scaling-child") {  // hidden: one scaling measurement
-      return RunScalingChild(uint64_t(args.Integer(100, 16000000)));
+      const uint64_t n = uint64_t(args.Integer(100, 16000000));
+      return RunScalingChild(n, int(args.Integer(1, 100)));
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       args.Usage("unknown option " + a);
     } else {

@@ -42,6 +42,11 @@ Subsampling and reconstruction:
                       2 to 3 dB better than the paper's epsilon = 1 per metre
                       on the bunny below 5k points)
   --beta B            reconstruction support factor (default 1.5)
+  --no-smooth         keep the kept points' input positions and normals
+                      (default: while at most 30% of the input is kept, each
+                      kept point moves onto the smooth MPU surface fitted to
+                      all input points, which removes scanner noise: +0.5 to
+                      1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
 
 Coding:
@@ -50,11 +55,13 @@ Coding:
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
   --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
-                      most 0.003 dB against lossless on the bunny, at 11 bits
-                      per coefficient instead of 25) | lossless (PPM, the
-                      paper's choice) | lossless-zstd (fast) | lossy:B (the
-                      paper's uniform B-bit scheme)
-  --ppm-order K       PPM order for lossless coefficients, 0..8 (default 1)
+                      most 0.01 dB against lossless on the bunny, at 12 to
+                      14 bits per coefficient instead of 23) | lossless (PPM, the
+                      paper's choice; each value predicted by a short solve
+                      the decoder repeats: ~23.5 bits, but ~12 ms to decode
+                      per 1,000 coefficients) | lossless-zstd (fast) |
+                      lossy:B (the paper's uniform B-bit scheme)
+  --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:
   -f, --force         overwrite OUTPUT if it exists
@@ -82,8 +89,9 @@ Kernel ParseKernel(Args& args, const std::string& v) {
   args.Usage("--kernel must be c0, c2, c4 or c6, not '" + v + "'");
 }
 
-// The PPM order measured best on every model tried (spec §10.11).
-constexpr int kDefaultPpmOrder = 1;
+// The PPM order measured best at every size once values are predicted by the
+// decoder-side solve (README "Coefficients", spec §10.11).
+constexpr int kDefaultPpmOrder = 0;
 
 CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
   auto bits_after = [&](size_t colon) {
@@ -143,6 +151,9 @@ int Run(int argc, char** argv) {
       opt.alpha = args.Number(0.05, 100);
     } else if (a == "--beta") {
       opt.beta = args.Number(0.05, 100);
+    } else if (a == "--no-smooth") {
+      args.NoValue();
+      opt.smooth_centers = opt.smooth_normals = false;
     } else if (a == "--epsilon") {
       opt.epsilon_relative = args.Number(0, 1e12);
     } else if (a == "--kernel") {

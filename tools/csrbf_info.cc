@@ -26,7 +26,12 @@ bits per point per stream. FILE may be - for standard input.
 Options:
   --psnr ORIGINAL.ply  also measure the decoded surface against the original
                        points: the paper's Taubin-distance PSNR (eq. 5-6), the
-                       same over points that are not centers, and MPEG's D1
+                       same over points that are not centers (those not
+                       within half a quantization cell of a decoded point:
+                       when the encoder moved its centers onto the smooth
+                       surface, the default up to 30% kept, few match and
+                       this figure can sit below the encoder's, which knows
+                       exactly which points it kept), and MPEG's D1
                        (point-to-point) and D2 (point-to-plane) PSNR between
                        the original points and the decoded surface points
   --json               print one JSON object (a stable interface, see README)
@@ -53,7 +58,9 @@ const char* StreamKey(ChunkTag t) {
 
 // Which original points became centers: those within half a quantization
 // cell of a decoded surface point (the file does not say which input points
-// were kept, but every kept point was quantized to a cell centre).
+// were kept, but every unsmoothed kept point was quantized to a cell centre;
+// smoothed centers, EncodeOptions::smooth_centers, moved further and are not
+// found, so the figure then counts them as points between centers).
 std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f) {
   const Header& h = f.header;
   double half_cell2 = 0;

@@ -171,6 +171,20 @@ int main(int argc, char** argv) {
   c0.coefficients = {CoefficientMode::kLossyUniform, 12, 0};
   ok &= Valid(v, "007-sphere-c0-lossy", "200 sphere points, C0, the paper's 12-bit lossy coefficients",
               FromBuiltin("sphere"), c0);
+  // spec §10.12: lossless coefficients predicted from the geometry (K = 16).
+  EncodeOptions predicted;
+  predicted.target_points = 300;
+  predicted.beta = 2.0;
+  predicted.coefficients = {CoefficientMode::kLosslessPpm, 0, 0};
+  ok &= Valid(v, "008-torus-lossless-predicted",
+              "300 torus points, beta 2, lossless PPM coefficients predicted by 16 iterations",
+              FromBuiltin("torus"), predicted);
+  EncodeOptions crack_predicted;
+  crack_predicted.coefficients = {CoefficientMode::kLosslessPpm, 0, 1, 32};
+  ok &= Valid(v, "009-crack-lossless-predicted",
+              "the crack of 004 (halved off-surface points), lossless PPM coefficients "
+              "predicted by 32 iterations",
+              Crack(), crack_predicted);
   if (!ok) return 1;
   {
     std::ifstream crack_in(v / "004-crack-halvings.csrbf", std::ios::binary);

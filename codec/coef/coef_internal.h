@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "csrbf/bytes.h"
+#include "csrbf/coefficient_coder.h"
 #include "csrbf/status.h"
 
 namespace csrbf {
@@ -20,10 +21,14 @@ inline float BitsFloat(uint32_t u) { return std::bit_cast<float>(u); }
 // that sequence is array index Interleaved(t, n); its class is t & 1.
 inline size_t InterleavedIndex(size_t t, size_t n) { return (t >> 1) + (t & 1) * n; }
 
-// spec §10.3: the order-k lossless PPM coder (payload = range-coded bytes).
-Bytes EncodePpmFloats(std::span<const float> lambda, int order);
+// spec §10.3: the order-k lossless PPM coder (payload = iteration count K,
+// then range-coded bytes). `iterations` < 0 = the default; the encoder keeps
+// K = 0 (no prediction) when the geometry is incomplete or prediction does
+// not pay.
+Bytes EncodePpmFloats(std::span<const float> lambda, int order, const CoefficientGeometry& g,
+                      int iterations = -1);
 Result<std::vector<float>> DecodePpmFloats(ByteView payload, uint64_t offset, uint32_t n,
-                                           int order);
+                                           int order, const CoefficientGeometry& g);
 
 // spec §10.6: byte-plane shuffle + zstd (payload = u32 length, zstd frame).
 Result<Bytes> EncodeShuffleZstd(std::span<const float> lambda);

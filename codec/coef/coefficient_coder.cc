@@ -6,6 +6,7 @@
 #include <string>
 
 #include "codec/coef/coef_internal.h"
+#include "codec/coef/coef_prediction.h"
 #include "csrbf/limits.h"
 
 namespace csrbf {
@@ -24,6 +25,10 @@ Status ValidateCoefficientCoding(const CoefficientCoding& c, ErrorCode code) {
       if (c.bits != 0) return Status(code, "COEF: coefficient_bits must be 0 in lossless modes");
       if (c.ppm_order < 0 || c.ppm_order > kSpecMaxPpmOrder) {
         return Status(code, "COEF: ppm_order " + std::to_string(c.ppm_order) + " outside 0..8");
+      }
+      if (c.prediction_iterations < -1 || c.prediction_iterations > kMaxPredictionIterations) {
+        return Status(code, "COEF: prediction_iterations " +
+                                std::to_string(c.prediction_iterations) + " outside -1..32");
       }
       return Status::Ok();
     case CoefficientMode::kLosslessZstd:
@@ -58,7 +63,7 @@ int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error) {
 }
 
 Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
-                                 std::span<const Vec3> /*positions*/, std::vector<float>* decoded) {
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c));
   if (lambda.size() % 2 != 0) {
     return Status(ErrorCode::kInvalidArgument,
@@ -79,7 +84,7 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
   Bytes out;
   switch (c.mode) {
     case CoefficientMode::kLosslessPpm:
-      out = EncodePpmFloats(lambda, c.ppm_order);
+      out = EncodePpmFloats(lambda, c.ppm_order, geometry, c.prediction_iterations);
       break;
     case CoefficientMode::kLosslessZstd: {
       CSRBF_ASSIGN_OR_RETURN(out, EncodeShuffleZstd(lambda));
@@ -103,7 +108,7 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
 }
 
 Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32_t point_count,
-                                              std::span<const Vec3> /*positions*/,
+                                              const CoefficientGeometry& geometry,
                                               ByteView payload, uint64_t payload_offset) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c, ErrorCode::kCorrupt));
   if (point_count > kSpecMaxPoints) {
@@ -119,7 +124,7 @@ Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32
   }
   switch (c.mode) {
     case CoefficientMode::kLosslessPpm:
-      return DecodePpmFloats(payload, payload_offset, point_count, c.ppm_order);
+      return DecodePpmFloats(payload, payload_offset, point_count, c.ppm_order, geometry);
     case CoefficientMode::kLosslessZstd:
       return DecodeShuffleZstd(payload, payload_offset, point_count);
     case CoefficientMode::kLossyUniform:

@@ -110,8 +110,11 @@ Status StreamDecoder::DecodeStream(const ChunkView& c) {
   if (c.tag == kTagCoefficients) {  // spec §10
     CoefficientCoding coding{h.coefficient_mode, h.coefficient_bits, h.ppm_order};
     CSRBF_ASSIGN_OR_RETURN(file_.coefficients,
-                           DecodeCoefficients(coding, h.point_count, file_.positions, c.payload,
-                                              c.payload_offset));
+                           DecodeCoefficients(coding, h.point_count,
+                                              CoefficientGeometry(file_.positions, file_.normals,
+                                                                  file_.halvings, h.kernel,
+                                                                  h.sigma, h.delta),
+                                              c.payload, c.payload_offset));
     if (file_.coefficients.size() != h.center_count)
       return Status(ErrorCode::kCorrupt, "COEF: decoded count differs from center_count",
                     c.payload_offset);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "csrbf/container.h"
@@ -66,6 +67,12 @@ void BoundingBox(std::span<const Vec3> pts, Vec3* lo, Vec3* extent) {
 
 Vec3 Unit(const Vec3& n) { return (1.0 / Norm(n)) * n; }
 
+// SmoothKept's largest move, normalized units (bbox diagonal 1): a guard
+// against a stray MPU patch far from the data (where f is an extrapolated
+// quadric); the noise of a scan is orders of magnitude smaller (on the bunny
+// every kept point moves by far less and all of them move).
+constexpr double kMaxSmoothingMove = 0.01;
+
 }  // namespace
 
 namespace encode_internal {
@@ -97,9 +104,16 @@ Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<co
   for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
   if (opt.progress) opt.progress("curvature", 0.0);
   auto t0 = Clock::now();
-  CSRBF_ASSIGN_OR_RETURN(std::vector<PrincipalCurvatures> k,
-                         EstimateCurvatures(s.normalized, unit, MpuOptions()));
+  // EstimateCurvatures' own steps, keeping the implicit for SmoothKept.
+  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(s.normalized, unit, MpuOptions()));
+  std::vector<PrincipalCurvatures> k(s.normalized.size());
+  for (size_t i = 0; i < k.size(); ++i) {
+    const ImplicitJet jet = mpu.Evaluate(s.normalized[i]);
+    Result<PrincipalCurvatures> ki = CurvaturesFromJet(jet.gradient, jet.hessian);
+    if (ki.ok()) k[i] = *ki;  // else (0, 0), as EstimateCurvatures documents
+  }
   s.max_curvature = MaxAbsCurvatures(k);
+  s.surface = std::make_shared<const MpuImplicit>(std::move(mpu));
   rep->t_curvature = Since(t0);
   return s;
 }
@@ -140,9 +154,46 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
   return std::move(sr.kept);
 }
 
+KeptGeometry SmoothKept(const MpuImplicit& surface, const NormalizeTransform& transform,
+                        std::span<const Vec3> positions, std::span<const Vec3> normals,
+                        std::span<const uint32_t> kept, double max_move, bool positions_too,
+                        bool normals_too) {
+  KeptGeometry g;
+  g.positions.resize(kept.size());
+  g.normals.resize(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) {
+    const Vec3 p0 = transform.Apply(positions[kept[i]]);
+    const Vec3 n0 = Unit(normals[kept[i]]);
+    g.positions[i] = positions[kept[i]];
+    g.normals[i] = n0;
+    Vec3 q = p0;
+    bool ok = true;
+    for (int step = 0; step < (positions_too ? 2 : 0) && ok; ++step) {
+      const ImplicitJet jet = surface.Evaluate(q);
+      const double g2 = Dot(jet.gradient, jet.gradient);
+      ok = std::fabs(jet.value) < 1e29 && g2 > 0 && std::isfinite(g2);
+      if (ok) q = q - (jet.value / g2) * jet.gradient;
+    }
+    if (!ok || !(Norm(q - p0) <= max_move)) continue;
+    Vec3 n = n0;
+    if (normals_too) {
+      const ImplicitJet jet = surface.Evaluate(q);
+      const double len = Norm(jet.gradient);
+      // The MPU is positive outside, where the input normals point; a
+      // gradient against the input normal means the fit is wrong there.
+      if (!(std::fabs(jet.value) < 1e29 && len > 0 && Dot(jet.gradient, n0) > 0)) continue;
+      n = (1.0 / len) * jet.gradient;
+    }
+    g.positions[i] = transform.Invert(q);
+    g.normals[i] = n;
+    ++g.moved;
+  }
+  return g;
+}
+
 Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> normals,
                          std::span<const uint32_t> kept, const EncodeOptions& opt,
-                         EncodeReport* rep_out) {
+                         EncodeReport* rep_out, const Selection* selection) {
   EncodeReport& rep = *rep_out;
   rep.input_points = uint32_t(positions.size());
   rep.kept_points = uint32_t(kept.size());
@@ -150,9 +201,20 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   if (opt.progress) opt.progress("geometry", 0.5);
   auto t0 = Clock::now();
   std::vector<Vec3> kept_pos(kept.size()), kept_nrm(kept.size());
-  for (size_t i = 0; i < kept.size(); ++i) {
-    kept_pos[i] = positions[kept[i]];
-    kept_nrm[i] = Unit(normals[kept[i]]);
+  const bool smooth = selection && selection->surface &&
+                      (opt.smooth_centers || opt.smooth_normals) &&
+                      double(kept.size()) <= opt.smooth_max_kept_fraction * double(positions.size());
+  if (smooth) {
+    KeptGeometry g = SmoothKept(*selection->surface, selection->transform, positions, normals,
+                                kept, kMaxSmoothingMove, opt.smooth_centers, opt.smooth_normals);
+    kept_pos = std::move(g.positions);
+    kept_nrm = std::move(g.normals);
+    rep.smoothed_points = g.moved;
+  } else {
+    for (size_t i = 0; i < kept.size(); ++i) {
+      kept_pos[i] = positions[kept[i]];
+      kept_nrm[i] = Unit(normals[kept[i]]);
+    }
   }
   Header h;
   BoundingBox(kept_pos, &h.bbox_min, &h.bbox_extent);
@@ -224,8 +286,11 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                     "encoder: coefficient " + std::to_string(j) + " overflows float32");
   }
   std::vector<float> decoded_lambda;
-  CSRBF_ASSIGN_OR_RETURN(Bytes coef, EncodeCoefficients(opt.coefficients, lambda32, p_hat,
-                                                        &decoded_lambda));
+  CSRBF_ASSIGN_OR_RETURN(
+      Bytes coef,
+      EncodeCoefficients(opt.coefficients, lambda32,
+                         CoefficientGeometry(p_hat, n_hat, halvings, opt.kernel, h.sigma, h.delta),
+                         &decoded_lambda));
   rep.t_coefficients = Since(t0);
   h.kernel = opt.kernel;
   h.position_scheme = opt.position_scheme;
@@ -286,15 +351,18 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, opt));
   const bool subsample = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
   std::vector<uint32_t> kept;
+  std::optional<Selection> s;  // its MPU surface also smooths the kept points
   if (subsample && positions.size() > 1 && opt.target_points < positions.size()) {
-    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &rep));
-    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(s, opt, 0, &rep));
+    CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(positions, normals, opt, &rep));
+    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, 0, &rep));
   } else {
+    // Every point kept: nothing to gain from smoothing (the input is the data).
     kept.resize(positions.size());
     std::iota(kept.begin(), kept.end(), 0u);
     rep.stop_reason = "all-points";
   }
-  CSRBF_ASSIGN_OR_RETURN(Bytes out, EncodeKept(positions, normals, kept, opt, &rep));
+  CSRBF_ASSIGN_OR_RETURN(Bytes out,
+                         EncodeKept(positions, normals, kept, opt, &rep, s ? &*s : nullptr));
   rep.t_total = Since(t_start);
   if (opt.progress) opt.progress("done", 1.0);
   if (report_out) *report_out = rep;

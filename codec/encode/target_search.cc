@@ -59,7 +59,7 @@ Result<Probe> SearchCount(SearchContext& ctx, const EncodeOptions& opt) {
     } else {
       CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*ctx.selection, opt, uint32_t(n), &rep));
     }
-    CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep));
+    CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep, ctx.selection));
     rep.stop_reason = "target-search";
     return Probe{n, std::move(file), rep};
   };

@@ -8,6 +8,7 @@
 
 #include "codec/entropy/range_coder.h"
 #include "codec/geom/normal_math.h"
+#include "codec/geom/normal_neighbours.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
 
@@ -36,81 +37,53 @@ void PaperQuantize(const Vec3& n, int bits, uint32_t q[3]) {
 
 // ---- spec §9.4: prediction, frame and residual model ----
 
-constexpr int kPredictionWindow = 32;   // previous points searched
-constexpr int kPredictionNeighbours = 4;
+// spec §9.4.1. Measured on the bunny subsamples (1k / 4k / 10k points, B = 8),
+// against the session-1 predictor that searched windows of the decoded order:
+// exact nearest neighbours save 0.5-0.8 bits per normal; 6 plane neighbours
+// beat 4, 5, 8 and 12 at 10k and tie at 1k / 4k; the normal sum of 4 causal
+// neighbours beats 2 and 8; a third inverse-iteration step and a term pulling
+// the plane normal towards the neighbours' normals changed nothing.
+constexpr int kNeighbours = 8;        // row length of the neighbour table
+constexpr int kCausalNeighbours = 4;  // decoded normals summed for P0
+constexpr int kPlaneNeighbours = 6;   // positions in the plane fit
+constexpr int kPlaneIterations = 2;
 
-// spec §9.4.1: the normalized sum of the decoded normals of the (up to) 4
-// nearest of the previous 32 points, summed in ascending index order; +z when
-// there are none or the sum vanishes.
-Vec3 PredictNormal(std::span<const Vec3> positions, const std::vector<Vec3>& decoded, size_t i) {
-  const size_t first = i > kPredictionWindow ? i - kPredictionWindow : 0;
-  struct Cand {
-    double d2;
-    size_t j;
-  };
-  Cand best[kPredictionNeighbours];
-  int nbest = 0;
-  for (size_t j = first; j < i; ++j) {
-    const Vec3 d = positions[i] - positions[j];
-    const Cand c{(d.x * d.x + d.y * d.y) + d.z * d.z, j};
-    // Keep the 4 smallest (d2, then larger j first: nearer in the order).
-    auto better = [](const Cand& a, const Cand& b) { return a.d2 < b.d2 || (a.d2 == b.d2 && a.j > b.j); };
-    int pos = nbest;
-    while (pos > 0 && better(c, best[pos - 1])) --pos;
-    if (pos >= kPredictionNeighbours) continue;
-    for (int k = std::min(nbest, kPredictionNeighbours - 1); k > pos; --k) best[k] = best[k - 1];
-    best[pos] = c;
-    if (nbest < kPredictionNeighbours) ++nbest;
+struct Causal {
+  uint32_t j[kCausalNeighbours];
+  int count = 0;
+};
+
+// The first kCausalNeighbours entries of the row with j < i, in row order.
+Causal CausalNeighbours(const uint32_t* row, size_t i) {
+  Causal c;
+  for (int k = 0; k < kNeighbours && c.count < kCausalNeighbours; ++k) {
+    if (row[k] == geom::kNoNeighbour) break;
+    if (row[k] < i) c.j[c.count++] = row[k];
   }
-  for (int k = 1; k < nbest; ++k) {  // ascending index order
-    for (int l = k; l > 0 && best[l].j < best[l - 1].j; --l) std::swap(best[l], best[l - 1]);
-  }
+  return c;
+}
+
+// spec §9.4.1, first stage.
+Vec3 PredictFromNormals(const Causal& c, const std::vector<Vec3>& decoded, size_t i) {
+  if (c.count == 0) return i > 0 ? decoded[i - 1] : Vec3{0, 0, 1};
   Vec3 sum{0, 0, 0};
-  for (int k = 0; k < nbest; ++k) sum = sum + decoded[best[k].j];
+  for (int k = 0; k < c.count; ++k) sum = sum + decoded[c.j[k]];
   const double l2 = (sum.x * sum.x + sum.y * sum.y) + sum.z * sum.z;
   if (!(l2 > 1e-12)) return {0, 0, 1};
   return geom::NormalizeVector(sum);
 }
 
-// spec §9.4.1 (second stage): refine the prediction with the plane through
-// the nearest positions. All positions are known before any normal, so the
-// candidates are the 32 points on either side of i in decoded order; the 4
-// nearest, with p_i itself, give a covariance A, and two steps of inverse
-// iteration from P0, x = adj(A) * (adj(A) * P0), turn P0 towards A's smallest
-// eigenvector (the plane normal) and keep its side (adj(A) is PSD). Measured
-// on the bunny: 0.9-1.6 bits per normal less than P0 alone; 4 neighbours beat
-// 3, 6, 8, 12 and 16, and a third step changes nothing.
-constexpr int kPlaneWindow = 32;
-constexpr int kPlaneNeighbours = 4;
-constexpr int kPlaneIterations = 2;
-
-Vec3 RefineWithPlane(std::span<const Vec3> positions, size_t i, const Vec3& p0) {
-  struct Cand {
-    double d2;
-    size_t j;
-  };
-  Cand best[kPlaneNeighbours];
-  int nbest = 0;
-  const size_t first = i > kPlaneWindow ? i - kPlaneWindow : 0;
-  const size_t last = std::min(positions.size(), i + kPlaneWindow + 1);
-  for (size_t j = first; j < last; ++j) {
-    if (j == i) continue;
-    const Vec3 d = positions[i] - positions[j];
-    const Cand c{(d.x * d.x + d.y * d.y) + d.z * d.z, j};
-    auto better = [](const Cand& a, const Cand& b) { return a.d2 < b.d2 || (a.d2 == b.d2 && a.j < b.j); };
-    int pos = nbest;
-    while (pos > 0 && better(c, best[pos - 1])) --pos;
-    if (pos >= kPlaneNeighbours) continue;
-    for (int k = std::min(nbest, kPlaneNeighbours - 1); k > pos; --k) best[k] = best[k - 1];
-    best[pos] = c;
-    if (nbest < kPlaneNeighbours) ++nbest;
-  }
-  if (nbest < 2) return p0;
-  // Offsets from p_i (translation does not change the plane); centroid, then
-  // covariance, in ascending rank order.
+// spec §9.4.1, second stage: the plane through p_i and its nearest positions.
+// The covariance A of the offsets gives, by two steps of inverse iteration
+// from P0, x = adj(A) * (adj(A) * P0), a vector turned towards A's smallest
+// eigenvector (the plane normal) on P0's side (adj(A) is PSD).
+Vec3 RefineWithPlane(std::span<const Vec3> positions, size_t i, const uint32_t* row, const Vec3& p0) {
+  int kn = 0;
+  while (kn < kPlaneNeighbours && row[kn] != geom::kNoNeighbour) ++kn;
+  if (kn < 2) return p0;
   Vec3 mean{0, 0, 0};
-  for (int k = 0; k < nbest; ++k) mean = mean + (positions[best[k].j] - positions[i]);
-  const double inv = 1.0 / static_cast<double>(nbest + 1);
+  for (int k = 0; k < kn; ++k) mean = mean + (positions[row[k]] - positions[i]);
+  const double inv = 1.0 / static_cast<double>(kn + 1);
   mean = inv * mean;
   double a[3][3] = {};
   auto accumulate = [&](const Vec3& q) {
@@ -119,8 +92,8 @@ Vec3 RefineWithPlane(std::span<const Vec3> positions, size_t i, const Vec3& p0) 
       for (int c = 0; c < 3; ++c) a[r][c] = a[r][c] + e[r] * e[c];
   };
   accumulate({0, 0, 0});
-  for (int k = 0; k < nbest; ++k) accumulate(positions[best[k].j] - positions[i]);
-  // adj(A) * p0 with the symmetric adjugate's entries written out.
+  for (int k = 0; k < kn; ++k) accumulate(positions[row[k]] - positions[i]);
+  // adj(A) * v with the symmetric adjugate's entries written out.
   const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
   const double c01 = a[0][2] * a[2][1] - a[0][1] * a[2][2];
   const double c02 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
@@ -142,7 +115,7 @@ Vec3 RefineWithPlane(std::span<const Vec3> positions, size_t i, const Vec3& p0) 
   return geom::NormalizeVector(x);
 }
 
-// spec §9.4.2: orthonormal frame (t1, t2, p) around the unit prediction p
+// spec §9.4.2: orthonormal frame (t1, t2, p) around the unit vector p
 // (Duff et al. 2017), each operation in the order written.
 struct Frame {
   Vec3 t1, t2, p;
@@ -157,22 +130,53 @@ Frame MakeFrame(const Vec3& p) {
   f.p = p;
   return f;
 }
-Vec3 ToLocal(const Frame& f, const Vec3& n) { return {Dot(n, f.t1), Dot(n, f.t2), Dot(n, f.p)}; }
-// spec §9.4.2: g_a = (l.x * t1_a + l.y * t2_a) + l.z * p_a, then normalized.
-Vec3 ToGlobal(const Frame& f, const Vec3& l) {
+
+// spec §9.4.3: the decoded normal of residual cell (rs, rt), |rs|, |rt| <= m:
+// the inverse stereographic map of (rs, rt) / m, scaled to integers
+// (2 rs m, 2 rt m, m^2 - rs^2 - rt^2), all exact in binary64 (< 2^35), then
+// g_a = (X * t1_a + Y * t2_a) + Z * p_a, normalized.
+Vec3 CellNormal(const Frame& f, int64_t rs, int64_t rt, int64_t m) {
+  const double x = static_cast<double>(2 * rs * m), y = static_cast<double>(2 * rt * m);
+  const double z = static_cast<double>(m * m - rs * rs - rt * rt);
   Vec3 g;
-  for (int a = 0; a < 3; ++a) g[a] = (l.x * f.t1[a] + l.y * f.t2[a]) + l.z * f.p[a];
+  for (int a = 0; a < 3; ++a) g[a] = (x * f.t1[a] + y * f.t2[a]) + z * f.p[a];
   return geom::NormalizeVector(g);
+}
+
+// Encoder: the residual cell of unit n in frame f (n . p >= 0), the best by
+// angle among the rounded stereographic coordinates and their 8 neighbours.
+void QuantizeResidual(const Frame& f, const Vec3& n, int64_t m, int64_t* rs, int64_t* rt) {
+  const double lx = Dot(n, f.t1), ly = Dot(n, f.t2), lz = std::max(0.0, Dot(n, f.p));
+  auto to_grid = [m](double v) {
+    const int64_t q = std::llround(v * static_cast<double>(m));
+    return q < -m ? -m : (q > m ? m : q);
+  };
+  const int64_t s0 = to_grid(lx / (1 + lz)), t0 = to_grid(ly / (1 + lz));
+  *rs = s0;
+  *rt = t0;
+  double best = Dot(n, CellNormal(f, s0, t0, m));
+  for (int64_t ds = -1; ds <= 1; ++ds) {
+    for (int64_t dt = -1; dt <= 1; ++dt) {
+      const int64_t s = s0 + ds, t = t0 + dt;
+      if ((ds == 0 && dt == 0) || s < -m || s > m || t < -m || t > m) continue;
+      const double d = Dot(n, CellNormal(f, s, t, m));
+      if (d > best) {
+        best = d;
+        *rs = s;
+        *rt = t;
+      }
+    }
+  }
 }
 
 int MagnitudeBucket(uint32_t m) { return m == 0 ? 0 : m <= 2 ? 1 : m <= 6 ? 2 : m <= 14 ? 3 : 4; }
 
-// spec §9.4.3: a signed residual r, |r| <= c: zero flag, sign, then
+// spec §9.4.3: a signed residual r, |r| <= M < 2^17: zero flag, sign, then
 // e = floor(log2(|r|)) in unary and the e bits below the leading one.
 class ResidualModel {
  public:
   static constexpr int kContexts = 5;
-  static constexpr int kMaxExp = 15;
+  static constexpr int kMaxExp = 16;
 
   void Encode(RangeEncoder& enc, int ctx, int32_t r) {
     enc.EncodeBit(zero_[ctx], r != 0);
@@ -182,7 +186,7 @@ class ResidualModel {
     const int e = std::bit_width(m) - 1;
     for (int i = 0; i < e; ++i) enc.EncodeBit(exp_[ctx][i], 1);
     if (e < kMaxExp) enc.EncodeBit(exp_[ctx][e], 0);
-    for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[std::min(e, kMaxExp)][std::min(i, 3)], (m >> i) & 1);
+    for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[e][std::min(i, 3)], (m >> i) & 1);
   }
   int32_t Decode(RangeDecoder& dec, int ctx) {
     if (!dec.DecodeBit(zero_[ctx])) return 0;
@@ -190,7 +194,7 @@ class ResidualModel {
     int e = 0;
     while (e < kMaxExp && dec.DecodeBit(exp_[ctx][e])) ++e;
     uint32_t m = 1;
-    for (int i = e - 1; i >= 0; --i) m = (m << 1) | dec.DecodeBit(mant_[std::min(e, kMaxExp)][std::min(i, 3)]);
+    for (int i = e - 1; i >= 0; --i) m = (m << 1) | dec.DecodeBit(mant_[e][std::min(i, 3)]);
     return neg ? -static_cast<int32_t>(m) : static_cast<int32_t>(m);
   }
 
@@ -200,11 +204,61 @@ class ResidualModel {
   BinaryModel mant_[kMaxExp + 1][4];
 };
 
-// Shared state of the predicted coder: the same calls on both sides.
-struct PredictedState {
-  ResidualModel rs, rt;
-  uint32_t prev_mag = 0;
+// Shared state of the predicted coder: both sides make the same calls in the
+// same order (spec §9.4).
+class PredictedCoder {
+ public:
+  PredictedCoder(std::span<const Vec3> positions, int bits, int fine)
+      : positions_(positions),
+        m_(PredictedGridSize(bits, fine)),
+        rows_(geom::NearestNeighbours(positions, kNeighbours)),
+        mags_(positions.size()) {}
+
+  int64_t grid() const { return m_; }
+
+  // spec §9.4.1-§9.4.2: the prediction P of point i and the contexts.
+  Vec3 Predict(const std::vector<Vec3>& decoded, size_t i) {
+    const uint32_t* row = &rows_[i * kNeighbours];
+    const Causal c = CausalNeighbours(row, i);
+    if (c.count == 0) {
+      ctx_mag_ = i > 0 ? mags_[i - 1] : 0;
+    } else {
+      uint32_t sum = 0;
+      for (int k = 0; k < c.count; ++k) sum += mags_[c.j[k]];
+      ctx_mag_ = (sum + static_cast<uint32_t>(c.count) / 2) / static_cast<uint32_t>(c.count);
+    }
+    return RefineWithPlane(positions_, i, row, PredictFromNormals(c, decoded, i));
+  }
+
+  void EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt) {
+    enc.EncodeBit(flip_, flip);
+    rs_.Encode(enc, MagnitudeBucket(ctx_mag_), rs);
+    const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
+    rt_.Encode(enc, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)), rt);
+    mags_[i] = ars + static_cast<uint32_t>(std::abs(rt));
+  }
+  // False when a residual is outside [-M, M] (kCorrupt).
+  bool DecodeResidual(RangeDecoder& dec, size_t i, int* flip, int32_t* rs, int32_t* rt) {
+    *flip = dec.DecodeBit(flip_);
+    *rs = rs_.Decode(dec, MagnitudeBucket(ctx_mag_));
+    const uint32_t ars = static_cast<uint32_t>(std::abs(*rs));
+    *rt = rt_.Decode(dec, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)));
+    const uint32_t art = static_cast<uint32_t>(std::abs(*rt));
+    mags_[i] = ars + art;
+    return ars <= m_ && art <= m_;
+  }
+
+ private:
+  std::span<const Vec3> positions_;
+  uint32_t m_;
+  std::vector<uint32_t> rows_;
+  std::vector<uint32_t> mags_;  // |r_s| + |r_t| per decoded point
+  uint32_t ctx_mag_ = 0;
+  BinaryModel flip_;
+  ResidualModel rs_, rt_;
 };
+
+Vec3 Negate(const Vec3& v) { return {-v.x, -v.y, -v.z}; }
 
 Status CheckArgs(int bits, size_t n) {
   if (bits < kSpecMinNormalBits || bits > kSpecMaxNormalBits) {
@@ -214,11 +268,40 @@ Status CheckArgs(int bits, size_t n) {
   return Status::Ok();
 }
 
+// The neighbour search (spec §9.4.1) orders distances: no NaN may enter it.
+Status CheckPositions(std::span<const Vec3> positions) {
+  for (const Vec3& p : positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      return Status(ErrorCode::kInvalidArgument, "normal coder: positions must be finite");
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
+uint32_t PredictedGridSize(int bits, int fine) {
+  // spec §9.4: round(2^16 * 2^(F/8)) for F = 0..7.
+  static constexpr uint64_t kStep[kMaxNormalFine + 1] = {65536, 71468, 77936, 84990,
+                                                         92682, 101070, 110218, 120194};
+  const uint64_t b = static_cast<uint64_t>(std::clamp(bits, kSpecMinNormalBits, kSpecMaxNormalBits));
+  const uint64_t f = static_cast<uint64_t>(std::clamp(fine, 0, kMaxNormalFine));
+  return static_cast<uint32_t>((((uint64_t{1} << b) - 2) * kStep[f] + (1u << 15)) >> 16);
+}
+
+double PredictedErrorBound(int bits, int fine) {
+  return std::sqrt(2.0) / static_cast<double>(PredictedGridSize(bits, fine));
+}
+
 Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
-                            std::span<const Vec3> normals, std::vector<Vec3>* decoded) {
+                            std::span<const Vec3> normals, std::vector<Vec3>* decoded, int fine) {
   CSRBF_RETURN_IF_ERROR(CheckArgs(bits, normals.size()));
+  if (fine < 0 || fine > kMaxNormalFine || (fine != 0 && s != NormalScheme::kPredicted)) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "EncodeNormals: fine step " + std::to_string(fine) +
+                      " (0..7, and nonzero only for the predicted scheme)");
+  }
+  CSRBF_RETURN_IF_ERROR(CheckPositions(positions));
   if (positions.size() != normals.size()) {
     return Status(ErrorCode::kInvalidArgument, "EncodeNormals: positions and normals differ in size");
   }
@@ -242,17 +325,20 @@ Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> posi
       out[i] = OctahedralDequantize(c, bits);
     }
   } else if (s == NormalScheme::kPredicted) {
-    PredictedState st;
-    const int32_t c0 = static_cast<int32_t>(((1u << bits) - 2) / 2);
+    enc.EncodeBits(static_cast<uint32_t>(fine), 3);  // spec §9.4
+    PredictedCoder coder(positions, bits, fine);
+    const int64_t m = coder.grid();
     for (size_t i = 0; i < n; ++i) {
-      const Frame f = MakeFrame(RefineWithPlane(positions, i, PredictNormal(positions, out, i)));
-      const OctCell c = OctahedralQuantize(ToLocal(f, normals[i]), bits);
-      const int32_t rs = static_cast<int32_t>(c.s) - c0, rt = static_cast<int32_t>(c.t) - c0;
-      st.rs.Encode(enc, MagnitudeBucket(st.prev_mag), rs);
-      const uint32_t ars = static_cast<uint32_t>(std::abs(rs)), art = static_cast<uint32_t>(std::abs(rt));
-      st.rt.Encode(enc, MagnitudeBucket(ars), rt);
-      st.prev_mag = ars + art;
-      out[i] = ToGlobal(f, OctahedralDequantize(c, bits));
+      const Vec3 p = coder.Predict(out, i);
+      const double l2 = Dot(normals[i], normals[i]);
+      // A zero or non-finite input normal is coded as the prediction.
+      const Vec3 unit = l2 > 0 && std::isfinite(l2) ? geom::NormalizeVector(normals[i]) : p;
+      const int flip = Dot(unit, p) < 0;
+      const Frame f = MakeFrame(flip ? Negate(p) : p);
+      int64_t rs = 0, rt = 0;
+      QuantizeResidual(f, unit, m, &rs, &rt);
+      coder.EncodeResidual(enc, i, flip, static_cast<int32_t>(rs), static_cast<int32_t>(rt));
+      out[i] = CellNormal(f, rs, rt, m);
     }
   } else {
     return Status(ErrorCode::kInvalidArgument, "EncodeNormals: unknown scheme");
@@ -266,6 +352,7 @@ Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> posi
 Result<std::vector<Vec3>> DecodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
                                         ByteView payload, uint64_t payload_offset) {
   CSRBF_RETURN_IF_ERROR(CheckArgs(bits, positions.size()));
+  CSRBF_RETURN_IF_ERROR(CheckPositions(positions));
   const size_t n = positions.size();
   CSRBF_RETURN_IF_ERROR(geom::CheckMinimumPayload(payload, n, payload_offset, "NORM"));
   RangeDecoder dec(payload, payload_offset, "NORM payload");
@@ -290,21 +377,18 @@ Result<std::vector<Vec3>> DecodeNormals(NormalScheme s, int bits, std::span<cons
       out[i] = OctahedralDequantize(c, bits);
     }
   } else if (s == NormalScheme::kPredicted) {
-    PredictedState st;
-    const int32_t c0 = static_cast<int32_t>(max_cell / 2);
+    const int fine = static_cast<int>(dec.DecodeBits(3));  // spec §9.4
+    PredictedCoder coder(positions, bits, fine);
+    const int64_t m = coder.grid();
     for (size_t i = 0; i < n && dec.ok(); ++i) {
-      const Frame f = MakeFrame(RefineWithPlane(positions, i, PredictNormal(positions, out, i)));
-      const int32_t rs = st.rs.Decode(dec, MagnitudeBucket(st.prev_mag));
-      const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
-      const int32_t rt = st.rt.Decode(dec, MagnitudeBucket(ars));
-      const uint32_t art = static_cast<uint32_t>(std::abs(rt));
-      if (ars > static_cast<uint32_t>(c0) || art > static_cast<uint32_t>(c0)) {
-        return Status(ErrorCode::kCorrupt, "NORM payload: residual outside the octahedral grid",
+      const Vec3 p = coder.Predict(out, i);
+      int flip = 0;
+      int32_t rs = 0, rt = 0;
+      if (!coder.DecodeResidual(dec, i, &flip, &rs, &rt)) {
+        return Status(ErrorCode::kCorrupt, "NORM payload: residual outside [-M, M] (spec §9.4.3)",
                       payload_offset + std::min<uint64_t>(dec.bytes_consumed(), payload.size()));
       }
-      st.prev_mag = ars + art;
-      const OctCell c{static_cast<uint32_t>(c0 + rs), static_cast<uint32_t>(c0 + rt)};
-      out[i] = ToGlobal(f, OctahedralDequantize(c, bits));
+      out[i] = CellNormal(MakeFrame(flip ? Negate(p) : p), rs, rt, m);
     }
   } else {
     return Status(ErrorCode::kUnsupportedFeature, "NORM: unknown normal scheme", payload_offset);

@@ -1,52 +1,87 @@
 #include "codec/geom/octree_model.h"
 
+#include <array>
 #include <bit>
+#include <utility>
 
 namespace csrbf::geom {
+namespace {
 
-void NodeSet::Build(const std::vector<Cell>& nodes) {
-  size_t cap = 16;
-  while (cap < nodes.size() * 2) cap <<= 1;
-  slots_.assign(cap, Cell{});
-  used_.assign(cap, 0);
-  mask_ = cap - 1;
-  for (const Cell& c : nodes) {
-    uint64_t i = Hash(c.x, c.y, c.z) & mask_;
-    while (used_[i]) i = (i + 1) & mask_;
-    used_[i] = 1;
-    slots_[i] = c;
+// popcount of a byte (the build targets CPUs without a popcount instruction).
+constexpr std::array<uint8_t, 256> kBitsSet = [] {
+  std::array<uint8_t, 256> t{};
+  for (int i = 0; i < 256; ++i) t[i] = static_cast<uint8_t>(std::popcount(static_cast<unsigned>(i)));
+  return t;
+}();
+
+// spec §8.3.4: probe table. Candidates: the §6.4 model after m updates with
+// bit 0, and after m updates with bit 1 (m = 0, 1, ... until p0 stops moving).
+// Entry t (t = p16 >> 4) is the candidate whose p0 is nearest to 8 t + 4, the
+// smaller p0 on a tie.
+struct ProbeTable {
+  std::array<BinaryModel, 4096> probe;
+  ProbeTable() {
+    std::vector<BinaryModel> candidates;
+    for (int bit = 0; bit < 2; ++bit) {
+      BinaryModel m;
+      candidates.push_back(m);
+      for (int step = 0; step < 4096; ++step) {
+        const uint32_t before = m.p0();
+        m.Update(bit);
+        if (m.p0() == before) break;
+        candidates.push_back(m);
+      }
+    }
+    for (uint32_t t = 0; t < 4096; ++t) {
+      const uint32_t target = 8 * t + 4;
+      size_t best = 0;
+      for (size_t c = 1; c < candidates.size(); ++c) {
+        const uint32_t p = candidates[c].p0(), q = candidates[best].p0();
+        const uint32_t dp = p > target ? p - target : target - p;
+        const uint32_t dq = q > target ? q - target : target - q;
+        if (dp < dq || (dp == dq && p < q)) best = c;
+      }
+      probe[t] = candidates[best];
+    }
   }
+};
+
+}  // namespace
+
+const BinaryModel& ProbeFor(uint32_t p16) {
+  static const ProbeTable table;
+  return table.probe[p16 >> 4];
 }
 
-bool NodeSet::Contains(uint32_t x, uint32_t y, uint32_t z) const {
-  uint64_t i = Hash(x, y, z) & mask_;
-  while (used_[i]) {
-    const Cell& c = slots_[i];
-    if (c.x == x && c.y == y && c.z == z) return true;
-    i = (i + 1) & mask_;
+void LinkChildren(const OctreeLevel& level, OctreeLevel* next) {
+  // spec §8.3.1: the face neighbour of a child is a sibling or a child of the
+  // parent's face neighbour on that side.
+  next->neighbours.resize(next->cells.size());
+  auto child = [&](uint32_t p, int j) -> uint32_t {  // index of child j of p, or kNoNode
+    const uint32_t occ = level.occupancy[p];
+    if (!((occ >> j) & 1)) return kNoNode;
+    return level.first_child[p] + kBitsSet[occ & ((1u << j) - 1)];
+  };
+  for (uint32_t p = 0; p < level.cells.size(); ++p) {
+    const uint32_t occ = level.occupancy[p];
+    for (int j = 0; j < 8; ++j) {
+      if (!((occ >> j) & 1)) continue;
+      std::array<uint32_t, 6>& out = next->neighbours[child(p, j)];
+      for (int a = 0; a < 3; ++a) {
+        const int bit = 1 << (2 - a);  // child index bit of axis a
+        const int other = j ^ bit;     // the octant across the mid-plane of axis a
+        if (j & bit) {  // upper half: -1 is a sibling, +1 is in the upper neighbour
+          out[2 * a] = child(p, other);
+          const uint32_t up = level.neighbours[p][2 * a + 1];
+          out[2 * a + 1] = up == kNoNode ? kNoNode : child(up, other);
+        } else {
+          const uint32_t down = level.neighbours[p][2 * a];
+          out[2 * a] = down == kNoNode ? kNoNode : child(down, other);
+          out[2 * a + 1] = child(p, other);
+        }
+      }
+    }
   }
-  return false;
-}
-
-uint32_t NeighbourMask(const NodeSet& set, const Cell& node, uint32_t size) {
-  // spec §8.3.3: the six face neighbours; bit 2a is -axis a, bit 2a+1 is +axis a.
-  uint32_t mask = 0;
-  if (node.x > 0 && set.Contains(node.x - 1, node.y, node.z)) mask |= 1u << 0;
-  if (node.x + 1 < size && set.Contains(node.x + 1, node.y, node.z)) mask |= 1u << 1;
-  if (node.y > 0 && set.Contains(node.x, node.y - 1, node.z)) mask |= 1u << 2;
-  if (node.y + 1 < size && set.Contains(node.x, node.y + 1, node.z)) mask |= 1u << 3;
-  if (node.z > 0 && set.Contains(node.x, node.y, node.z - 1)) mask |= 1u << 4;
-  if (node.z + 1 < size && set.Contains(node.x, node.y, node.z + 1)) mask |= 1u << 5;
-  return mask;
-}
-
-BinaryModel& OctreeContexts::Occupancy(uint32_t mask, int j, int so_far) {
-  // Child j touches the face on the + side of an axis whose bit in j is 1.
-  const uint32_t toward = ((j >> 2) & 1 ? 2u : 1u) | ((j >> 1) & 1 ? 8u : 4u) | (j & 1 ? 32u : 16u);
-  const int f = std::popcount(mask & toward);
-  const int g = std::popcount(mask & ~toward & 63u);
-  const int known = so_far < 2 ? so_far : 2;
-  return occupancy_[((f * 4 + (g < 2 ? g : 2)) * 3 + known) * 8 + (so_far == 0 ? j : 0)];
 }
 
 }  // namespace csrbf::geom

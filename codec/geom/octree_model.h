@@ -1,64 +1,160 @@
-// Shared model of the octree set coder (spec §8.3): the per-level node set with
-// neighbour lookup, and the binary contexts. Encoder and decoder build the same
-// node lists in the same order and call the same context functions, so their
-// models stay identical.
+// Shared model of the octree set coder (spec §8.3): the octree levels with
+// their neighbour links, the counting binary models and the contexts. Encoder
+// and decoder build the same node lists in the same order and call the same
+// context function, so their models stay identical. Integer only.
 //
-// Contexts of an occupancy bit of child j of node P at level d (spec §8.3.3):
-// - f: how many of P's three level-d face neighbours on child j's sides are
-//   occupied (0..3), g: how many of the other three are (0..3, capped at 2);
-// - k: how many children of P are already known occupied (0 | 1 | 2+);
-// - j itself, but only while k = 0 (where it tells how many children remain).
-// 4 * 3 * 3 contexts * 8 slots (1152 models, of which 4*3*(8 + 2) are used).
-// Fewer contexts than this learned worse and more (edge/corner neighbours,
-// parent single-child flag, j for every k) diluted the statistics: measured on
-// the bunny at 1k-10k points. Integer only.
+// Context of the occupancy bit of child j of node P at level d (spec §8.3.3):
+// per axis a, a 3-bit state s_a = (T, A, M): T and A tell whether P's level-d
+// face neighbours toward and away from child j's side along a are occupied, M
+// whether the level-(d+1) cell just below the child along a (a sibling, or a
+// child of P's lower neighbour, both already coded) is occupied. The three
+// states are sorted (axis symmetry), and combined with k = min(children of P
+// coded occupied so far, 2) and j while k = 0. Measured on the bunny at 1k-10k
+// points (voxel and eq. 9 subsets): the M bits were worth 0.1-0.2 bits per
+// point; unsorted states, edge neighbours at either level, the parent's child
+// count and the level diluted the statistics and cost more than they gave.
 #ifndef CSRBF_CODEC_GEOM_OCTREE_MODEL_H_
 #define CSRBF_CODEC_GEOM_OCTREE_MODEL_H_
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
-#include "codec/entropy/binary_model.h"
+#include "codec/entropy/range_coder.h"
 #include "csrbf/position_coder.h"
 
 namespace csrbf::geom {
 
-// Open-addressing set of the occupied nodes of one level.
-class NodeSet {
+// spec §8.3.4: binary model whose adaptation rate falls with its use count, so
+// that rarely used contexts learn fast (the count-driven rate gained 0.3-1.0
+// bit per point over the fixed two-rate model of §6.4 at 1k points).
+// p is P(bit = 0) scaled by 2^16, n the number of updates capped at 30.
+class CountingBitModel {
  public:
-  void Build(const std::vector<Cell>& nodes);
-  bool Contains(uint32_t x, uint32_t y, uint32_t z) const;
+  uint32_t p16() const { return p_; }  // in [1, 65535]
+  // p moves by the fraction floor(2^16 / (n + 2)) / 2^16 of its distance to
+  // the observed bit (a table, not a division, for speed).
+  void Update(int bit) {
+    const uint32_t rate = kRate[n_];
+    if (bit == 0) {
+      p_ = static_cast<uint16_t>(p_ + (((65536u - p_) * rate) >> 16));
+    } else {
+      p_ = static_cast<uint16_t>(p_ - ((p_ * rate) >> 16));
+    }
+    if (n_ < kMaxCount) ++n_;
+  }
+  static constexpr int kMaxCount = 30;
 
  private:
-  static uint64_t Hash(uint32_t x, uint32_t y, uint32_t z) {
-    uint64_t h = x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
-                 (z + 0x8CB92BA72F3D8DD7ull) * 0x94D049BB133111EBull;
-    return h ^ (h >> 31);
-  }
-  std::vector<Cell> slots_;
-  std::vector<uint8_t> used_;
-  uint64_t mask_ = 0;
+  static constexpr std::array<uint16_t, kMaxCount + 1> kRate = [] {
+    std::array<uint16_t, kMaxCount + 1> r{};
+    for (int n = 0; n <= kMaxCount; ++n) r[n] = static_cast<uint16_t>(65536 / (n + 2));
+    return r;
+  }();
+  uint16_t p_ = 32768;
+  uint8_t n_ = 0;
 };
 
-// Face-neighbour occupancy of `node`: bit 2a is set when the neighbour at -1
-// along axis a (x = 0, y = 1, z = 2) is occupied, bit 2a + 1 for +1. `size` =
-// 2^d bounds the coordinates at this level (outside counts as empty).
-uint32_t NeighbourMask(const NodeSet& set, const Cell& node, uint32_t size);
+// spec §8.3.4: a counting model codes its bit as a §6.4 binary decision with
+// the probe probability nearest to its own: probes are §6.4 models driven by
+// runs of equal bits (the coder's fast path, no division per bit).
+const BinaryModel& ProbeFor(uint32_t p16);
+
+inline void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit) {
+  BinaryModel probe = ProbeFor(m.p16());
+  enc.EncodeBit(probe, bit);
+  m.Update(bit);
+}
+
+inline int DecodeCountingBit(RangeDecoder& dec, CountingBitModel& m) {
+  BinaryModel probe = ProbeFor(m.p16());
+  const int bit = dec.DecodeBit(probe);
+  m.Update(bit);
+  return bit;
+}
+
+// One level of the octree (spec §8.3.1) with the links the contexts need.
+// Face neighbours are found from the parent's: the neighbour of a child is a
+// sibling or a child of the parent's neighbour, so no level needs a hash or a
+// dense grid (fast, and memory O(nodes)).
+inline constexpr uint32_t kNoNode = 0xFFFFFFFFu;
+struct OctreeLevel {
+  std::vector<Cell> cells;
+  // neighbours[i][2a] / [2a+1]: index of node i's face neighbour at -1 / +1
+  // along axis a (x = 0, y = 1, z = 2), kNoNode when not in the level.
+  std::vector<std::array<uint32_t, 6>> neighbours;
+  // occupancy[i]: bit j set when child j of node i is in the next level (0 for
+  // a directly coded node); first_child[i]: index of its first child there.
+  std::vector<uint8_t> occupancy;
+  std::vector<uint32_t> first_child;
+};
+
+// Fills next->neighbours for the nodes of next->cells, which must be the
+// children of `level` in order (level.occupancy and first_child complete).
+void LinkChildren(const OctreeLevel& level, OctreeLevel* next);
+
+// What the contexts of one node need from its level-d neighbourhood (spec
+// §8.3.2 step 1): the face mask (bit 2a: neighbour at -1 along axis a; bit
+// 2a+1: at +1) and the occupancy bytes of the three lower neighbours (0 when
+// absent). Bit j of an occupancy byte is child j.
+struct Neighbourhood {
+  uint32_t mask = 0;
+  uint8_t lower_occupancy[3] = {0, 0, 0};
+};
+
+// The lower neighbours of a node are complete when it is visited.
+inline Neighbourhood GetNeighbourhood(const OctreeLevel& level, size_t node) {
+  Neighbourhood nb;
+  const std::array<uint32_t, 6>& n = level.neighbours[node];
+  for (int a = 0; a < 3; ++a) {
+    if (n[2 * a] != kNoNode) {
+      nb.mask |= 1u << (2 * a);
+      nb.lower_occupancy[a] = level.occupancy[n[2 * a]];
+    }
+    if (n[2 * a + 1] != kNoNode) nb.mask |= 1u << (2 * a + 1);
+  }
+  return nb;
+}
 
 class OctreeContexts {
  public:
-  OctreeContexts() : occupancy_(16 * 3 * 8), direct_(25) {}
-  // Context of child j of a node with neighbour mask `mask`, with `so_far`
-  // children already occupied.
-  BinaryModel& Occupancy(uint32_t mask, int j, int so_far);
+  static constexpr int kOccupancyContexts = 512 * 3 * 8;
+  OctreeContexts() : occupancy_(kOccupancyContexts), direct_(25) {}
+  // Model of child j of a node with neighbourhood `nb`, whose children below j
+  // are `own` (bit i = child i, i < j), `so_far` of them occupied.
+  CountingBitModel& Occupancy(const Neighbourhood& nb, uint32_t own, int j, int so_far);
   // The "single point, coded directly" flag of an isolated node with
   // `remaining` bits per axis below it (2..24).
-  BinaryModel& Direct(int remaining) { return direct_[remaining]; }
+  CountingBitModel& Direct(int remaining) { return direct_[remaining]; }
 
  private:
-  std::vector<BinaryModel> occupancy_;
-  std::vector<BinaryModel> direct_;
+  std::vector<CountingBitModel> occupancy_;
+  std::vector<CountingBitModel> direct_;
 };
+
+inline CountingBitModel& OctreeContexts::Occupancy(const Neighbourhood& nb, uint32_t own, int j,
+                                            int so_far) {
+  // spec §8.3.3.
+  uint32_t s[3];
+  for (int a = 0; a < 3; ++a) {
+    const int bit = 2 - a;  // child index bit of axis a
+    const uint32_t ja = (static_cast<uint32_t>(j) >> bit) & 1u;
+    const uint32_t toward = (nb.mask >> (2 * a + ja)) & 1u;
+    const uint32_t away = (nb.mask >> (2 * a + 1 - ja)) & 1u;
+    // The cell below the child along a: sibling j - 2^bit when j_a = 1, else
+    // child j + 2^bit of the lower neighbour.
+    const uint32_t below = ja ? (own >> (j - (1 << bit))) & 1u
+                              : (uint32_t{nb.lower_occupancy[a]} >> (j + (1 << bit))) & 1u;
+    s[a] = (toward * 2 + away) * 2 + below;
+  }
+  if (s[0] > s[1]) std::swap(s[0], s[1]);
+  if (s[1] > s[2]) std::swap(s[1], s[2]);
+  if (s[0] > s[1]) std::swap(s[0], s[1]);
+  const uint32_t pattern = (s[0] * 8 + s[1]) * 8 + s[2];
+  const uint32_t k = so_far < 2 ? static_cast<uint32_t>(so_far) : 2u;
+  return occupancy_[(pattern * 3 + k) * 8 + (so_far == 0 ? static_cast<uint32_t>(j) : 0u)];
+}
 
 }  // namespace csrbf::geom
 

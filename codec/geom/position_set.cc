@@ -20,30 +20,55 @@ inline Cell ChildCell(const Cell& p, int j) {
   return {p.x << 1 | ((j >> 2) & 1), p.y << 1 | ((j >> 1) & 1), p.z << 1 | (j & 1)};
 }
 
+OctreeLevel RootLevel() {
+  OctreeLevel root;
+  root.cells = {Cell{}};
+  root.neighbours.assign(1, {kNoNode, kNoNode, kNoNode, kNoNode, kNoNode, kNoNode});
+  return root;
+}
+
 }  // namespace
 
 void EncodeSetPositions(int bits, std::span<const Cell> sorted, RangeEncoder& enc) {
-  struct Node {
-    Cell c;
+  struct Range {
     uint32_t begin, end;
   };
   OctreeContexts ctx;
-  NodeSet set;
-  std::vector<Node> level = {{Cell{}, 0, static_cast<uint32_t>(sorted.size())}}, next;
-  std::vector<Cell> keys;
+  OctreeLevel level = RootLevel(), next;
+  std::vector<Range> ranges = {{0, static_cast<uint32_t>(sorted.size())}}, next_ranges;
+  std::vector<Range> child_ranges;  // 8 per node of the level
   for (int d = 0; d < bits; ++d) {
     const int remaining = bits - d;  // spec §8.3.1: bits per axis below a level-d node
-    keys.clear();
-    for (const Node& n : level) keys.push_back(n.c);
-    set.Build(keys);
-    next.clear();
-    for (const Node& n : level) {
-      const uint32_t mask = NeighbourMask(set, n.c, 1u << d);
-      if (mask == 0 && remaining >= 2) {  // spec §8.3.2: direct coding
-        const int single = n.end - n.begin == 1;
-        enc.EncodeBit(ctx.Direct(remaining), single);
-        if (single) {
-          const Cell& c = sorted[n.begin];
+    const int shift = remaining - 1;
+    const size_t size = level.cells.size();
+    // Occupancy bytes first (a context reads the lower neighbours'); a directly
+    // coded node keeps 0.
+    level.occupancy.assign(size, 0);
+    level.first_child.assign(size, 0);
+    child_ranges.resize(size * 8);
+    std::vector<uint8_t> direct(size, 0);
+    for (size_t n = 0; n < size; ++n) {
+      uint32_t i = ranges[n].begin;
+      uint32_t occ = 0;
+      for (int j = 0; j < 8; ++j) {  // children in Morton order are contiguous
+        const uint32_t b = i;
+        while (i < ranges[n].end && ChildIndex(sorted[i], shift) == j) ++i;
+        child_ranges[n * 8 + j] = {b, i};
+        if (i > b) occ |= 1u << j;
+      }
+      const auto& nb = level.neighbours[n];
+      const bool isolated = std::all_of(nb.begin(), nb.end(), [](uint32_t v) { return v == kNoNode; });
+      direct[n] = isolated && remaining >= 2 && ranges[n].end - ranges[n].begin == 1;
+      if (!direct[n]) level.occupancy[n] = static_cast<uint8_t>(occ);
+    }
+    next.cells.clear();
+    next_ranges.clear();
+    for (size_t n = 0; n < size; ++n) {
+      const Neighbourhood nb = GetNeighbourhood(level, n);
+      if (nb.mask == 0 && remaining >= 2) {  // spec §8.3.2 step 2: direct coding
+        EncodeCountingBit(enc, ctx.Direct(remaining), direct[n]);
+        if (direct[n]) {
+          const Cell& c = sorted[ranges[n].begin];
           const uint32_t low = (1u << remaining) - 1;
           enc.EncodeBits(c.x & low, remaining);
           enc.EncodeBits(c.y & low, remaining);
@@ -51,29 +76,31 @@ void EncodeSetPositions(int bits, std::span<const Cell> sorted, RangeEncoder& en
           continue;
         }
       }
-      // spec §8.3.3: occupancy, children in Morton order are contiguous.
-      const int shift = remaining - 1;
-      uint32_t i = n.begin;
+      // spec §8.3.2 step 3: occupancy.
+      const uint32_t occ = level.occupancy[n];
+      level.first_child[n] = static_cast<uint32_t>(next.cells.size());
       int so_far = 0;
       for (int j = 0; j < 8; ++j) {
-        const uint32_t b = i;
-        while (i < n.end && ChildIndex(sorted[i], shift) == j) ++i;
-        const int occupied = i > b;
-        if (!(j == 7 && so_far == 0)) enc.EncodeBit(ctx.Occupancy(mask, j, so_far), occupied);
+        const int occupied = (occ >> j) & 1;
+        if (!(j == 7 && so_far == 0)) {
+          EncodeCountingBit(enc, ctx.Occupancy(nb, occ, j, so_far), occupied);
+        }
         if (occupied) {
           ++so_far;
-          next.push_back({ChildCell(n.c, j), b, i});
+          next.cells.push_back(ChildCell(level.cells[n], j));
+          next_ranges.push_back(child_ranges[n * 8 + j]);
         }
       }
     }
-    level.swap(next);
+    LinkChildren(level, &next);
+    std::swap(level, next);
+    ranges.swap(next_ranges);
   }
 }
 
 Status DecodeSetPositions(int bits, uint32_t count, RangeDecoder& dec, std::vector<Cell>* out) {
   OctreeContexts ctx;
-  NodeSet set;
-  std::vector<Cell> level = {Cell{}}, next;
+  OctreeLevel level = RootLevel(), next;
   out->clear();
   std::vector<Cell>& direct = *out;  // directly coded cells, then the leaves
   auto corrupt = [&](const std::string& why) {
@@ -81,43 +108,52 @@ Status DecodeSetPositions(int bits, uint32_t count, RangeDecoder& dec, std::vect
   };
   for (int d = 0; d < bits; ++d) {
     const int remaining = bits - d;
-    set.Build(level);
-    next.clear();
-    for (const Cell& n : level) {
-      const uint32_t mask = NeighbourMask(set, n, 1u << d);
-      if (mask == 0 && remaining >= 2 && dec.DecodeBit(ctx.Direct(remaining))) {
+    const size_t size = level.cells.size();
+    level.occupancy.assign(size, 0);
+    level.first_child.assign(size, 0);
+    next.cells.clear();
+    for (size_t n = 0; n < size; ++n) {
+      const Cell& node = level.cells[n];
+      const Neighbourhood nb = GetNeighbourhood(level, n);
+      if (nb.mask == 0 && remaining >= 2 && DecodeCountingBit(dec, ctx.Direct(remaining))) {
         Cell c;
-        c.x = n.x << remaining | dec.DecodeBits(remaining);
-        c.y = n.y << remaining | dec.DecodeBits(remaining);
-        c.z = n.z << remaining | dec.DecodeBits(remaining);
+        c.x = node.x << remaining | dec.DecodeBits(remaining);
+        c.y = node.y << remaining | dec.DecodeBits(remaining);
+        c.z = node.z << remaining | dec.DecodeBits(remaining);
         direct.push_back(c);
-        if (direct.size() + next.size() > count) break;
+        if (direct.size() + next.cells.size() > count) break;
         continue;
       }
+      level.first_child[n] = static_cast<uint32_t>(next.cells.size());
+      uint32_t occ = 0;
       int so_far = 0;
       for (int j = 0; j < 8; ++j) {
-        const int occupied =
-            (j == 7 && so_far == 0) ? 1 : dec.DecodeBit(ctx.Occupancy(mask, j, so_far));
+        const int occupied = (j == 7 && so_far == 0)
+                                 ? 1
+                                 : DecodeCountingBit(dec, ctx.Occupancy(nb, occ, j, so_far));
         if (occupied) {
+          occ |= 1u << j;
           ++so_far;
-          next.push_back(ChildCell(n, j));
+          next.cells.push_back(ChildCell(node, j));
         }
       }
+      level.occupancy[n] = static_cast<uint8_t>(occ);
       // Every node holds at least one point, so this bounds memory by count.
-      if (direct.size() + next.size() > count) break;
+      if (direct.size() + next.cells.size() > count) break;
     }
     CSRBF_RETURN_IF_ERROR(dec.status());
-    if (direct.size() + next.size() > count) {
+    if (direct.size() + next.cells.size() > count) {
       return corrupt("octree holds more than point_count = " + std::to_string(count) +
                      " points at level " + std::to_string(d + 1));
     }
-    level.swap(next);
+    LinkChildren(level, &next);
+    std::swap(level, next);
   }
-  if (direct.size() + level.size() != count) {
-    return corrupt("octree holds " + std::to_string(direct.size() + level.size()) +
+  if (direct.size() + level.cells.size() != count) {
+    return corrupt("octree holds " + std::to_string(direct.size() + level.cells.size()) +
                    " points, point_count is " + std::to_string(count));
   }
-  direct.insert(direct.end(), level.begin(), level.end());
+  direct.insert(direct.end(), level.cells.begin(), level.cells.end());
   if (bits <= 21) {
     // Same order as MortonLess, through 63-bit interleaved keys (faster).
     std::vector<std::pair<uint64_t, Cell>> keyed(direct.size());

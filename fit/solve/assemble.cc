@@ -2,19 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "csrbf/kernel.h"
+#include "fit/solve/parallel.h"
 
 namespace csrbf {
 
 namespace {
 
-Status AssembleLower(std::span<const Vec3> centers, Kernel kernel, double sigma,
-                     CsrbfMatrix* out, std::span<const uint32_t> names) {
-  const bool lower_only = true;
+// Pairs within sigma from a uniform grid, each column built independently
+// (so columns can be split across threads with identical results). Column j
+// holds the rows i >= j when lower_only, else every row; inner indices sorted.
+// The value of (i, j) is computed from c_i - c_j and that of (j, i) from
+// c_j - c_i: the squared lengths are bit-identical, so Phi is exactly symmetric.
+Status AssembleColumns(std::span<const Vec3> centers, Kernel kernel, double sigma,
+                       bool lower_only, int threads, CsrbfMatrix* out,
+                       std::span<const uint32_t> names) {
   const size_t m = centers.size();
   Vec3 lo = m ? centers[0] : Vec3{}, hi = lo;
   for (const Vec3& c : centers) {
@@ -59,67 +66,141 @@ Status AssembleLower(std::span<const Vec3> centers, Kernel kernel, double sigma,
   for (size_t k = 0; k < m; ++k) sorted[k] = centers[order[k]];
 
   const double s2 = sigma * sigma;
+  // Two centers r = |c_i - c_j| / sigma apart give Phi a pivot of about
+  // 10 r^2 (Wendland C2: phi(r) = 1 - 10 r^2 + O(r^3)); r < 1e-7 is the
+  // 1e-13 pivot LDL^T refuses, and CG would return cancelling coefficients
+  // of 1 / r^2 that float32 cannot carry. Refused on every path.
+  const double near2 = s2 * kNearCenterRatio * kNearCenterRatio;
   const double diag = KernelValue(kernel, 0.0);
-  std::vector<int> outer(m + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> values;
-  inner.reserve(m * (lower_only ? 24 : 48));
-  values.reserve(inner.capacity());
-  std::vector<std::pair<int, double>> col;
-  for (size_t j = 0; j < m; ++j) {
-    const Vec3& cj = centers[j];
-    const long x = coord(cj, 0), y = coord(cj, 1), z = coord(cj, 2);
-    col.clear();
-    col.emplace_back(static_cast<int>(j), diag);
-    for (long zz = std::max(z - 1, 0L); zz <= std::min(z + 1, dims[2] - 1); ++zz) {
-      for (long yy = std::max(y - 1, 0L); yy <= std::min(y + 1, dims[1] - 1); ++yy) {
-        const size_t row = static_cast<size_t>((zz * dims[1] + yy) * dims[0]);
-        const uint32_t b = start[row + static_cast<size_t>(std::max(x - 1, 0L))];
-        const uint32_t e = start[row + static_cast<size_t>(std::min(x + 1, dims[0] - 1)) + 1];
-        for (uint32_t q = b; q < e; ++q) {
-          const uint32_t i = order[q];
-          if (i == j || (lower_only && i < j)) continue;
-          const Vec3 d = sorted[q] - cj;
-          const double d2 = Dot(d, d);
-          if (!(d2 < s2)) continue;
-          if (d2 == 0.0) {
-            const size_t a = names.empty() ? i : names[i];
-            const size_t b = names.empty() ? j : names[j];
-            return Status(ErrorCode::kInvalidArgument,
-                          "centers " + std::to_string(std::min(a, b)) + " and " +
-                              std::to_string(std::max(a, b)) +
-                              " coincide (deduplicate the points before fitting)");
+  struct Part {
+    std::vector<int> count;  // entries per column of this part
+    std::vector<int> inner;  // parts 1.. only: part 0 writes into *out
+    std::vector<double> values;
+    size_t size = 0;
+    size_t dup_i = 0, dup_j = 0;
+    bool dup = false, dup_exact = false;
+  };
+  const size_t blocks = SolveBlockCount(m);
+  const int t = EffectiveThreads(threads, m);
+  std::vector<Part> parts(static_cast<size_t>(t));
+  const size_t per_column = lower_only ? 48 : 96;
+  // Part 0 (all of it on one thread) is built in the matrix's own storage:
+  // a copy of tens of MB, and the page faults of a second buffer, saved.
+  out->resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  const size_t cols0 = std::min(m, blocks / static_cast<size_t>(t) * kSolveBlockRows);
+  out->resizeNonZeros(static_cast<Eigen::Index>(std::max<size_t>(cols0 * per_column, 1)));
+  // Part k is the k-th contiguous run of columns.
+  ParallelBlocks(blocks, t, [&](size_t k, size_t b0, size_t b1) {
+    Part& part = parts[k];
+    const size_t j0 = b0 * kSolveBlockRows, j1 = std::min(m, b1 * kSolveBlockRows);
+    if (j1 <= j0) return;
+    part.count.assign(j1 - j0, 0);
+    int* inner = nullptr;
+    double* values = nullptr;
+    size_t cap = 0;
+    auto grow = [&](size_t need) {
+      cap = std::max(need, cap + cap / 2 + 1024);
+      if (k == 0) {
+        out->resizeNonZeros(static_cast<Eigen::Index>(cap));  // keeps [0, size)
+        inner = out->innerIndexPtr();
+        values = out->valuePtr();
+      } else {
+        part.inner.resize(cap);
+        part.values.resize(cap);
+        inner = part.inner.data();
+        values = part.values.data();
+      }
+    };
+    if (k == 0) {
+      cap = static_cast<size_t>(out->data().allocatedSize());
+      inner = out->innerIndexPtr();
+      values = out->valuePtr();
+    } else {
+      grow((j1 - j0) * per_column);
+    }
+    std::vector<std::pair<int, double>> col;
+    for (size_t j = j0; j < j1; ++j) {
+      const Vec3& cj = centers[j];
+      const long x = coord(cj, 0), y = coord(cj, 1), z = coord(cj, 2);
+      col.clear();
+      col.emplace_back(static_cast<int>(j), diag);
+      for (long zz = std::max(z - 1, 0L); zz <= std::min(z + 1, dims[2] - 1); ++zz) {
+        for (long yy = std::max(y - 1, 0L); yy <= std::min(y + 1, dims[1] - 1); ++yy) {
+          const size_t row = static_cast<size_t>((zz * dims[1] + yy) * dims[0]);
+          const uint32_t b = start[row + static_cast<size_t>(std::max(x - 1, 0L))];
+          const uint32_t e = start[row + static_cast<size_t>(std::min(x + 1, dims[0] - 1)) + 1];
+          for (uint32_t q = b; q < e; ++q) {
+            const uint32_t i = order[q];
+            if (i == j || (lower_only && i < j)) continue;
+            const Vec3 d = sorted[q] - cj;
+            const double d2 = Dot(d, d);
+            if (!(d2 < s2)) continue;
+            if (d2 < near2) {  // coincident, or so near that Phi is singular
+              part.dup = true;
+              part.dup_exact = d2 == 0.0;
+              part.dup_i = i;
+              part.dup_j = j;
+              return;
+            }
+            col.emplace_back(static_cast<int>(i), KernelValue(kernel, std::sqrt(d2) / sigma));
           }
-          col.emplace_back(static_cast<int>(i), KernelValue(kernel, std::sqrt(d2) / sigma));
         }
       }
+      std::sort(col.begin(), col.end());
+      if (part.size + col.size() > cap) grow(part.size + col.size());
+      for (const auto& [i, v] : col) {
+        inner[part.size] = i;
+        values[part.size] = v;
+        ++part.size;
+      }
+      part.count[j - j0] = static_cast<int>(col.size());
     }
-    std::sort(col.begin(), col.end());
-    for (const auto& [i, v] : col) {
-      inner.push_back(i);
-      values.push_back(v);
+  });
+  for (const Part& part : parts) {
+    if (!part.dup) continue;  // the first part with a duplicate: lowest column
+    const size_t a = names.empty() ? part.dup_i : names[part.dup_i];
+    const size_t b = names.empty() ? part.dup_j : names[part.dup_j];
+    const std::string pair = std::to_string(std::min(a, b)) + " and " + std::to_string(std::max(a, b));
+    if (part.dup_exact) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "centers " + pair + " coincide (deduplicate the points before fitting)");
     }
-    outer[j + 1] = static_cast<int>(inner.size());
+    return Status(ErrorCode::kNumericalFailure,
+                  "centers " + pair + " are less than 1e-7 sigma apart: Phi is numerically "
+                  "singular (near-coincident centers, or delta far below the point spacing)");
   }
-  const Eigen::Map<const CsrbfMatrix> map(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m),
-                                          static_cast<Eigen::Index>(inner.size()), outer.data(),
-                                          inner.data(), values.data());
-  *out = map;
+  size_t total = 0;
+  for (const Part& part : parts) total += part.size;
+  if (total > static_cast<size_t>(std::numeric_limits<int>::max())) {
+    return Status(ErrorCode::kLimitExceeded, "CSRBF matrix has too many nonzeros");
+  }
+  out->resizeNonZeros(static_cast<Eigen::Index>(total));  // part 0 stays in place
+  int* outer = out->outerIndexPtr();
+  outer[0] = 0;
+  size_t j = 0, at = 0;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const Part& part = parts[k];
+    for (int c : part.count) {
+      outer[j + 1] = outer[j] + c;
+      ++j;
+    }
+    if (k > 0) {
+      std::copy(part.inner.begin(), part.inner.begin() + static_cast<std::ptrdiff_t>(part.size),
+                out->innerIndexPtr() + at);
+      std::copy(part.values.begin(), part.values.begin() + static_cast<std::ptrdiff_t>(part.size),
+                out->valuePtr() + at);
+    }
+    at += part.size;
+  }
   return Status::Ok();
 }
 
 }  // namespace
 
 Status AssembleCsrbfMatrix(std::span<const Vec3> centers, Kernel kernel, double sigma,
-                           bool lower_only, CsrbfMatrix* out, std::span<const uint32_t> names) {
-  // Each pair is evaluated once; the full matrix is L + L^T - diag(L).
-  CSRBF_RETURN_IF_ERROR(AssembleLower(centers, kernel, sigma, out, names));
-  if (lower_only) return Status::Ok();
-  CsrbfMatrix upper = out->transpose();
-  CsrbfMatrix full = *out + upper;
-  full.diagonal() *= 0.5;  // both halves contributed phi(0); x * 2 * 0.5 is exact
-  *out = std::move(full);
-  return Status::Ok();
+                           bool lower_only, CsrbfMatrix* out, std::span<const uint32_t> names,
+                           int threads) {
+  return AssembleColumns(centers, kernel, sigma, lower_only, threads, out, names);
 }
 
 }  // namespace csrbf

@@ -17,13 +17,19 @@ namespace csrbf {
 
 using CsrbfMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+// Distinct centers nearer than this times sigma are refused (assemble.cc).
+inline constexpr double kNearCenterRatio = 1e-7;
+
 // lower_only: column j holds rows i >= j (what SimplicialLDLT<Lower> reads);
 // otherwise every row. kInvalidArgument naming both indices when two centers
-// coincide exactly; `names` (empty, or one per center) maps an index to the
+// coincide exactly, kNumericalFailure naming both when they are nearer than
+// kNearCenterRatio * sigma; `names` (empty, or one per center) maps an index to the
 // number the message uses (the caller's index before a reordering).
+// Columns are built in parallel on `threads` threads (0 = hardware
+// concurrency); the matrix is bit-identical for any thread count.
 Status AssembleCsrbfMatrix(std::span<const Vec3> centers, Kernel kernel, double sigma,
                            bool lower_only, CsrbfMatrix* out,
-                           std::span<const uint32_t> names = {});
+                           std::span<const uint32_t> names = {}, int threads = 1);
 
 }  // namespace csrbf
 

@@ -4,6 +4,15 @@
 // Phi_ij = phi(|c_i - c_j| / sigma) with the same kernel code the decoder
 // evaluates. Only the lower triangle is stored for LDL^T; CG needs both.
 //
+// CG (pcg.h) on Morton-ordered centers with a shifted IC(0) preconditioner,
+// the default above auto_ldlt_max_centers. Why this and not a direct solver:
+// measured on the bunny at 40,000 centers, CHOLMOD supernodal with METIS
+// needs 9.8 GFlop (1.5 s to order, 3.8 s to factor with the reference BLAS
+// of this machine) and AMD 16 GFlop; IC(0) + CG at tolerance 1e-4 takes 28
+// iterations and about 0.6 s CPU in all, and scales linearly (200,000 centers:
+// 22 iterations). Assembly and the CG products use FitOptions::threads with
+// bit-identical results for any thread count.
+//
 // Refusals instead of garbage: exact duplicates are detected during assembly
 // (kInvalidArgument, naming both indices); a non-positive or tiny pivot, a CG
 // that does not converge, or a large recomputed residual is kNumericalFailure.
@@ -16,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +33,8 @@
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
 #include "fit/solve/assemble.h"
+#include "fit/solve/parallel.h"
+#include "fit/solve/pcg.h"
 
 namespace csrbf {
 namespace {
@@ -74,10 +86,10 @@ std::vector<uint32_t> SpatialOrder(std::span<const Vec3> centers, double sigma) 
 }
 
 double RelativeResidualSym(const SpMat& lower_or_full, bool full, const Eigen::VectorXd& x,
-                           const Eigen::VectorXd& b) {
-  Eigen::VectorXd ax;
+                           const Eigen::VectorXd& b, int threads) {
+  Eigen::VectorXd ax(x.size());
   if (full) {
-    ax = lower_or_full * x;
+    MultiplySymmetric(lower_or_full, x.data(), ax.data(), threads);
   } else {
     ax = lower_or_full.selfadjointView<Eigen::Lower>() * x;
   }
@@ -144,9 +156,11 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
   }
   auto original = [&](size_t k) { return full ? order[k] : k; };
   SpMat a;
+  const int threads = EffectiveThreads(options.threads, m);
+  rep.threads = threads;
   CSRBF_RETURN_IF_ERROR(AssembleCsrbfMatrix(full ? std::span<const Vec3>(ordered) : centers,
                                             options.kernel, options.sigma, !full, &a,
-                                            order));
+                                            order, threads));
   rep.assembly_seconds = Since(t0);
   rep.nnz = full ? static_cast<size_t>(a.nonZeros())
                  : 2 * static_cast<size_t>(a.nonZeros()) - m;
@@ -180,55 +194,38 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
   } else {
     const int max_it = options.max_iterations > 0 ? options.max_iterations
                                                   : static_cast<int>(std::min<size_t>(10 * m, 1 << 30));
-    auto run = [&](auto& cg) -> Status {
-      cg.setTolerance(options.tolerance);
-      cg.setMaxIterations(max_it);
-      const auto tp = Clock::now();
-      cg.compute(a);
-      rep.factor_seconds = Since(tp);
-      if (cg.info() != Eigen::Success) {
-        return Status(ErrorCode::kNumericalFailure,
-                      "SolveCsrbf: preconditioner setup failed (Phi not SPD?)");
+    x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
+    if (!options.initial_guess.empty()) {
+      for (size_t k = 0; k < m; ++k) {
+        x[static_cast<Eigen::Index>(k)] = options.initial_guess[original(k)];
       }
-      if (options.initial_guess.empty()) {
-        x = cg.solve(b);
-      } else {
-        Eigen::VectorXd x0(static_cast<Eigen::Index>(m));
-        for (size_t k = 0; k < m; ++k) {
-          x0[static_cast<Eigen::Index>(k)] = options.initial_guess[original(k)];
-        }
-        x = cg.solveWithGuess(b, x0);
-      }
-      rep.iterations = static_cast<int>(cg.iterations());
-      if (cg.info() != Eigen::Success) {
-        return Status(ErrorCode::kNumericalFailure,
-                      "SolveCsrbf: CG did not converge in " + std::to_string(cg.iterations()) +
-                          " iterations (estimated relative error " + Sci(cg.error()) + ")");
-      }
-      return Status::Ok();
-    };
+    }
+    const auto tp = Clock::now();
+    JacobiPreconditioner* jacobi = nullptr;
+    IncompleteCholeskyPreconditioner ic;
+    std::unique_ptr<JacobiPreconditioner> jacobi_owner;
     if (kind == SolverKind::kCgJacobi) {
       rep.solver = "cg-jacobi";
-      Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                               Eigen::DiagonalPreconditioner<double>>
-          cg;
-      CSRBF_RETURN_IF_ERROR(run(cg));
+      jacobi_owner = std::make_unique<JacobiPreconditioner>(a);
+      jacobi = jacobi_owner.get();
     } else {
       rep.solver = "cg-ichol";
-      Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-                               Eigen::IncompleteCholesky<double, Eigen::Lower,
-                                                         Eigen::NaturalOrdering<int>>>
-          cg;
-      // Eigen starts from shift 1e-3 and doubles it on every breakdown; on
-      // CSRBF systems 1e-3 breaks down a few times, 1e-2 rarely, for the same
-      // iteration count (bunny, 20,000 centers: factor 0.34 s -> 0.16 s CPU;
-      // 1e-5 took 10,000+ iterations).
-      cg.preconditioner().setInitialShift(1e-2);
-      CSRBF_RETURN_IF_ERROR(run(cg));
+      // Shift 1e-2 of the scaled diagonal: on the bunny (20,000 points) IC(0)
+      // breaks down unshifted and at 1e-3 .. 4e-3; 1e-2 factors at once and
+      // needs 28 iterations (8e-3 after three breakdowns: 24; 3e-2: 45).
+      CSRBF_RETURN_IF_ERROR(ic.Compute(a, 1e-2));
+      rep.ic_shift = ic.shift();
     }
+    rep.factor_seconds = Since(tp);
+    const Preconditioner& pre = jacobi ? static_cast<const Preconditioner&>(*jacobi)
+                                       : static_cast<const Preconditioner&>(ic);
+    PcgStats st;
+    const Status cg = SolvePcg(a, b, pre, options.tolerance, max_it, threads, &x, &st);
+    rep.iterations = st.iterations;
+    CSRBF_RETURN_IF_ERROR(cg);
   }
 
-  rep.relative_residual = RelativeResidualSym(a, full, x, b);
+  rep.relative_residual = RelativeResidualSym(a, full, x, b, threads);
   const double allowed = std::max(options.tolerance * 100.0, 1e-8);
   if (!std::isfinite(rep.relative_residual) || rep.relative_residual > allowed) {
     return Status(ErrorCode::kNumericalFailure,

@@ -9,19 +9,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "csrbf/header.h"
-#include "csrbf/kernel.h"
 #include "csrbf/support_size.h"
-#include "fit/subsample/indexed_max_heap.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "fit/subsample/winner_tree.h"
 
 namespace csrbf {
 namespace {
 
-using subsample_internal::IndexedMaxHeap;
+using subsample_internal::WinnerTree;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -37,7 +37,7 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
     return bad(std::to_string(points.size()) + " points but " + std::to_string(curvature.size()) +
                " curvatures");
   }
-  if (points.size() < 2 || points.size() >= IndexedMaxHeap::kAbsent) {
+  if (points.size() < 2 || points.size() >= WinnerTree::kNone) {
     return bad("need between 2 and 2^32 - 2 points, got " + std::to_string(points.size()));
   }
   for (size_t i = 0; i < points.size(); ++i) {
@@ -70,7 +70,28 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
 
 namespace {
 
+// phi_C2 with KernelValue's operations in KernelValue's order (bit-identical),
+// inlined: it runs twice per neighbour pair.
+inline double PhiC2(double r) {
+  if (!(r < 1.0)) return 0.0;
+  const double t = 1.0 - r;
+  const double t2 = t * t;
+  const double t4 = t2 * t2;
+  return t4 * (4.0 * r + 1.0);
+}
+
+// Estimated bytes of stored neighbour lists at this radius.
+double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neighbours) {
+  return 4.0 * mean_neighbours * grid.size();
+}
+
 // One greedy run of eq. 9 with result->sigma and result->epsilon already set.
+//
+// Internally the points are numbered by slot (cell order, NeighbourGrid), so
+// that a removal's neighbours, their positions, sums and lists lie close in
+// memory; the winner tree breaks ties by the input index, and every sum adds its
+// terms in ascending input index (stored lists; grid order in grid mode, as
+// before), so the result is the same as in input order, bit for bit.
 void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, bool min_density, uint64_t max_list_bytes,
              SubsampleResult* result) {
@@ -80,85 +101,92 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   // O(n) at any alpha. The list size is estimated from a strided sample.
   const double sigma = result->sigma;
   const double inv_sigma = 1.0 / sigma;
-  const subsample_internal::NeighbourGrid grid(points, sigma);
-  uint64_t sampled = 0, sample_count = 0;
-  for (uint32_t i = 0; i < n; i += std::max<uint32_t>(1, n / 1024)) {
-    grid.ForEach(i, [&](uint32_t) { ++sampled; });
-    ++sample_count;
-  }
-  const double list_bytes =
-      4.0 * static_cast<double>(sampled) / static_cast<double>(sample_count) * n;
-  const bool stored = list_bytes <= static_cast<double>(max_list_bytes);
+  std::optional<subsample_internal::NeighbourGrid> grid(std::in_place, points, sigma);
+  const double mean_neighbours = subsample_internal::EstimateMeanNeighbours(*grid);
+  const bool stored = ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
+  std::vector<uint32_t> item(n);  // slot -> input index
+  for (uint32_t s = 0; s < n; ++s) item[s] = grid->item(s);
   subsample_internal::NeighbourLists lists;
-  if (stored) lists = subsample_internal::FindNeighbours(grid, n);
-  auto for_each = [&](uint32_t i, auto&& f) {
+  if (stored) {
+    lists = subsample_internal::FindNeighbours(*grid, mean_neighbours);
+    grid.reset();  // not needed any more: its memory goes back before the run
+  }
+  auto for_each = [&](uint32_t s, auto&& f) {
     if (stored) {
-      const uint32_t* nb = lists.indices.data() + lists.start[i];
-      for (uint32_t e = 0; e < lists.count[i]; ++e) f(nb[e]);
+      const uint32_t* nb = lists.indices.data() + lists.start[s];
+      const uint32_t* end = lists.indices.data() + lists.start[s + 1];
+      for (; nb != end; ++nb) f(*nb);
     } else {
-      grid.ForEach(i, f);
+      grid->ForEach(item[s], [&](uint32_t j) { f(grid->slot(j)); });
     }
   };
+  std::vector<Vec3> pos(n);
+  std::vector<double> k(n);
+  for (uint32_t s = 0; s < n; ++s) {
+    pos[s] = points[item[s]];
+    k[s] = result->epsilon + max_abs_curvature[item[s]];
+  }
   std::vector<uint32_t> count(n);
   std::vector<double> sum(n);
-  for (uint32_t i = 0; i < n; ++i) {
-    double s = 1.0;  // phi(0): the point itself
+  for (uint32_t s = 0; s < n; ++s) {
+    double acc = 1.0;  // phi(0): the point itself
     uint32_t c = 1;
-    for_each(i, [&](uint32_t j) {
-      const double r = std::sqrt(SquaredDistance(points[i], points[j])) * inv_sigma;
-      s += KernelValue(Kernel::kC2, r);
+    const Vec3 ps = pos[s];
+    for_each(s, [&](uint32_t t) {
+      acc += PhiC2(std::sqrt(SquaredDistance(ps, pos[t])) * inv_sigma);
       ++c;
     });
-    sum[i] = s;
-    count[i] = c;
+    sum[s] = acc;
+    count[s] = c;
   }
   {
     std::vector<double> counts(count.begin(), count.end());
     result->median_initial_count = static_cast<uint32_t>(Median(std::move(counts)));
   }
-  std::vector<double> k(n);
   std::vector<double> keys(n);
-  std::vector<bool> removable(n);
-  for (uint32_t i = 0; i < n; ++i) {
-    k[i] = result->epsilon + max_abs_curvature[i];
-    keys[i] = static_cast<double>(count[i]) * sum[i] / k[i];
-    removable[i] = !min_density || count[i] > 1;
+  std::vector<uint8_t> removable(n);
+  for (uint32_t s = 0; s < n; ++s) {
+    keys[s] = static_cast<double>(count[s]) * sum[s] / k[s];
+    removable[s] = !min_density || count[s] > 1;
   }
-  IndexedMaxHeap heap(std::move(keys), removable);
+  WinnerTree heap(std::move(keys), removable, item.data());
+  removable = {};
   std::vector<uint8_t> alive(n, 1);  // bytes, not vector<bool>: the hot loop reads it
   uint64_t live = n;
   result->removal_order.reserve(target < n ? n - target : 0);
   result->removal_cost.reserve(target < n ? n - target : 0);
   result->stop_reason = SubsampleResult::StopReason::kTargetReached;
   while (live > target) {
-    if (heap.empty()) {
+    const uint32_t m = heap.Top();
+    if (m == WinnerTree::kNone) {
       result->stop_reason = SubsampleResult::StopReason::kMinimalDensity;
       break;
     }
-    const uint32_t m = heap.top();
-    result->removal_order.push_back(m);
+    result->removal_order.push_back(item[m]);
     result->removal_cost.push_back(heap.key(m));
-    heap.Pop();
+    heap.Erase(m);
     alive[m] = 0;
     --live;
-    for_each(m, [&](uint32_t j) {
-      if (!alive[j]) return;
-      // Same operands, same order as at initialization: the exact term leaves.
-      const double r = std::sqrt(SquaredDistance(points[j], points[m])) * inv_sigma;
-      sum[j] -= KernelValue(Kernel::kC2, r);
-      --count[j];
-      if (!heap.contains(j)) return;
-      if (min_density && count[j] == 1) {
-        heap.Erase(j);  // alone in its support: kept for good
+    const Vec3 pm = pos[m];
+    for_each(m, [&](uint32_t t) {
+      if (!alive[t]) return;
+      // Same operands, same order as at initialization (SquaredDistance is
+      // symmetric): the exact term leaves.
+      sum[t] -= PhiC2(std::sqrt(SquaredDistance(pos[t], pm)) * inv_sigma);
+      --count[t];
+      if (!heap.contains(t)) return;
+      if (min_density && count[t] == 1) {
+        heap.Erase(t);  // alone in its support: kept for good
       } else {
-        heap.Decrease(j, static_cast<double>(count[j]) * sum[j] / k[j]);
+        heap.Decrease(t, static_cast<double>(count[t]) * sum[t] / k[t]);
       }
     });
   }
   result->kept.reserve(live);
-  for (uint32_t i = 0; i < n; ++i) {
-    if (alive[i]) result->kept.push_back(i);
+  for (uint32_t s = 0; s < n; ++s) {
+    if (alive[s]) result->kept.push_back(item[s]);
   }
+  std::sort(result->kept.begin(), result->kept.end());
 }
 
 // Auto alpha (SubsampleOptions::alpha = 0): the minimal-density count falls
@@ -168,6 +196,8 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
 // alpha = sqrt(M_1 / (0.9 T)), M_1 the minimal-density count at alpha = 1.
 constexpr double kAutoAlphaMargin = 0.9;
 constexpr double kAutoAlphaMin = 0.5, kAutoAlphaMax = 4.0;
+// Two levels above this alpha (subsample.h, SubsampleOptions::two_level).
+constexpr double kTwoLevelAlpha = 2.0;
 
 }  // namespace
 
@@ -198,27 +228,71 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     // A flat input (median 0): any positive constant gives the same order.
     if (!(result.epsilon > 0)) result.epsilon = 1.0;
   }
+  // The alpha = 1 run to minimal density: the probe of automatic alpha, and
+  // the first level of the two-level schedule (subsample.h).
+  std::optional<SubsampleResult> base;
+  auto run_base = [&] {
+    base.emplace();
+    base->sigma = rec;
+    base->epsilon = result.epsilon;
+    RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
+            options.max_neighbour_list_bytes, &*base);
+  };
   if (options.sigma > 0) {
     result.alpha = rec > 0 ? options.sigma / rec : 0;
   } else if (options.alpha > 0) {
     result.alpha = options.alpha;
+  } else if (target == 0 || target >= n) {
+    result.alpha = 1.0;
   } else {
-    SubsampleResult probe;
-    probe.sigma = rec;
-    probe.epsilon = result.epsilon;
-    if (target == 0 || target >= n) {
-      result.alpha = 1.0;
-    } else {
-      RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
-              options.max_neighbour_list_bytes, &probe);
-      const double m1 = static_cast<double>(probe.kept.size());
-      result.alpha = std::clamp(std::sqrt(m1 / (kAutoAlphaMargin * static_cast<double>(target))),
-                                kAutoAlphaMin, kAutoAlphaMax);
-    }
+    run_base();
+    const double m1 = static_cast<double>(base->kept.size());
+    result.alpha = std::clamp(std::sqrt(m1 / (kAutoAlphaMargin * static_cast<double>(target))),
+                              kAutoAlphaMin, kAutoAlphaMax);
   }
   if (!(options.sigma > 0)) result.sigma = result.alpha * rec;
-  RunCore(points, max_abs_curvature, target, options.min_density,
-          options.max_neighbour_list_bytes, &result);
+  // SubsampleOptions::two_level: above kTwoLevelAlpha, or when the lists at
+  // sigma would not fit the budget, first remove at alpha = 1 down to its
+  // minimal density, then continue at sigma over the survivors with costs
+  // computed afresh there.
+  bool two_level = false;
+  if (options.two_level && !(options.sigma > 0) && result.alpha > 1.0 &&
+      (result.alpha > kTwoLevelAlpha || [&] {
+        const subsample_internal::NeighbourGrid g(points, result.sigma);
+        return ListBytes(g, subsample_internal::EstimateMeanNeighbours(g));
+      }() > static_cast<double>(options.max_neighbour_list_bytes))) {
+    if (!base) run_base();
+    two_level = base->kept.size() > target;
+  }
+  if (!two_level) {
+    RunCore(points, max_abs_curvature, target, options.min_density,
+            options.max_neighbour_list_bytes, &result);
+    result.second_level_begin = result.removal_order.size();
+    return result;
+  }
+  const std::vector<uint32_t>& survivors = base->kept;
+  std::vector<Vec3> sub_points(survivors.size());
+  std::vector<double> sub_curvature(survivors.size());
+  for (size_t t = 0; t < survivors.size(); ++t) {
+    sub_points[t] = points[survivors[t]];
+    sub_curvature[t] = max_abs_curvature[survivors[t]];
+  }
+  SubsampleResult second;
+  second.sigma = result.sigma;
+  second.epsilon = result.epsilon;
+  RunCore(sub_points, sub_curvature, target, options.min_density,
+          options.max_neighbour_list_bytes, &second);
+  result.removal_order = std::move(base->removal_order);
+  result.removal_cost = std::move(base->removal_cost);
+  result.second_level_begin = result.removal_order.size();
+  for (size_t t = 0; t < second.removal_order.size(); ++t) {
+    result.removal_order.push_back(survivors[second.removal_order[t]]);
+    result.removal_cost.push_back(second.removal_cost[t]);
+  }
+  result.kept.reserve(second.kept.size());
+  for (uint32_t t : second.kept) result.kept.push_back(survivors[t]);
+  result.stop_reason = second.stop_reason;
+  result.median_initial_count = base->median_initial_count;
   return result;
 }
 

@@ -23,7 +23,9 @@ struct Fitted {
   FitReport report;
 };
 
-Fitted Fit(const Oriented& s, Kernel k, SolverKind solver, double sigma_factor = 2.0) {
+// tolerance <= 0 keeps the FitOptions default.
+Fitted Fit(const Oriented& s, Kernel k, SolverKind solver, double sigma_factor = 2.0,
+           double tolerance = 0) {
   Fitted out;
   out.sigma = sigma_factor * MeanKthNeighborDistance(s.positions, 10);
   out.delta = DefaultDelta(s.positions, out.sigma);
@@ -33,6 +35,7 @@ Fitted Fit(const Oriented& s, Kernel k, SolverKind solver, double sigma_factor =
   opt.kernel = k;
   opt.sigma = out.sigma;
   opt.solver = solver;
+  if (tolerance > 0) opt.tolerance = tolerance;
   auto lambda = SolveCsrbf(out.centers, out.targets, opt, &out.report);
   EXPECT_TRUE(lambda.ok()) << lambda.status().ToString();
   if (lambda.ok()) out.lambda = *lambda;
@@ -81,14 +84,14 @@ TEST(SolveTest, SpherePsnrOnDenserSamplesAndOutwardGradient) {
 TEST(SolveTest, TorusAllSolversAgree) {
   const Oriented t = testing::Torus(90, 30, 1.0, 0.3);
   Fitted a = Fit(t, Kernel::kC2, SolverKind::kLdlt);
-  Fitted b = Fit(t, Kernel::kC2, SolverKind::kCgIncompleteCholesky);
-  Fitted c = Fit(t, Kernel::kC2, SolverKind::kCgJacobi);
+  Fitted b = Fit(t, Kernel::kC2, SolverKind::kCgIncompleteCholesky, 2.0, 1e-8);
+  Fitted c = Fit(t, Kernel::kC2, SolverKind::kCgJacobi, 2.0, 1e-8);
   ASSERT_EQ(a.lambda.size(), b.lambda.size());
   ASSERT_EQ(a.lambda.size(), c.lambda.size());
   EXPECT_EQ(b.report.solver, "cg-ichol");
   EXPECT_EQ(c.report.solver, "cg-jacobi");
   EXPECT_GT(b.report.iterations, 0);
-  EXPECT_LT(b.report.relative_residual, 1e-8);  // the default tolerance
+  EXPECT_LT(b.report.relative_residual, 1e-8);  // the tolerance asked for
   double scale = 0, diff_b = 0, diff_c = 0;
   for (size_t i = 0; i < a.lambda.size(); ++i) {
     scale = std::max(scale, std::fabs(a.lambda[i]));
@@ -135,10 +138,22 @@ TEST(SolveTest, RefusesNearlyCoincidentCenters) {
   c[150] = c[17] + Vec3{1e-13, 0, 0};
   FitOptions opt;
   opt.sigma = 0.5;
-  opt.solver = SolverKind::kLdlt;
+  for (SolverKind k : {SolverKind::kLdlt, SolverKind::kCgIncompleteCholesky,
+                       SolverKind::kCgJacobi, SolverKind::kAuto}) {
+    opt.solver = k;
+    auto r = SolveCsrbf(c, t, opt, nullptr);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), ErrorCode::kNumericalFailure) << r.status().ToString();
+    EXPECT_NE(r.status().message().find("17 and 150"), std::string::npos) << r.status().message();
+  }
+  // 1e-6 sigma apart is still a (poorly conditioned) system, not refused by
+  // the distance rule.
+  c[150] = c[17] + Vec3{0.5e-6, 0, 0};
+  opt.solver = SolverKind::kCgIncompleteCholesky;
   auto r = SolveCsrbf(c, t, opt, nullptr);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.status().code(), ErrorCode::kNumericalFailure) << r.status().ToString();
+  if (!r.ok()) {
+    EXPECT_EQ(r.status().message().find("1e-7 sigma"), std::string::npos);
+  }
 }
 
 TEST(SolveTest, RejectsBadArguments) {

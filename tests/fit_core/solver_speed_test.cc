@@ -1,6 +1,9 @@
 // Manual solver comparison on the bunny (not part of the default run: the
 // tests are DISABLED_; run with --gtest_also_run_disabled_tests
 // --gtest_filter='*SolverSpeed*'). Figures are quoted in the fit report.
+// Environment: CSRBF_SPEED_SIZES=<points>, CSRBF_SPEED_TOL=<tolerance>,
+// CSRBF_SPEED_NO_LDLT / _NO_JACOBI / _NO_EVAL=1 to skip those parts (the
+// tolerance sweep behind FitOptions::tolerance used all three).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,6 +54,7 @@ TEST(SolverSpeedTest, DISABLED_BunnySolvers) {
     for (SolverKind kind : {SolverKind::kLdlt, SolverKind::kCgIncompleteCholesky,
                             SolverKind::kCgJacobi}) {
       if (kind == SolverKind::kLdlt && skip_ldlt) continue;
+      if (kind == SolverKind::kCgJacobi && std::getenv("CSRBF_SPEED_NO_JACOBI")) continue;
       FitOptions opt;
       opt.sigma = sigma;
       opt.solver = kind;
@@ -64,7 +68,7 @@ TEST(SolverSpeedTest, DISABLED_BunnySolvers) {
       std::vector<float> l32(lambda->begin(), lambda->end());
       auto f = Implicit::Create(Kernel::kC2, sigma, centers, l32).value();
       const QualityReport q = MeasureQuality(f, all, peak, {}, 2);
-      if (kind == SolverKind::kCgIncompleteCholesky) {
+      if (kind == SolverKind::kCgIncompleteCholesky && !std::getenv("CSRBF_SPEED_NO_EVAL")) {
         // Evaluation throughput: f and grad f at ~1M points near the surface.
         std::vector<Vec3> queries;
         for (int rep = 0; rep < 28; ++rep) {

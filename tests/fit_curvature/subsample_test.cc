@@ -225,6 +225,7 @@ TEST(SubsampleTest, GridModeMatchesStoredLists) {
   o.alpha = 2;
   o.epsilon_relative = 0.5;
   o.target_points = 600;
+  o.two_level = false;  // else the budget would switch to two levels
   auto a = Subsample(s.points, k, o);
   o.max_neighbour_list_bytes = 0;
   auto b = Subsample(s.points, k, o);
@@ -234,6 +235,87 @@ TEST(SubsampleTest, GridModeMatchesStoredLists) {
   ASSERT_EQ(a->removal_cost.size(), b->removal_cost.size());
   for (size_t t = 0; t < a->removal_cost.size(); ++t) {
     ASSERT_NEAR(a->removal_cost[t], b->removal_cost[t], 1e-12 * a->removal_cost[t]);
+  }
+}
+
+// A budget between the alpha = 1 lists and the lists at the chosen alpha
+// forces the two-level schedule (SubsampleOptions::two_level).
+TEST(SubsampleTest, TwoLevelsAreTheAlphaOneRunThenEq9OnItsSurvivors) {
+  const auto s = testing::Torus(3, 1, 12000, testing::TestSeed(20));
+  std::vector<double> k = MaxAbs(s);
+  for (size_t i = 0; i < k.size(); ++i) k[i] *= 1 + 0.4 * std::sin(4 * s.points[i].x);
+  SubsampleOptions o;
+  o.epsilon_relative = 0.5;
+  o.target_points = 250;
+  o.max_neighbour_list_bytes = 1200000;  // alpha 1 (~13 per point) fits, alpha ~3 not
+  auto r = Subsample(s.points, k, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_GT(r->alpha, 2.0);
+  ASSERT_LT(r->second_level_begin, r->removal_order.size()) << "ran one level";
+  EXPECT_EQ(r->kept.size(), 250u);
+  // Level one is the alpha = 1 run to its minimal density.
+  SubsampleOptions o1 = o;
+  o1.alpha = 1;
+  o1.target_points = 0;
+  auto one = Subsample(s.points, k, o1);
+  ASSERT_TRUE(one.ok());
+  ASSERT_EQ(one->stop_reason, SubsampleResult::StopReason::kMinimalDensity);
+  ASSERT_EQ(r->second_level_begin, one->removal_order.size());
+  EXPECT_TRUE(std::equal(one->removal_order.begin(), one->removal_order.end(),
+                         r->removal_order.begin()));
+  // Level two is eq. 9 at sigma over the survivors, costs from scratch there.
+  std::vector<Vec3> sub;
+  std::vector<double> sub_k;
+  for (uint32_t i : one->kept) {
+    sub.push_back(s.points[i]);
+    sub_k.push_back(k[i]);
+  }
+  SubsampleOptions o2 = o;
+  o2.sigma = r->sigma;
+  o2.epsilon_absolute = r->epsilon;
+  auto two = Subsample(sub, sub_k, o2);
+  ASSERT_TRUE(two.ok());
+  ASSERT_EQ(two->removal_order.size(), r->removal_order.size() - r->second_level_begin);
+  for (size_t t = 0; t < two->removal_order.size(); ++t) {
+    ASSERT_EQ(one->kept[two->removal_order[t]], r->removal_order[r->second_level_begin + t]);
+    ASSERT_EQ(two->removal_cost[t], r->removal_cost[r->second_level_begin + t]);
+  }
+  // Costs fall within each level; kept and removed partition the input.
+  for (size_t t = 1; t < r->removal_cost.size(); ++t) {
+    if (t == r->second_level_begin) continue;
+    ASSERT_LE(r->removal_cost[t], r->removal_cost[t - 1]) << "removal " << t;
+  }
+  std::vector<uint32_t> all = r->kept;
+  all.insert(all.end(), r->removal_order.begin(), r->removal_order.end());
+  std::sort(all.begin(), all.end());
+  for (uint32_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], i);
+  // With the schedule off, the same options run one level.
+  o.two_level = false;
+  auto flat = Subsample(s.points, k, o);
+  ASSERT_TRUE(flat.ok());
+  EXPECT_EQ(flat->second_level_begin, flat->removal_order.size());
+  EXPECT_DOUBLE_EQ(flat->alpha, r->alpha);
+}
+
+TEST(SubsampleTest, TwoLevelSmallerTargetsAreNestedSubsets) {
+  const auto s = testing::Torus(3, 1, 10000, testing::TestSeed(22));
+  const auto k = MaxAbs(s);
+  std::vector<std::vector<uint32_t>> kept;
+  for (uint32_t target : {800u, 400u, 200u}) {
+    SubsampleOptions o;
+    o.alpha = 3;
+    o.target_points = target;
+    o.min_density = false;
+    o.max_neighbour_list_bytes = 1000000;
+    auto r = Subsample(s.points, k, o);
+    ASSERT_TRUE(r.ok());
+    ASSERT_LT(r->second_level_begin, r->removal_order.size());
+    ASSERT_EQ(r->kept.size(), target);
+    kept.push_back(r->kept);
+  }
+  for (size_t a = 1; a < kept.size(); ++a) {
+    EXPECT_TRUE(std::includes(kept[a - 1].begin(), kept[a - 1].end(), kept[a].begin(),
+                              kept[a].end()));
   }
 }
 

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
 
+#include "codec/encode/pipeline.h"
 #include "csrbf/decoder.h"
 #include "csrbf/encoder.h"
 #include "csrbf/position_coder.h"
@@ -225,6 +227,12 @@ TEST(Pipeline, BunnyAt5000PointsReachesTheReferenceQuality) {
   // The independent reference measured 68.7 dB for a uniform random subset
   // and 70-72 dB for eq. 9 at 5,000 points; ours must not be below random.
   EXPECT_GT(rep.psnr_db, 68.0) << "PSNR " << rep.psnr_db;
+  // VTK quadric decimation to 4,920 vertices, fitted the same way, scores
+  // 69.97 dB (BENCHMARKS.md, Figure 4); with the kept points smoothed onto the
+  // MPU surface we measured 72.70 / 72.01 dB, so both figures keep a margin.
+  EXPECT_GT(rep.psnr_db, 70.5) << "PSNR " << rep.psnr_db;
+  EXPECT_GT(rep.psnr_between_centers_db, 70.5) << "between " << rep.psnr_between_centers_db;
+  EXPECT_EQ(rep.smoothed_points, rep.kept_points);
   EXPECT_EQ(rep.holes, 0u);
   std::printf("bunny 5000: %llu bytes, %.2f bits/point, PSNR %.2f dB (between centers %.2f)\n",
               (unsigned long long)rep.file_bytes, 8.0 * rep.file_bytes / rep.points, rep.psnr_db,
@@ -287,6 +295,114 @@ TEST(Pipeline, DecodedCurvatureMatchesFiniteDifferences) {
     EXPECT_GT(c->k2, 0.5);  // convex everywhere, and of the sphere's order
     EXPECT_LT(c->k1, 4.0);
   }
+}
+
+}  // namespace
+}  // namespace csrbf
+
+namespace csrbf {
+namespace {
+
+// A Fibonacci sphere of radius 1 with radial noise of standard deviation
+// `noise` and the exact (noise-free) normals: a scan of a known surface.
+void NoisySphere(int n, double noise, std::vector<Vec3>* p, std::vector<Vec3>* nrm) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, noise);
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (2.0 * i + 1) / n, rho = std::sqrt(1 - z * z), phi = 2.399963229728653 * i;
+    const Vec3 u{rho * std::cos(phi), rho * std::sin(phi), z};
+    p->push_back((1.0 + g(rng)) * u);
+    nrm->push_back(u);
+  }
+}
+
+// The encoder's smoothing step (EncodeOptions::smooth_centers): kept points
+// land on the MPU zero set, within the move bound, and nearer the true surface
+// than the noisy input points they came from.
+TEST(Pipeline, SmoothedCentersLieOnTheMpuSurfaceAndNearerTheTruth) {
+  std::vector<Vec3> p, nrm;
+  NoisySphere(6000, 0.004, &p, &nrm);
+  EncodeOptions o;
+  EncodeReport rep;
+  auto s = encode_internal::PrepareSelection(p, nrm, o, &rep);
+  ASSERT_TRUE(s.ok()) << s.status().ToString();
+  ASSERT_TRUE(s->surface);
+  std::vector<uint32_t> kept;
+  for (uint32_t i = 0; i < p.size(); i += 5) kept.push_back(i);
+  const double max_move = 0.01;  // normalized units (bbox diagonal 1)
+  encode_internal::KeptGeometry g =
+      encode_internal::SmoothKept(*s->surface, s->transform, p, nrm, kept, max_move, true, true);
+  ASSERT_EQ(g.positions.size(), kept.size());
+  EXPECT_GT(g.moved, kept.size() * 99 / 100);
+  double before = 0, after = 0, worst_on_zero_set = 0, worst_normal = 0;
+  for (size_t k = 0; k < kept.size(); ++k) {
+    const Vec3& q = g.positions[k];
+    const Vec3 qn = s->transform.Apply(q);
+    const Vec3 pn = s->transform.Apply(p[kept[k]]);
+    EXPECT_LE(Norm(qn - pn), max_move);
+    const ImplicitJet jet = s->surface->Evaluate(qn);
+    worst_on_zero_set = std::max(worst_on_zero_set, std::fabs(jet.value) / Norm(jet.gradient));
+    EXPECT_NEAR(Norm(g.normals[k]), 1.0, 1e-12);
+    worst_normal = std::max(worst_normal, 1.0 - Dot(g.normals[k], nrm[kept[k]]));
+    before += std::fabs(Norm(p[kept[k]]) - 1.0);
+    after += std::fabs(Norm(q) - 1.0);
+  }
+  std::printf("smoothing: mean |r - 1| %.2e -> %.2e, worst |f|/|grad f| %.1e, worst 1 - cos %.1e\n",
+              before / kept.size(), after / kept.size(), worst_on_zero_set, worst_normal);
+  // Two Newton steps from about the noise level converge far below it.
+  EXPECT_LT(worst_on_zero_set, 1e-7);
+  EXPECT_LT(worst_normal, 0.02);  // within about 11 degrees of the true normal (measured 7)
+  // The MPU's local quadrics average the noise: measured about 0.4x.
+  EXPECT_LT(after, 0.6 * before) << after / kept.size() << " vs " << before / kept.size();
+
+  // A bound below every move: nothing moves, the input comes back unchanged.
+  encode_internal::KeptGeometry none =
+      encode_internal::SmoothKept(*s->surface, s->transform, p, nrm, kept, 1e-12, true, true);
+  EXPECT_EQ(none.moved, 0u);
+  for (size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(none.positions[k], p[kept[k]]);
+}
+
+// With smoothing the file still describes exactly the encoder's function: the
+// between-centers figure recomputed from the file alone matches the report.
+TEST(Pipeline, SmoothedEncodeIsReproducedFromTheFile) {
+  std::vector<Vec3> p, nrm;
+  NoisySphere(6000, 0.004, &p, &nrm);
+  EncodeOptions o;
+  o.target_points = 1500;
+  ASSERT_TRUE(o.smooth_centers && o.smooth_normals);  // the library default
+  EncodeReport rep;
+  auto file = Encode(p, nrm, o, &rep);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  EXPECT_GT(rep.smoothed_points, rep.kept_points * 99 / 100);
+  auto dec = DecodeFile(*file);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  auto f = dec->MakeImplicit();
+  ASSERT_TRUE(f.ok());
+  QualityReport q = MeasureQuality(*f, p, BoundingBoxDiagonal(p), {});
+  EXPECT_EQ(q.psnr_db, rep.psnr_db);
+  // The same points unsmoothed: the smoothed file is nearer the input points
+  // between its centers (the noise is not interpolated).
+  o.smooth_centers = o.smooth_normals = false;
+  EncodeReport raw;
+  ASSERT_TRUE(Encode(p, nrm, o, &raw).ok());
+  EXPECT_EQ(raw.smoothed_points, 0u);
+  std::printf("noisy sphere 1500: between centers %.2f dB smoothed, %.2f raw; all %.2f vs %.2f\n",
+              rep.psnr_between_centers_db, raw.psnr_between_centers_db, rep.psnr_db, raw.psnr_db);
+  EXPECT_GT(rep.psnr_between_centers_db, raw.psnr_between_centers_db + 0.5)
+      << rep.psnr_between_centers_db << " vs " << raw.psnr_between_centers_db;
+
+  // Above smooth_max_kept_fraction of the input nothing is smoothed: the same
+  // file as with smoothing off.
+  EncodeOptions dense;
+  dense.target_points = 3000;  // half the input
+  EncodeReport dense_rep, dense_raw_rep;
+  auto dense_file = Encode(p, nrm, dense, &dense_rep);
+  ASSERT_TRUE(dense_file.ok()) << dense_file.status().ToString();
+  EXPECT_EQ(dense_rep.smoothed_points, 0u);
+  dense.smooth_centers = dense.smooth_normals = false;
+  auto dense_raw = Encode(p, nrm, dense, &dense_raw_rep);
+  ASSERT_TRUE(dense_raw.ok());
+  EXPECT_EQ(*dense_file, *dense_raw);
 }
 
 }  // namespace

@@ -11,51 +11,10 @@
 
 #include "csrbf/decoder.h"
 #include "csrbf/ply.h"
+#include "tests/tools/cli_harness.h"
 
 namespace csrbf {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct CmdResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-// Runs a shell command line, capturing stdout and stderr.
-CmdResult Sh(const std::string& cmd) {
-  static int counter = 0;
-  fs::path err_file = fs::temp_directory_path() / ("csrbf_cli_err_" + std::to_string(getpid()) + "_" +
-                                                   std::to_string(counter++));
-  std::string full = "(" + cmd + ") 2>" + err_file.string();
-  CmdResult r;
-  FILE* p = popen(full.c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  int st = pclose(p);
-  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("csrbf_cli_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string P(const char* name) const { return (dir_ / name).string(); }
-  static std::string Enc() { return CSRBF_ENC; }
-  static std::string Dec() { return CSRBF_DEC; }
-  static std::string Info() { return CSRBF_INFO; }
-  static int Lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
-  fs::path dir_;
-};
 
 TEST_F(Cli, HelpAndVersionExitZero) {
   for (const std::string& t : {Enc(), Dec(), Info()}) {

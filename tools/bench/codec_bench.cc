@@ -121,7 +121,8 @@ struct OursResult {
   std::vector<Vec3> decoded_positions;
 };
 
-OursResult EncodeOurs(const Subsampled& s, int normal_bits, NormalScheme scheme = NormalScheme::kPredicted) {
+OursResult EncodeOurs(const Subsampled& s, int normal_bits, NormalScheme scheme = NormalScheme::kPredicted,
+                      int normal_fine = 0) {
   OursResult r;
   const QuantizationGrid g = CubeGrid(s.points, 12);
   const MergedCells m = QuantizeAndMerge(s.points, g);
@@ -135,7 +136,7 @@ OursResult EncodeOurs(const Subsampled& s, int normal_bits, NormalScheme scheme 
     nrm.push_back((1 / Norm(sum)) * sum);
   }
   std::vector<Vec3> dec;
-  r.norm = EncodeNormals(scheme, normal_bits, r.decoded_positions, nrm, &dec).value();
+  r.norm = EncodeNormals(scheme, normal_bits, r.decoded_positions, nrm, &dec, normal_fine).value();
   r.n = m.cells.size();
   r.posn_bytes = r.posn.size();
   r.norm_bytes = r.norm.size();
@@ -250,6 +251,54 @@ void PrintSizeTable() {
   std::printf("(p/gpcc: our positions / G-PCC reference figure; t/drc: our total / Draco total, same qn)\n\n");
 }
 
+// ---- normals at equal or lower error ----
+
+// The fair comparison of issue #3: for each Draco -qn, our smallest normal
+// grid (bits, fine step; spec §9.4) whose mean error is at most Draco's, and
+// the totals at that point. Then the mean and max error per N = 4..16.
+void PrintEqualErrorTable() {
+  if (!Bunny()) return;
+  std::printf("Normals at equal or lower mean error than Draco (ours: smallest bits/fine with mean <= Draco's)\n");
+  std::printf("%7s %4s | %4s %4s %7s %7s %7s %9s %8s | %7s %9s | %6s\n", "points", "qn", "bits", "fine", "posn",
+              "norm", "total", "nerr mean", "max", "draco", "nerr mean", "t/drc");
+  for (size_t target : {1000, 4000, 10000}) {
+    const Subsampled& s = BunnyAt(target);
+    for (int qn : {6, 7, 8, 10}) {
+      double dt = 0, dmean = 0, dmax = 0;
+#ifdef CSRBF_HAVE_DRACO
+      const draco::EncoderBuffer full = DracoEncode(*DracoCloud(s, true), qn);
+      dt = full.size() * 8.0 / s.points.size();
+      DracoNormalError(s, full, &dmean, &dmax);
+#else
+      continue;
+#endif
+      OursResult o;
+      int bits = qn - 2, fine = 0;
+      for (; bits <= 16; ++bits) {
+        for (fine = 0; fine <= kMaxNormalFine; ++fine) {
+          o = EncodeOurs(s, bits, NormalScheme::kPredicted, fine);
+          if (o.mean_deg <= dmean) break;
+        }
+        if (fine <= kMaxNormalFine) break;
+      }
+      const double n = double(o.n), tot = (o.posn_bytes + o.norm_bytes) * 8.0 / n;
+      std::printf("%7zu %4d | %4d %4d %7.2f %7.2f %7.2f %8.3f° %7.3f° | %7.2f %8.3f° | %6.3f\n", o.n, qn, bits, fine,
+                  o.posn_bytes * 8.0 / n, o.norm_bytes * 8.0 / n, tot, o.mean_deg, o.max_deg, dt, dmean,
+                  dt > 0 ? tot / dt : 0.0);
+    }
+  }
+  std::printf("\nNormal error per N (predicted, fine 0), bunny subsamples; bound = sqrt(2) / (2^N - 2)\n");
+  std::printf("%4s | %9s %9s %9s | %9s %9s %9s | %9s\n", "N", "1k b/nrm", "mean", "max", "10k b/nrm", "mean", "max",
+              "bound");
+  for (int bits = 4; bits <= 16; ++bits) {
+    const OursResult a = EncodeOurs(BunnyAt(1000), bits), b = EncodeOurs(BunnyAt(10000), bits);
+    std::printf("%4d | %9.2f %8.4f° %8.4f° | %9.2f %8.4f° %8.4f° | %8.4f°\n", bits, a.norm_bytes * 8.0 / a.n,
+                a.mean_deg, a.max_deg, b.norm_bytes * 8.0 / b.n, b.mean_deg, b.max_deg,
+                PredictedErrorBound(bits, 0) * 180 / M_PI);
+  }
+  std::printf("\n");
+}
+
 // ---- throughput ----
 
 void BM_RangeCoderBinaryEncode(benchmark::State& state) {
@@ -334,6 +383,19 @@ void BM_DecodePositionsNormals(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodePositionsNormals)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// Positions alone (POSN set scheme), to see their share of the decode above.
+void BM_DecodePositions(benchmark::State& state) {
+  if (!Bunny()) return state.SkipWithError("no bunny");
+  const Subsampled& s = BunnyAt(state.range(0));
+  const OursResult o = EncodeOurs(s, 8);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        DecodePositions(PositionScheme::kSet, 12, uint32_t(o.n), o.posn, 0).value());
+  }
+  state.SetItemsProcessed(state.iterations() * o.n);
+}
+BENCHMARK(BM_DecodePositions)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 #ifdef CSRBF_HAVE_DRACO
 void BM_DracoDecode(benchmark::State& state) {
   if (!Bunny()) return state.SkipWithError("no bunny");
@@ -356,6 +418,7 @@ BENCHMARK(BM_DracoDecode)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   csrbf::PrintSizeTable();
+  csrbf::PrintEqualErrorTable();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

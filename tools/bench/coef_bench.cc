@@ -8,12 +8,17 @@
 //   coef_bench --dump_dir=DIR       also write DIR/coef<N>.f32 (raw little-endian
 //                                   float32, array order; N = 500, 2000, 5000,
 //                                   10000) for external tools and for the
-//                                   fitted golden vector (tests/coef/coef_golden_test.cc)
+//                                   fitted golden vector (tests/coef/coef_golden_test.cc),
+//                                   and DIR/coef<N>.geom (sigma, delta, positions,
+//                                   normals, centers as f64) for offline modelling
 //
-// The coefficients come from tools/bench/coef_data.h (the recipe of the
-// issue: C2, sigma = 2 x mean 10th-neighbour distance, delta = half the mean
-// nearest-neighbour distance).
+// The coefficients come from tools/bench/coef_data.h: the library pipeline
+// (csrbf::Encode, C2, beta = 2, lossless coefficients, then DecodeFile), so
+// they are the float32 values of real files. The baselines (zstd -19, xz -9e,
+// bzip2 -9, 7-Zip PPMd, byte shuffle + zstd -19) run on the same arrays.
 #include <benchmark/benchmark.h>
+#include <stdlib.h>
+#include <unistd.h>
 #include <zstd.h>
 
 #include <cmath>
@@ -60,9 +65,55 @@ std::vector<uint8_t> RawBytes(const std::vector<float>& v, bool shuffle) {
 }
 
 double Psnr(const bench::CoefData& d, const std::vector<float>& lambda) {
-  auto f = Implicit::Create(Kernel::kC2, d.sigma, d.centers, lambda);
+  auto f = Implicit::Create(d.kernel, d.sigma, d.centers, lambda);
   if (!f.ok()) return NAN;
   return MeasureQuality(*f, d.original, BoundingBoxDiagonal(d.original)).psnr_db;
+}
+
+// Size of `cmd`'s standard output (an external compressor run on a scratch
+// file); -1 when it cannot run or exits non-zero.
+long long PipeSize(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!p) return -1;
+  char buf[1 << 14];
+  long long total = 0;
+  for (size_t got; (got = std::fread(buf, 1, sizeof buf, p)) > 0;) total += (long long)got;
+  return pclose(p) == 0 ? total : -1;
+}
+
+// The external baselines of the issue on the same bytes: xz -9e, bzip2 -9 and
+// 7-Zip PPMd (best of orders 2, 4, 8, 16, 32; the size includes the 7z
+// archive headers, ~130 bytes). -1 = tool missing.
+struct External {
+  double xz = -1, bzip2 = -1, ppmd = -1;
+  int ppmd_order = 0;
+};
+External MeasureExternal(const std::vector<float>& lambda) {
+  External e;
+  char dir[] = "/tmp/coef_bench_XXXXXX";
+  if (!mkdtemp(dir)) return e;
+  const std::string raw = std::string(dir) + "/coef.f32";
+  const std::vector<uint8_t> bytes = RawBytes(lambda, false);
+  if (FILE* f = std::fopen(raw.c_str(), "wb")) {
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+  }
+  const size_t m = lambda.size();
+  if (long long s = PipeSize("xz -9e -c " + raw); s >= 0) e.xz = Bpc(size_t(s), m);
+  if (long long s = PipeSize("bzip2 -9 -c " + raw); s >= 0) e.bzip2 = Bpc(size_t(s), m);
+  for (int o : {2, 4, 8, 16, 32}) {
+    const std::string arc = std::string(dir) + "/p" + std::to_string(o) + ".7z";
+    const long long s = PipeSize("7z a -t7z -m0=PPMd:o=" + std::to_string(o) + ":mem=64m " + arc +
+                                 " " + raw + " >/dev/null && cat " + arc);
+    if (s >= 0 && (e.ppmd < 0 || Bpc(size_t(s), m) < e.ppmd)) {
+      e.ppmd = Bpc(size_t(s), m);
+      e.ppmd_order = o;
+    }
+    std::remove(arc.c_str());
+  }
+  std::remove(raw.c_str());
+  rmdir(dir);
+  return e;
 }
 
 void PrintReport() {
@@ -70,48 +121,65 @@ void PrintReport() {
                           {"bunny", 10000}, {"igea", 5000}}) {
     const bench::CoefData& d = Data(n, model);
     if (d.lambda.empty()) {
-      std::printf("%s.ply not found or fit failed; skipped\n", model);
+      std::printf("%s.ply not found or pipeline failed; skipped\n", model);
       continue;
     }
     const size_t m = d.lambda.size();
-    std::printf("\n== %s, N = %zu (%zu coefficients), sigma %.6g, delta %.6g ==\n", model, n, m,
-                d.sigma, d.delta);
+    const size_t points = d.positions.size();
+    std::printf("\n== %s, target %zu points: N = %zu (%zu coefficients), sigma %.6g, delta %.6g ==\n",
+                model, n, points, m, d.sigma, d.delta);
     std::printf("baseline raw float32              32.000\n");
     std::printf("baseline zstd -19                 %.3f\n",
                 Bpc(ZstdSize(RawBytes(d.lambda, false), 19), m));
+    const External e = MeasureExternal(d.lambda);
+    auto ext = [](const char* name, double v) {
+      if (v < 0) {
+        std::printf("%-33s not measured (tool missing)\n", name);
+      } else {
+        std::printf("%-33s %.3f\n", name, v);
+      }
+    };
+    ext("baseline xz -9e", e.xz);
+    ext("baseline bzip2 -9", e.bzip2);
+    if (e.ppmd >= 0) {
+      std::printf("baseline 7z PPMd (best o=%-2d)      %.3f\n", e.ppmd_order, e.ppmd);
+    } else {
+      ext("baseline 7z PPMd", -1);
+    }
     std::printf("baseline shuffle + zstd -19       %.3f\n",
                 Bpc(ZstdSize(RawBytes(d.lambda, true), 19), m));
     auto run = [&](const char* name, CoefficientCoding c, bool psnr) {
       std::vector<float> decoded;
-      auto enc = EncodeCoefficients(c, d.lambda, d.positions, &decoded);
+      auto enc = EncodeCoefficients(c, d.lambda, d.geometry(), &decoded);
       if (!enc.ok()) {
         std::printf("%-33s error %s\n", name, enc.status().ToString().c_str());
         return;
       }
-      auto dec = DecodeCoefficients(c, uint32_t(n), d.positions, *enc, 0);
+      auto dec = DecodeCoefficients(c, uint32_t(points), d.geometry(), *enc, 0);
       const bool same = dec.ok() && std::memcmp(dec->data(), decoded.data(), 4 * m) == 0;
+      const bool exact = std::memcmp(decoded.data(), d.lambda.data(), 4 * m) == 0;
       double max_rel = 0, peak = 0;
       for (size_t i = 0; i < m; ++i) {
         max_rel = std::max(max_rel, std::fabs(double(decoded[i]) - double(d.lambda[i])));
         peak = std::max(peak, std::fabs(double(d.lambda[i])));
       }
-      std::printf("%-33s %.3f bits/coef  %.3f bits/point%s", name, Bpc(enc->size(), m),
-                  2 * Bpc(enc->size(), m), same ? "" : "  DECODE MISMATCH");
+      std::printf("%-33s %.3f bits/coef  %.3f bits/point%s%s", name, Bpc(enc->size(), m),
+                  2 * Bpc(enc->size(), m), same ? "" : "  DECODE MISMATCH",
+                  psnr || exact ? "" : "  NOT BIT-EXACT");
       if (psnr) std::printf("  max|err|/max|l| %.2e  PSNR %.3f dB", max_rel / peak, Psnr(d, decoded));
       std::printf("\n");
     };
     run("csrbf zstd mode (level 3)", {CoefficientMode::kLosslessZstd, 0, 0}, false);
     for (int k = 0; k <= 8; ++k) {
-      const std::string name = "csrbf PPM k=" + std::to_string(k);
+      const std::string name = "csrbf PPM k=" + std::to_string(k) + " K=" +
+                               std::to_string(kDefaultPredictionIterations);
       run(name.c_str(), {CoefficientMode::kLosslessPpm, 0, k}, false);
     }
-    std::printf("float32 lambda (lossless)         PSNR %.3f dB; binary64 solution PSNR %.3f dB\n",
-                Psnr(d, d.lambda), [&] {
-                  auto f = Implicit::Create(Kernel::kC2, d.sigma, d.centers, d.lambda64);
-                  return f.ok() ? MeasureQuality(*f, d.original, BoundingBoxDiagonal(d.original))
-                                      .psnr_db
-                                : NAN;
-                }());
+    for (int iterations : {0, 4, 8, 12, 16, 20, 24, 32}) {
+      const std::string name = "csrbf PPM k=1 K=" + std::to_string(iterations);
+      run(name.c_str(), {CoefficientMode::kLosslessPpm, 0, 1, iterations}, false);
+    }
+    std::printf("float32 lambda (lossless)         PSNR %.3f dB\n", Psnr(d, d.lambda));
     for (int b = 8; b <= 20; ++b) {
       const std::string u = "lossy uniform B=" + std::to_string(b);
       run(u.c_str(), {CoefficientMode::kLossyUniform, b, 0}, true);
@@ -123,15 +191,16 @@ void PrintReport() {
 
 CoefficientCoding CodingFor(int64_t id) {
   switch (id) {
-    case 0: return {CoefficientMode::kLosslessPpm, 0, 0};
+    case 0: return {CoefficientMode::kLosslessPpm, 0, 1, 0};
     case 1: return {CoefficientMode::kLosslessPpm, 0, 1};
-    case 2: return {CoefficientMode::kLosslessPpm, 0, 2};
+    case 2: return {CoefficientMode::kLosslessPpm, 0, 1, 32};
     case 3: return {CoefficientMode::kLosslessZstd, 0, 0};
     case 4: return {CoefficientMode::kLossyUniform, 12, 0};
     default: return {CoefficientMode::kLossyAdaptive, 14, 0};
   }
 }
-const char* kCodingNames[] = {"ppm_k0", "ppm_k1", "ppm_k2", "zstd", "uniform_B12", "adaptive_B14"};
+const char* kCodingNames[] = {"ppm_k1_K0", "ppm_k1_K16", "ppm_k1_K32", "zstd", "uniform_B12",
+                              "adaptive_B14"};
 
 void BM_Encode(benchmark::State& state) {
   const bench::CoefData& d = Data(size_t(state.range(1)));
@@ -139,7 +208,7 @@ void BM_Encode(benchmark::State& state) {
   const CoefficientCoding c = CodingFor(state.range(0));
   size_t bytes = 0;
   for (auto _ : state) {
-    auto enc = EncodeCoefficients(c, d.lambda, d.positions, nullptr);
+    auto enc = EncodeCoefficients(c, d.lambda, d.geometry(), nullptr);
     bytes = enc->size();
     benchmark::DoNotOptimize(enc);
   }
@@ -152,9 +221,9 @@ void BM_Decode(benchmark::State& state) {
   const bench::CoefData& d = Data(size_t(state.range(1)));
   if (d.lambda.empty()) return state.SkipWithError("no bunny data");
   const CoefficientCoding c = CodingFor(state.range(0));
-  auto enc = EncodeCoefficients(c, d.lambda, d.positions, nullptr);
+  auto enc = EncodeCoefficients(c, d.lambda, d.geometry(), nullptr);
   for (auto _ : state) {
-    auto dec = DecodeCoefficients(c, uint32_t(d.positions.size()), d.positions, *enc, 0);
+    auto dec = DecodeCoefficients(c, uint32_t(d.positions.size()), d.geometry(), *enc, 0);
     benchmark::DoNotOptimize(dec);
   }
   state.SetLabel(kCodingNames[state.range(0)]);
@@ -184,6 +253,24 @@ int main(int argc, char** argv) {
         if (FILE* f = std::fopen(path.c_str(), "wb")) {
           const auto& l = csrbf::Data(n).lambda;
           std::fwrite(l.data(), 4, l.size(), f);
+          std::fclose(f);
+        }
+        // The decoded geometry beside it, for offline modelling experiments:
+        // f64 sigma, delta, then per point x y z nx ny nz (f64, point order),
+        // then the 2N rebuilt centers x y z (f64).
+        if (FILE* f = std::fopen((path.substr(0, path.size() - 4) + ".geom").c_str(), "wb")) {
+          const auto& d = csrbf::Data(n);
+          const double head[2] = {d.sigma, d.delta};
+          std::fwrite(head, 8, 2, f);
+          for (size_t i = 0; i < d.positions.size(); ++i) {
+            const double row[6] = {d.positions[i].x, d.positions[i].y, d.positions[i].z,
+                                   d.normals[i].x,   d.normals[i].y,   d.normals[i].z};
+            std::fwrite(row, 8, 6, f);
+          }
+          for (const csrbf::Vec3& c : d.centers) {
+            const double row[3] = {c.x, c.y, c.z};
+            std::fwrite(row, 8, 3, f);
+          }
           std::fclose(f);
         }
       }

@@ -1,8 +1,14 @@
 // Paper Figure 4: PSNR against point count for our subsampling (alpha = 1.0,
 // 1.5, 2.5; beta = 1.5 for all), a uniform random subset, and the four VTK
 // mesh decimations, every point set fitted by the same CSRBF fitter
-// (EncodeKept: C2, V = 12, N = 8, default coefficient coding).
+// (EncodeKept: C2, V = 12, N = 8, default coefficient coding). The curve's
+// counts are fractions of the input plus exactly 2,000 / 5,000 / 10,000 (the
+// issue's table). Our subsets get the library's default smoothing of the kept
+// points (EncodeOptions::smooth_centers / smooth_normals, onto the MPU surface
+// of the whole input); one row shows the default without it.
+#include <algorithm>
 #include <chrono>
+#include <memory>
 
 #include "codec/encode/pipeline.h"
 #include "csrbf/ply.h"
@@ -26,11 +32,40 @@ void AddRow(Table* t, PlotSeries* s, const std::string& method, uint32_t asked,
   s->y.push_back(e.psnr_db);
 }
 
+// What the encoder's PrepareSelection builds (the MPU surface included, for
+// smoothing the kept points), from the model's own normalized points.
+Result<encode_internal::Selection> ModelSelection(const Model& m) {
+  encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
+  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(m.normalized, m.normals, MpuOptions()));
+  sel.surface = std::make_shared<const MpuImplicit>(std::move(mpu));
+  return sel;
+}
+
+// EncodeSubset through the selection, so that smoothing applies as in Encode.
+EncodeRow EncodeOurs(const Model& m, std::span<const uint32_t> kept, const EncodeOptions& o,
+                     const encode_internal::Selection& sel) {
+  EncodeRow row;
+  auto out = encode_internal::EncodeKept(m.positions, m.normals, kept, o, &row.report, &sel);
+  if (!out.ok()) {
+    row.error = out.status().ToString();
+    return row;
+  }
+  row.file = std::move(*out);
+  row.ok = true;
+  return row;
+}
+
 }  // namespace
 
 Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchConfig& c,
                       Report* r) {
-  const std::vector<uint32_t> counts = CurveCounts(m, c);
+  std::vector<uint32_t> counts = CurveCounts(m, c);
+  if (!counts.empty()) {
+    for (uint32_t k : {2000u, 5000u, 10000u})
+      if (k < m.positions.size() && !c.quick) counts.push_back(k);
+    std::sort(counts.begin(), counts.end());
+    counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+  }
   r->BeginSection("fig4_subsamplers_" + m.name,
                   "Figure 4: our subsampling against random and mesh decimation (" + m.name + ")");
   if (counts.empty()) {
@@ -42,6 +77,9 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
            "file_bytes", "selection_s"}, {}};
   SvgPlot plot({"Figure 4 (" + m.name + "): PSNR vs points", "points", "PSNR [dB]", false, false});
   const EncodeOptions o;  // the library defaults: C2, beta 1.5, V12 N8, default coefficients
+  auto selection = ModelSelection(m);
+  if (!selection.ok()) return selection.status();
+  const encode_internal::Selection& sel = *selection;
   for (double alpha : {1.0, 1.5, 2.5}) {
     const std::string name = "ours, alpha = " + FormatNumber(alpha, 1);
     PlotSeries s{name, {}, {}};
@@ -51,15 +89,18 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
       continue;
     }
     for (uint32_t count : counts)
-      AddRow(&t, &s, name, count, EncodeSubset(m, KeptAt(*ladder, count), o), ladder->seconds);
+      AddRow(&t, &s, name, count, EncodeOurs(m, KeptAt(*ladder, count), o, sel), ladder->seconds);
     plot.Add(std::move(s));
   }
   {
     // The library's default: alpha chosen from each target by the subsampler
-    // (SubsampleOptions::alpha = 0), as csrbf-enc --points does.
+    // (SubsampleOptions::alpha = 0), as csrbf-enc --points does; then the
+    // same subsets without the smoothing of the kept points.
     const std::string name = "ours, automatic alpha (default)";
-    PlotSeries s{name, {}, {}};
-    encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
+    const std::string raw_name = "ours, automatic alpha, unsmoothed";
+    PlotSeries s{name, {}, {}}, s_raw{raw_name, {}, {}};
+    EncodeOptions raw = o;
+    raw.smooth_centers = raw.smooth_normals = false;
     for (uint32_t count : counts) {
       EncodeReport rep;
       auto t0 = std::chrono::steady_clock::now();
@@ -69,9 +110,11 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
         t.AddRow({name, std::to_string(count), "", "failed: " + kept.status().ToString()});
         continue;
       }
-      AddRow(&t, &s, name, count, EncodeSubset(m, *kept, o), secs);
+      AddRow(&t, &s, name, count, EncodeOurs(m, *kept, o, sel), secs);
+      AddRow(&t, &s_raw, raw_name, count, EncodeOurs(m, *kept, raw, sel), secs);
     }
     plot.Add(std::move(s));
+    plot.Add(std::move(s_raw));
   }
   {
     PlotSeries s{"uniform random", {}, {}};
@@ -114,8 +157,12 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
   }
   r->Text("Every point set is fitted by the same fitter (Wendland C2, beta = 1.5, V = 12, N = 8, "
           "default coefficient coding: lossy-adaptive, 16 bits); PSNR (eq. 5) over all input points. For the subset methods "
-          "the between-centers PSNR leaves out the kept points (they are interpolated exactly, "
-          "a free advantage a decimated mesh's new vertices do not get). " + vtk_note);
+          "the between-centers PSNR leaves out the kept points (input points that became centers; "
+          "without smoothing they are interpolated exactly, a free advantage a decimated mesh's new "
+          "vertices do not get). Our rows use the library default: each kept point is moved onto the "
+          "MPU implicit of the whole input and takes its normal from it (EncodeOptions::smooth_centers, "
+          "smooth_normals; only while at most 30% of the input is kept, smooth_max_kept_fraction); "
+          "\"unsmoothed\" is the same subset without that step. " + vtk_note);
   CSRBF_RETURN_IF_ERROR(r->AddTable(t));
   return r->AddPlot("fig4_subsamplers_" + m.name, plot);
 }

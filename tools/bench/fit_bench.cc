@@ -2,7 +2,12 @@
 // each solver, and evaluation of f and grad f. Skips (reports an error) when
 // ../shared/data is absent.
 //
-//   fit_bench --benchmark_filter=Solve --benchmark_min_time=0.1
+//   fit_bench --benchmark_filter=Solve
+//
+// BM_Solve/<points>/<solver>/<threads>: bunny, <points> uniform random points
+// (2x centers); BM_SolveIgea: igea.ply, for the 200,000-center size the
+// bunny cannot reach. The CPU column is the process's (all threads): compare
+// thread counts by wall time on a quiet machine, solvers by CPU time.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -21,11 +26,20 @@ namespace {
 
 const std::string kBunny = std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply";
 
+const std::string kIgea = std::string(CSRBF_SHARED_DATA_DIR) + "/igea.ply";
+
+const PointCloud* Load(const std::string& path) {
+  auto r = ReadPlyFile(path);
+  return r.ok() ? new PointCloud(std::move(r).value()) : nullptr;
+}
+
 const PointCloud* Bunny() {
-  static const PointCloud* cloud = [] {
-    auto r = ReadPlyFile(kBunny);
-    return r.ok() ? new PointCloud(std::move(r).value()) : nullptr;
-  }();
+  static const PointCloud* cloud = Load(kBunny);
+  return cloud;
+}
+
+const PointCloud* Igea() {
+  static const PointCloud* cloud = Load(kIgea);
   return cloud;
 }
 
@@ -36,8 +50,7 @@ struct Problem {
   double sigma = 0;
 };
 
-Problem MakeProblem(size_t n) {
-  const PointCloud& c = *Bunny();
+Problem MakeProblem(size_t n, const PointCloud& c) {
   std::vector<uint32_t> perm(c.positions.size());
   std::iota(perm.begin(), perm.end(), 0u);
   std::mt19937 rng(2006);
@@ -67,15 +80,16 @@ void BM_ReadBunny(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadBunny)->Unit(benchmark::kMillisecond);
 
-void BM_Solve(benchmark::State& state) {
-  if (!Bunny()) {
-    state.SkipWithError("bunny.ply absent");
+void RunSolve(benchmark::State& state, const PointCloud* cloud) {
+  if (!cloud) {
+    state.SkipWithError("model absent");
     return;
   }
-  const Problem pr = MakeProblem(static_cast<size_t>(state.range(0)));
+  const Problem pr = MakeProblem(static_cast<size_t>(state.range(0)), *cloud);
   FitOptions opt;
   opt.sigma = pr.sigma;
   opt.solver = static_cast<SolverKind>(state.range(1));
+  opt.threads = static_cast<int>(state.range(2));
   FitReport rep;
   for (auto _ : state) {
     auto l = SolveCsrbf(pr.centers, pr.targets, opt, &rep);
@@ -89,11 +103,23 @@ void BM_Solve(benchmark::State& state) {
   state.counters["iterations"] = rep.iterations;
   state.counters["assembly_s"] = rep.assembly_seconds;
   state.counters["factor_s"] = rep.factor_seconds;
+  state.counters["residual"] = rep.relative_residual;
+  state.counters["ic_shift"] = rep.ic_shift;
   state.SetLabel(rep.solver);
 }
+
+void BM_Solve(benchmark::State& state) { RunSolve(state, Bunny()); }
 BENCHMARK(BM_Solve)
-    ->ArgsProduct({{2000, 5000, 10000, 20000}, {1, 2}})
+    ->ArgsProduct({{2000, 5000, 10000, 20000}, {1, 2}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1);
+
+void BM_SolveIgea(benchmark::State& state) { RunSolve(state, Igea()); }
+BENCHMARK(BM_SolveIgea)
+    ->ArgsProduct({{100000}, {2}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1);
 
 void BM_EvaluateGradient(benchmark::State& state) {
@@ -101,7 +127,7 @@ void BM_EvaluateGradient(benchmark::State& state) {
     state.SkipWithError("bunny.ply absent");
     return;
   }
-  const Problem pr = MakeProblem(5000);
+  const Problem pr = MakeProblem(5000, *Bunny());
   FitOptions opt;
   opt.sigma = pr.sigma;
   auto l = SolveCsrbf(pr.centers, pr.targets, opt, nullptr);

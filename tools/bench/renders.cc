@@ -3,6 +3,8 @@
 // (or, without VTK, on a uniform random subset), at two or three sizes.
 // Meshed with ExtractMesh (fit/implicit mesh.h) and drawn by the tools'
 // software renderer (tools/common/render.h).
+#include <memory>
+
 #include "codec/encode/pipeline.h"
 #include "csrbf/decoder.h"
 #include "csrbf/mesh.h"
@@ -42,7 +44,13 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
   if (counts.empty()) return Status::Ok();
   // Ours with the library default (alpha chosen from each target), as
   // csrbf-enc --points does.
-  const encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
+  encode_internal::Selection sel{m.transform, m.normalized, m.max_abs_curvature};
+  {
+    // The MPU surface too, so that the kept points are smoothed as in Encode.
+    auto mpu = MpuImplicit::Build(m.normalized, m.normals, MpuOptions());
+    if (!mpu.ok()) return mpu.status();
+    sel.surface = std::make_shared<const MpuImplicit>(std::move(*mpu));
+  }
   std::vector<std::array<uint32_t, 3>> tris;
   if (DecimatorsAvailable() && !mesh_path.empty()) {
     PlyReadOptions ro;
@@ -60,8 +68,14 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
     EncodeReport sel_rep;
     auto kept = encode_internal::SelectPoints(sel, o, k, &sel_rep);
     EncodeRow ours;
-    if (kept.ok()) ours = EncodeSubset(m, *kept, o);
-    else ours.error = kept.status().ToString();
+    if (kept.ok()) {
+      auto out = encode_internal::EncodeKept(m.positions, m.normals, *kept, o, &ours.report, &sel);
+      ours.ok = out.ok();
+      if (out.ok()) ours.file = std::move(*out);
+      else ours.error = out.status().ToString();
+    } else {
+      ours.error = kept.status().ToString();
+    }
     EncodeRow theirs;
     if (vtk) {
       auto dec = Decimate(Decimator::kQuadricDecimation, m.positions, tris, m.normals, k);

@@ -39,8 +39,9 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
 Status RunScaling(const BenchConfig& c, Report* r);
 
 // The hidden child mode of the scaling section: encodes a generated torus of
-// n points and prints one line of figures on stdout. Returns the exit code.
-int RunScalingChild(uint64_t n);
+// n points to `percent` % and prints one line of figures on stdout. Returns
+// the exit code.
+int RunScalingChild(uint64_t n, int percent);
 
 }  // namespace csrbf::bench
 

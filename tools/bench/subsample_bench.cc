@@ -6,10 +6,12 @@
 //                                    eq. 9 at several epsilon and alpha
 //                                    (env EPS_LIST, ALPHA_LIST: comma lists;
 //                                    eps -1 = the paper's 1/m, alpha 0 = auto)
+//   subsample_bench --two-level-table  bunny PSNR, one level vs two levels
+//                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
-//   subsample_bench --scale N        N generated torus points: curvature,
-//                                    subsample to 1%, fit; time and peak RSS
+//   subsample_bench --scale N [PCT]  the encoder on N generated torus points
+//                                    to PCT % (default 1): stage times, peak RSS
 //
 // The fit follows the reference figures: Wendland C2, sigma = 2 x mean
 // distance to the 10th nearest neighbour of the subset (beta = 1.5 with
@@ -28,6 +30,7 @@
 
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/curvature.h"
+#include "csrbf/encoder.h"
 #include "csrbf/implicit.h"
 #include "csrbf/offsurface.h"
 #include "csrbf/ply.h"
@@ -222,6 +225,35 @@ int PsnrTable() {
   return 0;
 }
 
+// One level against two levels (SubsampleOptions::two_level, forced by a
+// neighbour-list budget between the alpha = 1 lists and the lists at the
+// automatic alpha) at the encoder's settings: automatic alpha, min_density.
+int TwoLevelTable() {
+  const Model& m = Bunny();
+  if (!m.ok) return 1;
+  std::printf("%7s | %-34s | %-34s\n", "target", "one level: alpha kept psnr/betw s",
+              "two levels: alpha kept psnr/betw s");
+  for (uint32_t target : {360u, 1000u, 2000u, 3000u}) {
+    std::printf("%7u |", target);
+    for (int levels = 1; levels <= 2; ++levels) {
+      SubsampleOptions o;
+      o.target_points = target;
+      if (levels == 2) o.max_neighbour_list_bytes = 3u << 20;  // alpha 1 fits, > 1.2 not
+      const auto t0 = std::chrono::steady_clock::now();
+      auto r = Subsample(m.points, m.kmax, o);
+      const double sec = Seconds(t0);
+      if (!r.ok()) return 1;
+      const bool two = r->second_level_begin < r->removal_order.size();
+      const FitScore f = FitAndScore(m, r->kept);
+      std::printf(" %5.2f %5zu %6.2f/%6.2f %5.3f%s |", r->alpha, r->kept.size(), f.psnr,
+                  f.psnr_between, sec, levels == 2 && !two ? " (1 level)" : "");
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 // MPU build / evaluation split and tree size on the bunny, for tuning.
 int CurvatureStats() {
   auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply");
@@ -255,47 +287,39 @@ long PeakRssMiB() {
   return u.ru_maxrss / 1024;
 }
 
-int Scale(size_t n) {
-  const double big_r = 3, r = 1;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Model m;
-  m.points.reserve(n);
-  m.normals.reserve(n);
-  while (m.points.size() < n) {
-    const double t = 2 * M_PI * u(rng), p = 2 * M_PI * u(rng);
-    if (u(rng) * (big_r + r) > big_r + r * std::cos(p)) continue;
-    const double ring = big_r + r * std::cos(p);
-    m.points.push_back({ring * std::cos(t), ring * std::sin(t), r * std::sin(p)});
-    m.normals.push_back({std::cos(p) * std::cos(t), std::cos(p) * std::sin(t), std::sin(p)});
+// The encoder (defaults, quality off) on n points of csrbf-bench's scaling
+// torus (R = 1, r = 0.35, the same quasi-random sequence as
+// tools/bench/bench_model.cc), to `percent` % of the points: the scaling
+// section's child, runnable alone. Prints stage times and peak RSS.
+int Scale(size_t n, int percent) {
+  constexpr double kTwoPi = 6.283185307179586;
+  auto frac = [](double x) { return x - std::floor(x); };
+  std::vector<Vec3> p, nn;
+  p.reserve(n);
+  nn.reserve(n);
+  const double big_r = 1.0, r = 0.35;
+  for (uint64_t i = 0; p.size() < n; ++i) {
+    const double u = kTwoPi * frac(0.5 + double(i) * 0.6180339887498949);
+    const double v = kTwoPi * frac(0.5 + double(i) * 0.7548776662466927);
+    if (frac(double(i) * 0.5698402909980532) > (big_r + r * std::cos(v)) / (big_r + r)) continue;
+    const double rho = big_r + r * std::cos(v);
+    p.push_back({rho * std::cos(u), rho * std::sin(u), r * std::sin(v)});
+    nn.push_back({std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)});
   }
   std::printf("generated %zu torus points, peak RSS %ld MiB\n", n, PeakRssMiB());
-  auto t0 = std::chrono::steady_clock::now();
-  auto k = EstimateCurvatures(m.points, m.normals, MpuOptions{});
-  if (!k.ok()) {
-    std::printf("curvature: %s\n", k.status().ToString().c_str());
+  EncodeOptions o;
+  o.target_ratio = percent / 100.0;
+  o.measure_quality = false;
+  EncodeReport rep;
+  auto out = Encode(p, nn, o, &rep);
+  if (!out.ok()) {
+    std::printf("encode: %s\n", out.status().ToString().c_str());
     return 1;
   }
-  m.kmax = MaxAbsCurvatures(*k);
-  k->clear();
-  k->shrink_to_fit();
-  std::printf("curvature: %.1f s, peak RSS %ld MiB\n", Seconds(t0), PeakRssMiB());
-  t0 = std::chrono::steady_clock::now();
-  SubsampleOptions o;
-  o.target_ratio = 0.01;
-  auto s = Subsample(m.points, m.kmax, o);
-  if (!s.ok()) {
-    std::printf("subsample: %s\n", s.status().ToString().c_str());
-    return 1;
-  }
-  std::printf("subsample to %zu: %.1f s (%s), peak RSS %ld MiB\n", s->kept.size(), Seconds(t0),
-              s->stop_reason == SubsampleResult::StopReason::kTargetReached ? "target"
-                                                                             : "minimal density",
-              PeakRssMiB());
-  t0 = std::chrono::steady_clock::now();
-  const FitScore f = FitAndScore(m, s->kept);
-  std::printf("fit + score: %.1f s (fit %.1f s), psnr %.2f dB, peak RSS %ld MiB\n", Seconds(t0),
-              f.seconds, f.psnr, PeakRssMiB());
+  std::printf("encode to %d%%: %u points kept (%s), %zu bytes; total %.1f s = curvature %.1f + "
+              "subsample %.1f + fit %.1f + rest; peak RSS %ld MiB\n",
+              percent, rep.points, rep.stop_reason.c_str(), out->size(), rep.t_total,
+              rep.t_curvature, rep.t_subsample, rep.t_fit, PeakRssMiB());
   return 0;
 }
 
@@ -335,6 +359,28 @@ void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
 }
 BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
 
+// The encoder's settings: automatic alpha (probe run included), min_density.
+// Everything from points + curvatures in to removal order out is timed.
+void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
+  const Model& m = Bunny();
+  if (!m.ok) {
+    state.SkipWithError("bunny.ply not readable");
+    return;
+  }
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  size_t removed = 0;
+  for (auto _ : state) {
+    auto r = Subsample(m.points, m.kmax, o);
+    removed = r->removal_order.size();
+    state.counters["alpha"] = r->alpha;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
+
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
   const Model& m = Bunny();
@@ -373,12 +419,13 @@ BENCHMARK(BM_PipelineBunny5000)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--psnr-table") == 0) return csrbf::PsnrTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }
   if (argc >= 3 && std::strcmp(argv[1], "--scale") == 0) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines as they come
-    return csrbf::Scale(std::strtoull(argv[2], nullptr, 10));
+    return csrbf::Scale(std::strtoull(argv[2], nullptr, 10), argc >= 4 ? std::atoi(argv[3]) : 1);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

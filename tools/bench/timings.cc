@@ -203,15 +203,20 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
     bool lossless;
   };
   const Ours ours[] = {
-      {"ours: lossless PPM k=1", {CoefficientMode::kLosslessPpm, 0, 1}, true},
-      {"ours: lossless PPM k=2", {CoefficientMode::kLosslessPpm, 0, 2}, true},
+      {"ours: lossless PPM k=0 (predicted, 16 iterations)", {CoefficientMode::kLosslessPpm, 0, 0}, true},
+      {"ours: lossless PPM k=1 (predicted, 16 iterations)", {CoefficientMode::kLosslessPpm, 0, 1}, true},
+      {"ours: lossless PPM k=1, no prediction", {CoefficientMode::kLosslessPpm, 0, 1, 0}, true},
       {"ours: byte shuffle + zstd", {CoefficientMode::kLosslessZstd, 0, 0}, true},
       {"ours: lossy uniform 12 bits (paper)", {CoefficientMode::kLossyUniform, 12, 0}, false},
       {"ours: lossy adaptive 12 bits", {CoefficientMode::kLossyAdaptive, 12, 0}, false},
       {"ours: lossy adaptive 16 bits (library default)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
   };
   for (const Ours& k : ours) {
-    auto bytes = EncodeCoefficients(k.coding, lambda, d->positions, nullptr);
+    auto bytes = EncodeCoefficients(
+        k.coding, lambda,
+        CoefficientGeometry(d->positions, d->normals, d->halvings, d->header.kernel,
+                            d->header.sigma, d->header.delta),
+        nullptr);
     if (!bytes.ok()) {
       t.AddRow({k.name, "failed: " + bytes.status().ToString()});
       continue;

@@ -14,6 +14,7 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("input_points", r.input_points);
   j.Field("kept_points", r.kept_points);
   j.Field("merged_points", r.merged_points);
+  j.Field("smoothed_points", r.smoothed_points);
   j.Field("points", r.points);
   j.Field("centers", 2 * r.points);
   j.Field("stop_reason", r.stop_reason);

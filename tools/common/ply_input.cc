@@ -90,10 +90,11 @@ Result<InputCloud> LoadPointCloud(const std::string& spec) {
   if (spec == "-") {
     CSRBF_ASSIGN_OR_RETURN(Bytes bytes, ReadInput(spec));
     cloud = ReadPly(bytes);
+    if (!cloud.ok()) return cloud.status().WithContext("standard input");
   } else {
-    cloud = ReadPlyFile(spec);
+    cloud = ReadPlyFile(spec);  // its errors already name the file
+    if (!cloud.ok()) return cloud.status();
   }
-  if (!cloud.ok()) return cloud.status().WithContext(spec);
   if (cloud->normals.size() != cloud->positions.size())
     return Status(ErrorCode::kInvalidArgument, spec + ": no normals could be found or estimated");
   InputCloud c;

@@ -6,8 +6,11 @@
 // order; the stream interleaves internally.
 //
 // Modes (the header's coefficient_mode, spec §4 and §10.2):
-//  - kLosslessPpm: order-k PPM over sign/exponent symbols, modelled top
-//    mantissa bits, raw low mantissa bits (spec §10.3-§10.5). Bit-exact.
+//  - kLosslessPpm: each value predicted by a few iterations of a decoder-side
+//    solve (spec §10.12), the residual of its monotone integer image coded
+//    with an order-k PPM model of its bit length and sign plus modelled and
+//    raw bits (spec §10.3-§10.5); without geometry, order-k PPM over
+//    sign/exponent symbols, modelled top mantissa bits, raw low bits. Bit-exact.
 //  - kLosslessZstd: byte-plane shuffle then zstd (spec §10.6). Bit-exact, fast.
 //  - kLossyUniform: the paper's lossy scheme, B-bit uniform quantization over
 //    [min, max], adaptive binary coding of the indices (spec §10.7).
@@ -16,7 +19,10 @@
 //    fixed order (spec §10.8).
 //
 // Thread-safety: both functions are reentrant (no shared state). Memory: the
-// PPM model is bounded by a fixed arena (spec §10.4, at most ~6 MB); the zstd
+// PPM model is bounded by a fixed arena (spec §10.4, at most ~6 MB); the
+// prediction by 48 neighbour pairs (12 bytes each) per payload byte plus
+// ~150 bytes per coefficient, at most 4 coefficients per byte (spec
+// §10.12.4); the zstd
 // mode allocates 8N bytes, which the payload minimum of spec §3.4 bounds by
 // 64 x the payload size.
 #ifndef CSRBF_COEFFICIENT_CODER_H_
@@ -33,14 +39,27 @@
 
 namespace csrbf {
 
-// The header fields that govern the COEF stream (spec §4.1).
+// The header fields that govern the COEF stream (spec §4.1), and one
+// encoder-only choice of the lossless mode.
 struct CoefficientCoding {
   CoefficientMode mode = CoefficientMode::kLosslessPpm;
   int bits = 0;       // B: 2..24 in the lossy modes, 0 otherwise
   int ppm_order = 0;  // k: 0..8 in kLosslessPpm, 0 otherwise (kLossyAdaptive uses
                       // the fixed order of spec §10.8)
+  // Encoder only, kLosslessPpm (stored in the payload, not the header, spec
+  // §10.3.1): iterations of the decoder-side prediction, 0..32, or -1 for
+  // kDefaultPredictionIterations. More iterations give fewer bits and cost
+  // decode time (each is about two passes over the ~80 neighbours per center
+  // of a beta = 2 fit); 0 decodes fastest. The encoder still writes K = 0
+  // when the geometry is incomplete or prediction does not make the payload
+  // smaller. Ignored by the decoder and the other modes.
+  int prediction_iterations = -1;
   friend bool operator==(const CoefficientCoding&, const CoefficientCoding&) = default;
 };
+
+// Chosen by measurement (spec §10.11): on the bunny (beta = 2) 16 iterations
+// give 23.4-23.8 bits per coefficient against 25.4-26.4 without prediction.
+inline constexpr int kDefaultPredictionIterations = 16;
 
 // The library default, chosen by measurement (README, "Coefficients").
 CoefficientCoding DefaultCoefficientCoding();
@@ -57,9 +76,38 @@ Status ValidateCoefficientCoding(const CoefficientCoding& c, ErrorCode code = Er
 // them). Lets a caller choose the quantization from a target error.
 int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error);
 
+// The decoded geometry a COEF coder may use (spec §10.12: the lossless mode
+// predicts lambda by a few iterations of a decoder-side solve of
+// Phi lambda = d). All spans in decoded point order and must outlive the call.
+// A geometry made from positions alone (or empty) has no normals: the
+// lossless mode then codes without prediction (iteration count 0, spec
+// §10.3), which is also what the per-coder stream vectors use.
+struct CoefficientGeometry {
+  CoefficientGeometry() = default;
+  // Positions only (the form of the previous API): no prediction.
+  CoefficientGeometry(std::span<const Vec3> p) : positions(p) {}  // NOLINT: implicit on purpose
+  CoefficientGeometry(const std::vector<Vec3>& p) : positions(p) {}  // NOLINT: implicit on purpose
+  CoefficientGeometry(std::span<const Vec3> p, std::span<const Vec3> n,
+                      std::span<const uint8_t> h, Kernel k, double s, double d)
+      : positions(p), normals(n), halvings(h), kernel(k), sigma(s), delta(d) {}
+  // True when prediction is possible: N positions, N normals, halvings empty
+  // (all 0) or N, and finite sigma > 0, delta >= 0.
+  bool complete(size_t point_count) const;
+
+  std::span<const Vec3> positions;  // N dequantized surface points (spec §5.2)
+  std::span<const Vec3> normals;    // N decoded unit normals (spec §9)
+  std::span<const uint8_t> halvings;  // N off-surface halvings (spec §7), empty = all 0
+  Kernel kernel = Kernel::kC2;
+  double sigma = 0;  // header sigma
+  double delta = 0;  // header delta
+};
+
 // Encodes lambda (2N entries, N = lambda.size() / 2) into a COEF payload.
-// `positions` (decoded surface positions in point order) is not used by
-// format 1.0 and may be empty. If `decoded` is not null it receives exactly
+// `geometry` is what the decoder will know before COEF (a file's decoded
+// positions, normals, halvings and header fields); with complete geometry the
+// lossless PPM mode predicts each value and codes the residual (spec §10.3),
+// choosing the iteration count that gives the smaller payload (0, no
+// prediction, included). Other modes ignore it. If `decoded` is not null it receives exactly
 // what DecodeCoefficients will return: lambda bit for bit in the lossless
 // modes, the dequantized values in the lossy modes.
 // Errors: kInvalidArgument for an odd size, N > kSpecMaxPoints, an invalid
@@ -67,18 +115,21 @@ int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error);
 // The returned payload is already padded with zeros to the spec §3.4 minimum
 // of ceil(N/8) bytes; the decoder accepts any further zero padding.
 Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
-                                 std::span<const Vec3> positions, std::vector<float>* decoded);
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded);
 
 // Decodes a COEF payload into 2N coefficients. `payload` is the whole chunk
 // payload (coded bytes followed by zero padding); `payload_offset` is its
-// absolute offset in the file, used in error positions. `positions` as above.
+// absolute offset in the file, used in error positions. `geometry` must be
+// the encoder's (a predicted stream without complete geometry is kCorrupt).
 // Errors: kCorrupt (an invalid `c`, a payload shorter than ceil(N/8) bytes
-// (spec §3.4), an impossible symbol or parameter, nonzero padding),
+// (spec §3.4), an impossible symbol or parameter, nonzero padding, a
+// prediction the geometry cannot support), kLimitExceeded (the prediction's
+// neighbour pairs above the budget of spec §10.12.4),
 // kTruncated (the coded data ends early), kLimitExceeded (N > kSpecMaxPoints).
 // Never reads outside `payload`; every allocation is bounded by N, which the
 // spec §3.4 minimum ties to the payload size.
 Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32_t point_count,
-                                              std::span<const Vec3> positions, ByteView payload,
+                                              const CoefficientGeometry& geometry, ByteView payload,
                                               uint64_t payload_offset);
 
 }  // namespace csrbf

@@ -3,6 +3,7 @@
 //
 //   curvature (MPU, once, on the full input)         fit/curvature
 //   prioritized subsampling (eq. 9)                   fit/subsample
+//   kept points moved onto the MPU surface (denoise)  codec/encode (smooth_centers)
 //   quantization, duplicate merge, set coding         codec/geom   spec §8
 //   normal coding                                     codec/geom   spec §9
 //   off-surface centers on the DECODED geometry       fit/solve    spec §5.3, §7
@@ -44,6 +45,34 @@ struct EncodeOptions {
                                   // by the subsampler (fit/include/csrbf/subsample.h)
   double epsilon_relative = -1;   // curvature weight; < 0 = the library default
 
+  // --- Denoising the kept points (encoder only; the file is unchanged in kind) ---
+  // smooth_centers: move each kept point onto the MPU implicit fitted to ALL
+  // input points (the curvature stage's; two Newton steps along its gradient,
+  // a point that would move more than 1% of the bounding-box diagonal stays
+  // put); smooth_normals: take the kept point's normal from that implicit's
+  // gradient. Then quantize as usual: the file stores ordinary centers and the
+  // decoder is unchanged. Why: a subset of a noisy scan interpolates the noise
+  // exactly and is bumpy between its points; the MPU's local quadrics average
+  // it (as quadric decimation's least-squares vertices do). Applies when the
+  // encoder subsamples (Encode with a target, EncodeToTarget); with every
+  // point kept there is no MPU fit and nothing is moved.
+  // Measured on the bunny (csrbf-bench --only subsamplers, beta 1.5, V12 N8),
+  // PSNR all points / between centers [dB], off -> on:
+  //   2,000:  64.83 / 64.36 -> 65.32 / 64.93
+  //   5,000:  72.07 / 70.94 -> 72.70 / 72.01
+  //   10,000: 77.26 / 75.05 -> 77.15 / 76.51
+  //   12,581: 78.68 / 75.87 -> 78.01 / 77.45
+  //   17,974: 81.48 / 77.41 -> 79.21 / 79.00
+  // (positions alone give nearly all of it, normals alone +0.04 dB; beta 2.0
+  // and 2.5 change ours by < 0.1 dB, so beta stays 1.5). Dense subsets lose
+  // on the all-points figure (half the input are centers at 17,974, and
+  // unsmoothed they score exactly zero), so smoothing applies only while the
+  // kept points are at most smooth_max_kept_fraction of the input: 0.3 lies
+  // between the measured win at 0.28 (10,000) and loss at 0.35 (12,581).
+  bool smooth_centers = true;
+  bool smooth_normals = true;
+  double smooth_max_kept_fraction = 0.3;
+
   // --- Reconstruction ---
   Kernel kernel = Kernel::kC2;
   double beta = 1.5;              // sigma = beta * RecommendedSupportSize(kept points)
@@ -77,6 +106,7 @@ struct EncodeReport {
   double sigma = 0;                // reconstruction support, model units
   double delta = 0;
   uint32_t halved_offsurface = 0;  // off-surface points pulled in by the Carr check
+  uint32_t smoothed_points = 0;    // kept points moved onto the MPU surface (smooth_centers)
   uint64_t file_bytes = 0;
   uint64_t position_bytes = 0, normal_bytes = 0, halving_bytes = 0, coefficient_bytes = 0;
   // Quality of the decoded function against the input points (spec'd in fit/implicit/psnr.h).

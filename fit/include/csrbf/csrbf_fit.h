@@ -31,7 +31,7 @@ namespace csrbf {
 enum class SolverKind : uint8_t {
   kAuto = 0,         // LDL^T up to auto_ldlt_max_centers, else CG + incomplete Cholesky
   kLdlt = 1,         // Eigen SimplicialLDLT, AMD ordering (direct; exact up to rounding)
-  kCgIncompleteCholesky = 2,  // CG + Eigen IncompleteCholesky (IC(0)) on Morton-ordered centers
+  kCgIncompleteCholesky = 2,  // CG + shifted IC(0), float32 factor, Morton-ordered centers
   kCgJacobi = 3,     // CG with a diagonal preconditioner (cheapest setup)
 };
 
@@ -42,17 +42,25 @@ struct FitOptions {
   // CG stops at |Phi lambda - d| <= tolerance * |d|. Any solve is refused
   // (kNumericalFailure) when its recomputed relative residual exceeds
   // max(100 * tolerance, 1e-8).
-  // 1e-8 is far below what matters: on the bunny (20,000 centers) PSNR is
-  // identical to 0.01 dB from 1e-5 to 1e-10, since lambda is rounded to
-  // float32 anyway.
-  double tolerance = 1e-8;
+  // Default 1e-4, chosen by measurement (bunny, uniform random subsets,
+  // C2, float32 lambda): PSNR equal to 0.01 dB to a 1e-8 solve at 5,000
+  // points (68.97 dB; 52 vs 126 iterations) and 20,000 points (81.87 dB; 58
+  // vs 227 iterations); 3e-4 loses 0.01 dB, 1e-3 0.04 dB at 20,000. LDL^T
+  // solves are exact regardless.
+  double tolerance = 1e-4;
   int max_iterations = 0;        // CG; 0 = 10 * M
   // Above this many centers kAuto uses CG + incomplete Cholesky: on the
-  // bunny CG-IC already beats LDL^T at 10,000 centers (fit report figures).
-  size_t auto_ldlt_max_centers = 6000;
+  // bunny (uniform random subsets) CG at the default tolerance is 4x to 6x
+  // faster than LDL^T from 2,000 to 6,000 centers with the same PSNR to
+  // 0.01 dB (56.25, 61.37, 64.67 dB at 1,000, 2,000, 3,000 points).
+  size_t auto_ldlt_max_centers = 1000;
   // Optional CG starting point (a warm start, e.g. from a coarser level's
   // solution mapped onto these centers); empty or one value per center.
   std::span<const double> initial_guess = {};
+  // Threads for assembly and the CG matrix products (0 = hardware
+  // concurrency). lambda is bit-identical for any value: work is split by
+  // fixed row blocks and every sum keeps its order.
+  int threads = 0;
 };
 
 struct FitReport {
@@ -64,6 +72,8 @@ struct FitReport {
   double factor_seconds = 0;     // LDL^T factorization or preconditioner setup
   int iterations = 0;            // CG iterations; 0 for direct solves
   double min_pivot = 0;          // LDL^T: smallest D_ii / largest D_ii; 0 for CG
+  double ic_shift = 0;           // cg-ichol: diagonal shift the IC(0) factor needed
+  int threads = 1;               // threads used (the result does not depend on it)
   std::string solver;            // "ldlt-amd", "cg-ichol", "cg-jacobi"
 };
 
@@ -71,8 +81,9 @@ struct FitReport {
 // kInvalidArgument: sizes differ, sigma not finite/positive, non-finite
 //   input, an unknown kernel, or two coincident centers (named by index:
 //   deduplicate first; coincident centers make Phi singular).
-// kNumericalFailure: the factorization found a non-positive pivot (Phi not
-//   SPD, e.g. near-duplicate centers), CG did not converge, or the residual
+// kNumericalFailure: two centers nearer than 1e-7 sigma (named by index:
+//   Phi is numerically singular), the factorization found a non-positive
+//   pivot (Phi not SPD), CG broke down or did not converge, or the residual
 //   is not small; the message gives the figure. Never returns garbage.
 // `report` may be null.
 Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,

@@ -21,9 +21,11 @@
 // RecommendedSupportSize (support_size.h) and epsilon is relative to the
 // median curvature, so scaling the input by s (and the curvatures by 1/s)
 // keeps the same removal order up to floating-point ties.
-// Memory: about 90 bytes per point besides the input and the result, plus
+// Memory: about 100 bytes per point besides the input and the result, plus
 // 4 * (mean N_i) per point for stored neighbour lists up to
 // max_neighbour_list_bytes; automatic alpha runs twice, serially.
+// Time: about 2 microseconds of CPU per removal on the bunny at alpha = 1,
+// neighbour search included (BENCHMARKS.md, Timings).
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
@@ -78,6 +80,23 @@ struct SubsampleOptions {
   // slower per removal, O(n) memory): large alpha on large inputs (alpha 3.7
   // at a 1% target holds ~230 neighbours per point: 9 GB at 10M points).
   uint64_t max_neighbour_list_bytes = uint64_t{1} << 30;
+  // Two levels, used when alpha > 2, or alpha > 1 and the lists at sigma
+  // would exceed max_neighbour_list_bytes (never with an explicit sigma):
+  // first the run at
+  // alpha = 1 down to its minimal density M_1 (the automatic-alpha probe,
+  // reused), then eq. 9 at sigma over those M_1 survivors, costs computed
+  // afresh on them; the survivors are far fewer (M_1 ~ n / 8 on scans), so
+  // the second level's lists are ~8x smaller. Removal order and costs are
+  // level one's then level two's (second_level_begin); costs fall within
+  // each level, not across the boundary. When M_1 <= the target, one level
+  // at sigma. Nesting holds for fixed options as for one level. On the bunny
+  // at the encoder's settings (subsample_bench --two-level-table, forced by a
+  // 3 MB budget) PSNR differs from one level by +0.47, +0.28, -0.37, -0.49 dB
+  // at 360, 1000, 2000, 3000 points (alpha 3.73, 2.24, 1.58, 1.29), and it
+  // is 3-8x faster: hence above alpha 2, and wherever one level would not
+  // fit (at 10M points to 1%, ~9 GB of lists).
+  // false: one level (grid enumeration when over budget).
+  bool two_level = true;
 };
 
 struct SubsampleResult {
@@ -88,11 +107,17 @@ struct SubsampleResult {
   std::vector<uint32_t> kept;           // indices into the input, ascending
   std::vector<uint32_t> removal_order;  // removed indices, first removed first
   std::vector<double> removal_cost;     // c of each removal; non-increasing
+                                        // within each level
+  // removal_order[second_level_begin..] were removed at sigma over level
+  // one's survivors (SubsampleOptions::two_level); removal_order.size() when
+  // the run had one level.
+  size_t second_level_begin = 0;
   StopReason stop_reason = StopReason::kTargetReached;
   double alpha = 0;    // sigma / RecommendedSupportSize (0 with an explicit sigma)
   double sigma = 0;    // the support radius used, input units
   double epsilon = 0;  // the epsilon used, 1/length of the input
-  // Median of N_i over the input before any removal (calibration of sigma_rec).
+  // Median of N_i over the input before any removal (calibration of sigma_rec);
+  // at alpha = 1 for a two-level run.
   uint32_t median_initial_count = 0;
 };
 

@@ -1,0 +1,47 @@
+// spec §10.12: the decoder-side prediction of the lossless mode. Internal to
+// csrbf_coef.
+//
+// The decoder knows every center and every target of the fit before COEF
+// (spec §5.3), so it can run a few iterations of a solve of Phi lambda = d
+// itself; the coder then codes each coefficient as the difference between
+// its bits and the prediction's bits (spec §10.3.3). Every floating-point
+// operation here is binary64, in the order spec §10.12 lists, without FMA
+// (-ffp-contract=off), so an independent decoder reproduces the prediction
+// bit for bit; only the neighbour search (a sorted grid) is free.
+#ifndef CSRBF_CODEC_COEF_COEF_PREDICTION_H_
+#define CSRBF_CODEC_COEF_COEF_PREDICTION_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "csrbf/coefficient_coder.h"
+#include "csrbf/status.h"
+
+namespace csrbf {
+
+// spec §10.12.4: the prediction may use at most this many neighbour pairs per
+// payload byte, which bounds its memory (12 bytes per pair) and work, and a
+// predicted payload holds at least one byte per 4 coefficients (~150 bytes
+// of working memory each): together < 2048 bytes per payload byte (§11.3).
+inline constexpr uint64_t kPredictionPairsPerByte = 48;
+inline constexpr uint64_t kPredictionCoefficientsPerByte = 4;
+// spec §10.2: the largest iteration count a stream may ask for.
+inline constexpr int kMaxPredictionIterations = 32;
+
+// spec §10.12.2: phi(rho) of `kernel` for 0 <= rho < 1, in the specified
+// operation order.
+double PredictionKernel(Kernel kernel, double rho);
+
+// The 2N predicted binary32 values in **interleaved order** (spec §10.1):
+// `iterations` (1..kMaxPredictionIterations) iterations of the
+// SGS-preconditioned conjugate gradient of spec §10.12.3 from lambda = 0.
+// Preconditions: g.complete(n). Errors: kLimitExceeded when the neighbour
+// pairs exceed `max_pairs` (checked while they are found, before they are
+// all stored). `pairs` (may be null) receives the number of pairs.
+Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
+                                               int iterations, uint64_t max_pairs,
+                                               uint64_t* pairs = nullptr);
+
+}  // namespace csrbf
+
+#endif  // CSRBF_CODEC_COEF_COEF_PREDICTION_H_

@@ -1,0 +1,155 @@
+// The predicted NORM scheme (spec §9.4): exact neighbour rows, the residual
+// grid M(B, F), the angular bound sqrt(2) / M for every B and F, flips, and
+// argument checks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <utility>
+
+#include "codec/geom/normal_neighbours.h"
+#include "csrbf/normal_coder.h"
+#include "tests/codec/shapes.h"
+#include "tests/codec/test_seed.h"
+
+namespace csrbf {
+namespace {
+
+double Angle(const Vec3& a, const Vec3& b) { return std::atan2(Norm(Cross(a, b)), Dot(a, b)); }
+
+// spec §9.4.1 by definition: all pairs, (d, j) order.
+std::vector<uint32_t> BruteRows(const std::vector<Vec3>& p, int k) {
+  std::vector<uint32_t> out(p.size() * k, geom::kNoNeighbour);
+  for (size_t i = 0; i < p.size(); ++i) {
+    std::vector<std::pair<double, uint32_t>> c;
+    for (size_t j = 0; j < p.size(); ++j) {
+      if (j == i) continue;
+      const double dx = p[i].x - p[j].x, dy = p[i].y - p[j].y, dz = p[i].z - p[j].z;
+      c.push_back({(dx * dx + dy * dy) + dz * dz, uint32_t(j)});
+    }
+    const size_t kk = std::min<size_t>(k, c.size());
+    std::partial_sort(c.begin(), c.begin() + kk, c.end());
+    for (size_t r = 0; r < kk; ++r) out[i * k + r] = c[r].second;
+  }
+  return out;
+}
+
+TEST(NormalNeighboursTest, EqualsBruteForceWithTiesAndSmallSets) {
+  std::mt19937_64 rng(testing::TestSeed());
+  for (int trial = 0; trial < 12; ++trial) {
+    const size_t n = trial < 4 ? trial + 1 : 50 + 200 * (trial % 4);
+    std::vector<Vec3> p;
+    // Small integer grids make many equal distances; trial 11 is continuous.
+    std::uniform_int_distribution<int> cell(0, trial % 2 ? 7 : 40);
+    std::normal_distribution<double> g;
+    for (size_t i = 0; i < n; ++i) {
+      if (trial == 11) {
+        p.push_back({g(rng), g(rng), 0.01 * g(rng)});
+      } else {
+        p.push_back({double(cell(rng)), double(cell(rng)), double(cell(rng))});
+      }
+    }
+    for (int k : {1, 6, 8}) {
+      ASSERT_EQ(geom::NearestNeighbours(p, k), BruteRows(p, k)) << "trial " << trial << " k " << k;
+    }
+  }
+}
+
+TEST(PredictedNormalsTest, GridSizes) {
+  EXPECT_EQ(PredictedGridSize(8, 0), 254u);
+  EXPECT_EQ(PredictedGridSize(8, 1), 277u);
+  EXPECT_EQ(PredictedGridSize(2, 0), 2u);
+  EXPECT_EQ(PredictedGridSize(16, 0), 65534u);
+  EXPECT_EQ(PredictedGridSize(16, 7), 120190u);
+  for (int b = 2; b <= 16; ++b)
+    for (int f = 1; f <= kMaxNormalFine; ++f) EXPECT_GE(PredictedGridSize(b, f), PredictedGridSize(b, f - 1));
+}
+
+// Every N in 4..16 and the fine steps: bit-exact round trip, unit length and
+// the bound sqrt(2) / M on a noisy sphere (noise makes residuals of every size;
+// a quarter of the normals point inwards, which needs FLIP).
+TEST(PredictedNormalsTest, EveryBitsAndFineWithinBound) {
+  const testing::Oriented o = testing::Sphere(1500, testing::TestSeed());
+  std::mt19937_64 rng(testing::TestSeed() + 1);
+  std::normal_distribution<double> g(0, 0.05);
+  std::vector<Vec3> nrm = o.normals;
+  for (size_t i = 0; i < nrm.size(); ++i) {
+    nrm[i] = nrm[i] + Vec3{g(rng), g(rng), g(rng)};
+    if (i % 4 == 3) nrm[i] = -1.0 * nrm[i];
+  }
+  for (int bits = 4; bits <= 16; ++bits) {
+    for (int fine : {0, 3, kMaxNormalFine}) {
+      std::vector<Vec3> enc_decoded;
+      Result<Bytes> coded = EncodeNormals(NormalScheme::kPredicted, bits, o.points, nrm, &enc_decoded, fine);
+      ASSERT_TRUE(coded.ok()) << coded.status().ToString();
+      Result<std::vector<Vec3>> got = DecodeNormals(NormalScheme::kPredicted, bits, o.points, *coded, 0);
+      ASSERT_TRUE(got.ok()) << got.status().ToString();
+      ASSERT_EQ(*got, enc_decoded);
+      double mean = 0, max = 0;
+      for (size_t i = 0; i < nrm.size(); ++i) {
+        ASSERT_NEAR(Norm((*got)[i]), 1.0, 4e-16);
+        const double a = Angle(nrm[i], (*got)[i]);
+        mean += a / nrm.size();
+        max = std::max(max, a);
+      }
+      EXPECT_LE(max, PredictedErrorBound(bits, fine) * 1.001 + 1e-12) << bits << " " << fine;
+      if (fine == 0) {
+        std::printf("predicted bits %2d: %.2f bits/normal, mean %.5f deg, max %.5f deg, bound %.5f deg\n",
+                    bits, coded->size() * 8.0 / nrm.size(), mean * 180 / M_PI, max * 180 / M_PI,
+                    PredictedErrorBound(bits, 0) * 180 / M_PI);
+      }
+    }
+  }
+}
+
+TEST(PredictedNormalsTest, FinerStepsLowerTheError) {
+  const testing::Oriented o = testing::Torus(2000, testing::TestSeed());
+  double last = 1e9;
+  for (int fine = 0; fine <= kMaxNormalFine; ++fine) {
+    std::vector<Vec3> dec;
+    ASSERT_TRUE(EncodeNormals(NormalScheme::kPredicted, 8, o.points, o.normals, &dec, fine).ok());
+    double mean = 0;
+    for (size_t i = 0; i < dec.size(); ++i) mean += Angle(o.normals[i], dec[i]) / dec.size();
+    EXPECT_LT(mean, last) << fine;
+    last = mean;
+  }
+}
+
+TEST(PredictedNormalsTest, ArgumentChecks) {
+  const std::vector<Vec3> pos = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<Vec3> nrm = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  EXPECT_EQ(EncodeNormals(NormalScheme::kPredicted, 8, pos, nrm, nullptr, 8).status().code(),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(EncodeNormals(NormalScheme::kPredicted, 8, pos, nrm, nullptr, -1).status().code(),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(EncodeNormals(NormalScheme::kOctahedral, 8, pos, nrm, nullptr, 1).status().code(),
+            ErrorCode::kInvalidArgument);
+  std::vector<Vec3> bad = pos;
+  bad[1].y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(EncodeNormals(NormalScheme::kPredicted, 8, bad, nrm, nullptr).status().code(),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(DecodeNormals(NormalScheme::kPredicted, 8, bad, Bytes(8, 0), 0).status().code(),
+            ErrorCode::kInvalidArgument);
+}
+
+// Every valid prefix decodes; the all-0xFF payload decodes large residuals
+// that must be rejected (|r| > M) or fail as a truncation, never crash.
+TEST(PredictedNormalsTest, HostilePayloads) {
+  const testing::Oriented o = testing::Torus(64, testing::TestSeed());
+  for (int bits : {2, 4, 16}) {
+    for (uint8_t fill : {uint8_t{0x00}, uint8_t{0x7F}, uint8_t{0xFE}}) {
+      Result<std::vector<Vec3>> r = DecodeNormals(NormalScheme::kPredicted, bits, o.points, Bytes(40, fill), 0);
+      if (r.ok()) {
+        for (const Vec3& v : *r) ASSERT_NEAR(Norm(v), 1.0, 1e-15);
+      } else {
+        ASSERT_TRUE(r.status().code() == ErrorCode::kCorrupt || r.status().code() == ErrorCode::kTruncated);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace csrbf
