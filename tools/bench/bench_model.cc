@@ -117,9 +117,11 @@ std::vector<uint32_t> RandomSubset(uint32_t n, uint32_t count, uint32_t seed) {
 }
 
 EncodeRow EncodeSubset(const Model& m, std::span<const uint32_t> kept,
-                       const EncodeOptions& options) {
+                       const EncodeOptions& options,
+                       const encode_internal::Selection* selection) {
   EncodeRow row;
-  auto out = encode_internal::EncodeKept(m.positions, m.normals, kept, options, &row.report);
+  auto out =
+      encode_internal::EncodeKept(m.positions, m.normals, kept, options, &row.report, selection);
   if (!out.ok()) {
     row.error = out.status().ToString();
     return row;

@@ -18,6 +18,10 @@
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
+namespace csrbf::encode_internal {
+struct Selection;
+}  // namespace csrbf::encode_internal
+
 namespace csrbf::bench {
 
 struct Model {
@@ -69,8 +73,11 @@ struct EncodeRow {
 
 // Encodes m.positions[kept] with `options` through EncodeKept. Quality is
 // measured against all of m's points (between-centers figure included).
+// With the encoder's `selection` (its MPU surface), the kept points are
+// smoothed as Encode smooths them; without, they are coded as they are.
 EncodeRow EncodeSubset(const Model& m, std::span<const uint32_t> kept,
-                       const EncodeOptions& options);
+                       const EncodeOptions& options,
+                       const encode_internal::Selection* selection = nullptr);
 
 // Encodes points that are not a subset of the model (decimated meshes,
 // Draco-decoded points) with EncodeKept, then measures the decoded file

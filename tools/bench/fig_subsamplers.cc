@@ -41,20 +41,6 @@ Result<encode_internal::Selection> ModelSelection(const Model& m) {
   return sel;
 }
 
-// EncodeSubset through the selection, so that smoothing applies as in Encode.
-EncodeRow EncodeOurs(const Model& m, std::span<const uint32_t> kept, const EncodeOptions& o,
-                     const encode_internal::Selection& sel) {
-  EncodeRow row;
-  auto out = encode_internal::EncodeKept(m.positions, m.normals, kept, o, &row.report, &sel);
-  if (!out.ok()) {
-    row.error = out.status().ToString();
-    return row;
-  }
-  row.file = std::move(*out);
-  row.ok = true;
-  return row;
-}
-
 }  // namespace
 
 Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchConfig& c,
@@ -89,7 +75,7 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
       continue;
     }
     for (uint32_t count : counts)
-      AddRow(&t, &s, name, count, EncodeOurs(m, KeptAt(*ladder, count), o, sel), ladder->seconds);
+      AddRow(&t, &s, name, count, EncodeSubset(m, KeptAt(*ladder, count), o, &sel), ladder->seconds);
     plot.Add(std::move(s));
   }
   {
@@ -110,8 +96,8 @@ Status RunSubsamplers(const Model& m, const std::string& mesh_path, const BenchC
         t.AddRow({name, std::to_string(count), "", "failed: " + kept.status().ToString()});
         continue;
       }
-      AddRow(&t, &s, name, count, EncodeOurs(m, *kept, o, sel), secs);
-      AddRow(&t, &s_raw, raw_name, count, EncodeOurs(m, *kept, raw, sel), secs);
+      AddRow(&t, &s, name, count, EncodeSubset(m, *kept, o, &sel), secs);
+      AddRow(&t, &s_raw, raw_name, count, EncodeSubset(m, *kept, raw, &sel), secs);
     }
     plot.Add(std::move(s));
     plot.Add(std::move(s_raw));

@@ -69,10 +69,7 @@ Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfi
     auto kept = encode_internal::SelectPoints(sel, o, k, &sel_rep);
     EncodeRow ours;
     if (kept.ok()) {
-      auto out = encode_internal::EncodeKept(m.positions, m.normals, *kept, o, &ours.report, &sel);
-      ours.ok = out.ok();
-      if (out.ok()) ours.file = std::move(*out);
-      else ours.error = out.status().ToString();
+      ours = EncodeSubset(m, *kept, o, &sel);
     } else {
       ours.error = kept.status().ToString();
     }
