@@ -104,15 +104,10 @@ Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<co
   for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
   if (opt.progress) opt.progress("curvature", 0.0);
   auto t0 = Clock::now();
-  // EstimateCurvatures' own steps, keeping the implicit for SmoothKept.
-  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(s.normalized, unit, MpuOptions()));
-  std::vector<PrincipalCurvatures> k(s.normalized.size());
-  for (size_t i = 0; i < k.size(); ++i) {
-    const ImplicitJet jet = mpu.Evaluate(s.normalized[i]);
-    Result<PrincipalCurvatures> ki = CurvaturesFromJet(jet.gradient, jet.hessian);
-    if (ki.ok()) k[i] = *ki;  // else (0, 0), as EstimateCurvatures documents
-  }
-  s.max_curvature = MaxAbsCurvatures(k);
+  // EstimateCurvatures in two steps, keeping the implicit for SmoothKept.
+  const MpuOptions mpu_options;
+  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(s.normalized, unit, mpu_options));
+  s.max_curvature = MaxAbsCurvatures(CurvaturesOf(mpu, s.normalized, mpu_options.threads));
   s.surface = std::make_shared<const MpuImplicit>(std::move(mpu));
   rep->t_curvature = Since(t0);
   return s;

@@ -290,13 +290,8 @@ ImplicitJet MpuImplicit::Evaluate(const Vec3& x_in) const {
   return jet;
 }
 
-Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
-                                                            std::span<const Vec3> normals,
-                                                            const MpuOptions& options) {
-  if (options.threads < 1 || options.threads > 256) {
-    return Status(ErrorCode::kInvalidArgument, "MPU: threads must be in 1..256");
-  }
-  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(points, normals, options));
+std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& mpu,
+                                              std::span<const Vec3> points, int threads_wanted) {
   std::vector<PrincipalCurvatures> out(points.size());
   auto work = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
@@ -305,7 +300,7 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
       if (k.ok()) out[i] = *k;  // else (0, 0), as documented
     }
   };
-  const size_t threads = std::min<size_t>(static_cast<size_t>(options.threads),
+  const size_t threads = std::min<size_t>(static_cast<size_t>(std::clamp(threads_wanted, 1, 256)),
                                           std::max<size_t>(1, points.size() / 4096));
   if (threads <= 1) {
     work(0, points.size());
@@ -321,6 +316,16 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
   work(0, std::min(points.size(), chunk));
   for (std::thread& th : pool) th.join();
   return out;
+}
+
+Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
+                                                            std::span<const Vec3> normals,
+                                                            const MpuOptions& options) {
+  if (options.threads < 1 || options.threads > 256) {
+    return Status(ErrorCode::kInvalidArgument, "MPU: threads must be in 1..256");
+  }
+  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(points, normals, options));
+  return CurvaturesOf(mpu, points, options.threads);
 }
 
 }  // namespace csrbf

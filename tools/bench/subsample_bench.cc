@@ -10,14 +10,16 @@
 //                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
-//   subsample_bench --scale N [PCT]  the encoder on N generated torus points
-//                                    to PCT % (default 1): stage times, peak RSS
+//
+// One size of the scaling run alone (the encoder on N generated torus points
+// to PCT %; prints the scaling section's raw line of stage times, see
+// tools/bench/scaling.cc; peak RSS with /usr/bin/time -v):
+//   csrbf-bench --scaling-child N PCT
 //
 // The fit follows the reference figures: Wendland C2, sigma = 2 x mean
 // distance to the 10th nearest neighbour of the subset (beta = 1.5 with
 // support_size.h's rule), delta = DefaultDelta, LDL^T below 60k centers.
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -30,7 +32,6 @@
 
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/curvature.h"
-#include "csrbf/encoder.h"
 #include "csrbf/implicit.h"
 #include "csrbf/offsurface.h"
 #include "csrbf/ply.h"
@@ -281,48 +282,6 @@ int CurvatureStats() {
   return 0;
 }
 
-long PeakRssMiB() {
-  struct rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024;
-}
-
-// The encoder (defaults, quality off) on n points of csrbf-bench's scaling
-// torus (R = 1, r = 0.35, the same quasi-random sequence as
-// tools/bench/bench_model.cc), to `percent` % of the points: the scaling
-// section's child, runnable alone. Prints stage times and peak RSS.
-int Scale(size_t n, int percent) {
-  constexpr double kTwoPi = 6.283185307179586;
-  auto frac = [](double x) { return x - std::floor(x); };
-  std::vector<Vec3> p, nn;
-  p.reserve(n);
-  nn.reserve(n);
-  const double big_r = 1.0, r = 0.35;
-  for (uint64_t i = 0; p.size() < n; ++i) {
-    const double u = kTwoPi * frac(0.5 + double(i) * 0.6180339887498949);
-    const double v = kTwoPi * frac(0.5 + double(i) * 0.7548776662466927);
-    if (frac(double(i) * 0.5698402909980532) > (big_r + r * std::cos(v)) / (big_r + r)) continue;
-    const double rho = big_r + r * std::cos(v);
-    p.push_back({rho * std::cos(u), rho * std::sin(u), r * std::sin(v)});
-    nn.push_back({std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)});
-  }
-  std::printf("generated %zu torus points, peak RSS %ld MiB\n", n, PeakRssMiB());
-  EncodeOptions o;
-  o.target_ratio = percent / 100.0;
-  o.measure_quality = false;
-  EncodeReport rep;
-  auto out = Encode(p, nn, o, &rep);
-  if (!out.ok()) {
-    std::printf("encode: %s\n", out.status().ToString().c_str());
-    return 1;
-  }
-  std::printf("encode to %d%%: %u points kept (%s), %zu bytes; total %.1f s = curvature %.1f + "
-              "subsample %.1f + fit %.1f + rest; peak RSS %ld MiB\n",
-              percent, rep.points, rep.stop_reason.c_str(), out->size(), rep.t_total,
-              rep.t_curvature, rep.t_subsample, rep.t_fit, PeakRssMiB());
-  return 0;
-}
-
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -422,10 +381,6 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
-  }
-  if (argc >= 3 && std::strcmp(argv[1], "--scale") == 0) {
-    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines as they come
-    return csrbf::Scale(std::strtoull(argv[2], nullptr, 10), argc >= 4 ? std::atoi(argv[3]) : 1);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

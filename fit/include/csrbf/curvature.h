@@ -104,6 +104,13 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
                                                             std::span<const Vec3> normals,
                                                             const MpuOptions& options);
 
+// The principal curvatures of an already built MPU implicit at `points`, on
+// `threads` threads (1..256; the result does not depend on it): the second
+// half of EstimateCurvatures, for callers that keep the implicit (the encoder
+// smooths its kept points onto it). A vanishing gradient gives (0, 0).
+std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& implicit,
+                                              std::span<const Vec3> points, int threads = 1);
+
 // max(|k1|, |k2|) of each element: what Subsample() takes.
 std::vector<double> MaxAbsCurvatures(std::span<const PrincipalCurvatures> curvatures);
 
