@@ -16,7 +16,7 @@ packages=(
   libbenchmark-dev    # throughput benchmarks
   libdraco-dev draco  # the point-cloud baseline the benchmarks compare against
   clang-14 libclang-rt-14-dev  # libFuzzer targets and sanitizer builds
-  xz-utils p7zip-full # general-purpose baselines for the coefficient benchmark
+  xz-utils p7zip-full fpzip-utils # general-purpose and float baselines for the coefficient benchmark
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
 )

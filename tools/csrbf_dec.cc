@@ -100,12 +100,8 @@ int Run(int argc, char** argv) {
       verbose = true;
     } else if (a == "--json") {
       json = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      args.Usage("unknown option " + a);
-    } else if (input.empty()) {
-      input = a;
     } else {
-      args.Usage("more than one input file");
+      args.Operand(a, &input, "more than one input file");
     }
   }
   if (input.empty()) args.Usage("no input file");

@@ -179,12 +179,8 @@ int Run(int argc, char** argv) {
       coef_spec = args.Value();
     } else if (a == "--ppm-order") {
       ppm_order = int(args.Integer(0, kSpecMaxPpmOrder));
-    } else if (a.size() > 1 && a[0] == '-') {
-      args.Usage("unknown option " + a);
-    } else if (input.empty()) {
-      input = a;
     } else {
-      args.Usage("more than one input (did you forget -o?)");
+      args.Operand(a, &input, "more than one input (did you forget -o?)");
     }
   }
   if (input.empty()) args.Usage("no input (a .ply file, -, or builtin:torus)");

@@ -94,12 +94,8 @@ int Run(int argc, char** argv) {
       json = true;
     } else if (a == "--psnr") {
       original = args.Value();
-    } else if (a.size() > 1 && a[0] == '-') {
-      args.Usage("unknown option " + a);
-    } else if (input.empty()) {
-      input = a;
     } else {
-      args.Usage("more than one input file");
+      args.Operand(a, &input, "more than one input file");
     }
   }
   if (input.empty()) args.Usage("no input file");

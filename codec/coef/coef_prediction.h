@@ -21,8 +21,9 @@ namespace csrbf {
 
 // spec §10.12.4: the prediction may use at most this many neighbour pairs per
 // payload byte, which bounds its memory (12 bytes per pair) and work, and a
-// predicted payload holds at least one byte per 4 coefficients (~150 bytes
-// of working memory each): together < 2048 bytes per payload byte (§11.3).
+// predicted payload holds at least one byte per 4 coefficients (~220 bytes
+// of working memory each): together < 1,500 bytes per payload byte, below
+// the 2048 of §11.3.
 inline constexpr uint64_t kPredictionPairsPerByte = 48;
 inline constexpr uint64_t kPredictionCoefficientsPerByte = 4;
 // spec §10.2: the largest iteration count a stream may ask for.
@@ -34,13 +35,16 @@ double PredictionKernel(Kernel kernel, double rho);
 
 // The 2N predicted binary32 values in **interleaved order** (spec §10.1):
 // `iterations` (1..kMaxPredictionIterations) iterations of the
-// SGS-preconditioned conjugate gradient of spec §10.12.3 from lambda = 0.
+// conjugate gradient of spec §10.12.3 (preconditioned by block symmetric SOR
+// over the {center, partner} pairs) from lambda = 0.
 // Preconditions: g.complete(n). Errors: kLimitExceeded when the neighbour
 // pairs exceed `max_pairs` (checked while they are found, before they are
 // all stored). `pairs` (may be null) receives the number of pairs.
+// `dense_grid` = false forces the sorted-array neighbour search that sparse
+// sets use; it finds the same pairs (tests compare the two).
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,
-                                               uint64_t* pairs = nullptr);
+                                               uint64_t* pairs = nullptr, bool dense_grid = true);
 
 }  // namespace csrbf
 

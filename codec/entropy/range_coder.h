@@ -64,7 +64,22 @@ class RangeEncoder {
   // checked in release): 1 <= size, start + size <= total <= kMaxRangeTotal.
   void EncodeRange(uint32_t start, uint32_t size, uint32_t total);
   // Codes `bit` (0 or 1) with `model` and updates the model (spec §6.4).
-  void EncodeBit(BinaryModel& model, int bit);
+  void EncodeBit(BinaryModel& model, int bit) {
+    EncodeBitP0(model.p0(), bit);
+    model.Update(bit);
+  }
+  // The §6.4 binary decision with P(0) = p0 / 2^15, p0 in [1, 2^15 - 1], no
+  // model update (the counting models of §8.3.4 supply their own p0).
+  void EncodeBitP0(uint32_t p0, int bit) {
+    const uint32_t bound = (range_ >> kBinaryProbBits) * p0;
+    if (bit == 0) {
+      range_ = bound;
+    } else {
+      low_ += bound;
+      range_ -= bound;
+    }
+    Renormalize();
+  }
   // Codes `symbol` < model.alphabet_size() and updates the model (spec §6.3).
   void EncodeSymbol(FrequencyModel& model, uint32_t symbol);
   // Codes the low `nbits` bits of `value` uniformly, most significant first,
@@ -109,7 +124,27 @@ class RangeDecoder {
   // in a corrupt stream) sets the corrupt flag and is returned as total - 1.
   uint32_t DecodeFreq(uint32_t total);
   void ConsumeRange(uint32_t start, uint32_t size);
-  int DecodeBit(BinaryModel& model);
+  int DecodeBit(BinaryModel& model) {
+    const int bit = DecodeBitP0(model.p0());
+    model.Update(bit);
+    return bit;
+  }
+  // Inverse of RangeEncoder::EncodeBitP0 (inline: the hot path of every
+  // geometry stream).
+  int DecodeBitP0(uint32_t p0) {
+    const uint32_t bound = (range_ >> kBinaryProbBits) * p0;
+    int bit;
+    if (code_ < bound) {
+      range_ = bound;
+      bit = 0;
+    } else {
+      code_ -= bound;
+      range_ -= bound;
+      bit = 1;
+    }
+    Renormalize();
+    return bit;
+  }
   uint32_t DecodeSymbol(FrequencyModel& model);
   uint32_t DecodeBits(int nbits);
 

@@ -32,22 +32,6 @@ void RangeDecoder::ConsumeRange(uint32_t start, uint32_t size) {
   Renormalize();
 }
 
-int RangeDecoder::DecodeBit(BinaryModel& model) {
-  const uint32_t bound = (range_ >> kBinaryProbBits) * model.p0();
-  int bit;
-  if (code_ < bound) {
-    range_ = bound;
-    bit = 0;
-  } else {
-    code_ -= bound;
-    range_ -= bound;
-    bit = 1;
-  }
-  model.Update(bit);
-  Renormalize();
-  return bit;
-}
-
 uint32_t RangeDecoder::DecodeSymbol(FrequencyModel& model) {
   const uint32_t value = DecodeFreq(model.total());
   uint32_t start = 0;

@@ -35,18 +35,6 @@ void RangeEncoder::EncodeRange(uint32_t start, uint32_t size, uint32_t total) {
   Renormalize();
 }
 
-void RangeEncoder::EncodeBit(BinaryModel& model, int bit) {
-  const uint32_t bound = (range_ >> kBinaryProbBits) * model.p0();
-  if (bit == 0) {
-    range_ = bound;
-  } else {
-    low_ += bound;
-    range_ -= bound;
-  }
-  model.Update(bit);
-  Renormalize();
-}
-
 void RangeEncoder::EncodeSymbol(FrequencyModel& model, uint32_t symbol) {
   EncodeRange(model.CumFreq(symbol), model.freq(symbol), model.total());
   model.Update(symbol);

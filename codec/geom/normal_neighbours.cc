@@ -1,8 +1,11 @@
-// spec §9.4.1: exact k nearest neighbours through a bucketed kd-tree.
+// spec §9.4.1: exact k nearest neighbours: the entry point, and the bucketed
+// kd-tree used when the uniform grid (normal_grid.cc) does not fit the set.
 #include "codec/geom/normal_neighbours.h"
 
 #include <algorithm>
 #include <limits>
+
+#include "codec/geom/knn_best.h"
 
 namespace csrbf::geom {
 namespace {
@@ -39,50 +42,7 @@ double BoxGap2(const double* alo, const double* ahi, const double* blo, const do
   return d;
 }
 
-// The k best so far by (d, j), kept unsorted with the position of the worst
-// (a replacement rescans k entries: cheaper than sorted insertion's
-// unpredictable branches); sorted once at the end.
-class Best {
- public:
-  Best(int k, uint32_t self) : k_(k), self_(self) {}
-  double Worst() const { return worst_; }
-  void Consider(uint32_t j, double d) {
-    if (j == self_) return;
-    if (count_ < k_) {
-      e_[count_++] = {d, j};
-      if (count_ == k_) FindWorst();
-      return;
-    }
-    if (!Less({d, j}, e_[worst_pos_])) return;
-    e_[worst_pos_] = {d, j};
-    FindWorst();
-  }
-  void Write(uint32_t* row) {
-    std::sort(e_, e_ + count_, Less);
-    for (int r = 0; r < k_; ++r) row[r] = r < count_ ? e_[r].j : kNoNeighbour;
-  }
-
- private:
-  struct Entry {
-    double d;
-    uint32_t j;
-  };
-  static bool Less(const Entry& a, const Entry& b) { return a.d < b.d || (a.d == b.d && a.j < b.j); }
-  void FindWorst() {
-    int w = 0;
-    for (int r = 1; r < k_; ++r)
-      if (Less(e_[w], e_[r])) w = r;
-    worst_pos_ = w;
-    worst_ = e_[w].d;
-  }
-
-  int k_;
-  uint32_t self_;
-  int count_ = 0;
-  int worst_pos_ = 0;
-  double worst_ = kInf;
-  Entry e_[32];
-};
+using Best = KnnBest;
 
 class Tree {
  public:
@@ -127,7 +87,34 @@ class Tree {
     }
   }
 
+  // One query (the grid search's fallback): the nearer child first, a
+  // subtree skipped only when its box is strictly farther than the k-th best.
+  void Query(const Vec3& p, uint32_t self, int k, uint32_t* row) const {
+    const Point q{{p.x, p.y, p.z}, self};
+    Best best(k, self);
+    Search(0, q, &best);
+    best.Write(row);
+  }
+
  private:
+  void Search(int32_t node, const Point& q, Best* best) const {
+    const Node& n = nodes_[node];
+    if (BoxGap2(q.c, q.c, n.box_lo, n.box_hi) > best->Worst()) return;
+    if (n.left < 0) {
+      Scan(q, n, best);
+      return;
+    }
+    const Node& l = nodes_[n.left];
+    const Node& r = nodes_[n.right];
+    if (BoxGap2(q.c, q.c, l.box_lo, l.box_hi) <= BoxGap2(q.c, q.c, r.box_lo, r.box_hi)) {
+      Search(n.left, q, best);
+      Search(n.right, q, best);
+    } else {
+      Search(n.right, q, best);
+      Search(n.left, q, best);
+    }
+  }
+
   void Scan(const Point& q, const Node& n, Best* best) const {
     for (uint32_t r = n.lo; r < n.hi; ++r) {
       const Point& p = pts_[r];
@@ -190,11 +177,27 @@ class Tree {
 
 }  // namespace
 
-std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k) {
+std::vector<uint32_t> NearestNeighboursKdTree(std::span<const Vec3> positions, int k) {
   std::vector<uint32_t> out(positions.size() * static_cast<size_t>(k), kNoNeighbour);
   if (positions.size() < 2) return out;
   const Tree tree(positions);
   tree.AllQueries(k, out.data());
+  return out;
+}
+
+std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k) {
+  std::vector<uint32_t> out(positions.size() * static_cast<size_t>(k), kNoNeighbour);
+  if (positions.size() < 2) return out;
+  std::vector<uint32_t> unresolved;
+  if (!GridNeighbours(positions, k, out.data(), &unresolved)) {
+    const Tree tree(positions);
+    tree.AllQueries(k, out.data());
+    return out;
+  }
+  if (!unresolved.empty()) {
+    const Tree tree(positions);
+    for (const uint32_t i : unresolved) tree.Query(positions[i], i, k, out.data() + size_t{i} * k);
+  }
   return out;
 }
 

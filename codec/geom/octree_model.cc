@@ -20,6 +20,7 @@ constexpr std::array<uint8_t, 256> kBitsSet = [] {
 // smaller p0 on a tie.
 struct ProbeTable {
   std::array<BinaryModel, 4096> probe;
+  std::array<uint16_t, 4096> p0;
   ProbeTable() {
     std::vector<BinaryModel> candidates;
     for (int bit = 0; bit < 2; ++bit) {
@@ -42,16 +43,20 @@ struct ProbeTable {
         if (dp < dq || (dp == dq && p < q)) best = c;
       }
       probe[t] = candidates[best];
+      p0[t] = static_cast<uint16_t>(probe[t].p0());
     }
   }
 };
 
+const ProbeTable& Probes() {
+  static const ProbeTable table;
+  return table;
+}
+
 }  // namespace
 
-const BinaryModel& ProbeFor(uint32_t p16) {
-  static const ProbeTable table;
-  return table.probe[p16 >> 4];
-}
+const BinaryModel& ProbeFor(uint32_t p16) { return Probes().probe[p16 >> 4]; }
+const uint16_t* ProbeP0Table() { return Probes().p0.data(); }
 
 void LinkChildren(const OctreeLevel& level, OctreeLevel* next) {
   // spec §8.3.1: the face neighbour of a child is a sibling or a child of the

@@ -60,16 +60,16 @@ class CountingBitModel {
 // the probe probability nearest to its own: probes are §6.4 models driven by
 // runs of equal bits (the coder's fast path, no division per bit).
 const BinaryModel& ProbeFor(uint32_t p16);
+// The probes' p0, indexed by p16 >> 4 (4096 entries; what the coders use).
+const uint16_t* ProbeP0Table();
 
-inline void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit) {
-  BinaryModel probe = ProbeFor(m.p16());
-  enc.EncodeBit(probe, bit);
+inline void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit, const uint16_t* probes) {
+  enc.EncodeBitP0(probes[m.p16() >> 4], bit);
   m.Update(bit);
 }
 
-inline int DecodeCountingBit(RangeDecoder& dec, CountingBitModel& m) {
-  BinaryModel probe = ProbeFor(m.p16());
-  const int bit = dec.DecodeBit(probe);
+inline int DecodeCountingBit(RangeDecoder& dec, CountingBitModel& m, const uint16_t* probes) {
+  const int bit = dec.DecodeBitP0(probes[m.p16() >> 4]);
   m.Update(bit);
   return bit;
 }
@@ -117,10 +117,26 @@ inline Neighbourhood GetNeighbourhood(const OctreeLevel& level, size_t node) {
   return nb;
 }
 
+// (s_0, s_1, s_2) -> 64 t_0 + 8 t_1 + t_2 with t the states sorted ascending
+// (spec §8.3.3): a lookup instead of three data-dependent compare-swaps,
+// which mispredicted on every occupancy bit.
+inline constexpr std::array<uint16_t, 512> kSortedPattern = [] {
+  std::array<uint16_t, 512> t{};
+  for (uint32_t i = 0; i < 512; ++i) {
+    uint32_t s[3] = {i >> 6, (i >> 3) & 7, i & 7};
+    if (s[0] > s[1]) std::swap(s[0], s[1]);
+    if (s[1] > s[2]) std::swap(s[1], s[2]);
+    if (s[0] > s[1]) std::swap(s[0], s[1]);
+    t[i] = static_cast<uint16_t>((s[0] * 8 + s[1]) * 8 + s[2]);
+  }
+  return t;
+}();
+
 class OctreeContexts {
  public:
   static constexpr int kOccupancyContexts = 512 * 3 * 8;
-  OctreeContexts() : occupancy_(kOccupancyContexts), direct_(25) {}
+  OctreeContexts() : occupancy_(kOccupancyContexts), direct_(25), probes_(ProbeP0Table()) {}
+  const uint16_t* probes() const { return probes_; }
   // Model of child j of a node with neighbourhood `nb`, whose children below j
   // are `own` (bit i = child i, i < j), `so_far` of them occupied.
   CountingBitModel& Occupancy(const Neighbourhood& nb, uint32_t own, int j, int so_far);
@@ -131,6 +147,7 @@ class OctreeContexts {
  private:
   std::vector<CountingBitModel> occupancy_;
   std::vector<CountingBitModel> direct_;
+  const uint16_t* probes_;
 };
 
 inline CountingBitModel& OctreeContexts::Occupancy(const Neighbourhood& nb, uint32_t own, int j,
@@ -148,10 +165,7 @@ inline CountingBitModel& OctreeContexts::Occupancy(const Neighbourhood& nb, uint
                               : (uint32_t{nb.lower_occupancy[a]} >> (j + (1 << bit))) & 1u;
     s[a] = (toward * 2 + away) * 2 + below;
   }
-  if (s[0] > s[1]) std::swap(s[0], s[1]);
-  if (s[1] > s[2]) std::swap(s[1], s[2]);
-  if (s[0] > s[1]) std::swap(s[0], s[1]);
-  const uint32_t pattern = (s[0] * 8 + s[1]) * 8 + s[2];
+  const uint32_t pattern = kSortedPattern[(s[0] * 8 + s[1]) * 8 + s[2]];
   const uint32_t k = so_far < 2 ? static_cast<uint32_t>(so_far) : 2u;
   return occupancy_[(pattern * 3 + k) * 8 + (so_far == 0 ? static_cast<uint32_t>(j) : 0u)];
 }

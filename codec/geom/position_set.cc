@@ -66,7 +66,7 @@ void EncodeSetPositions(int bits, std::span<const Cell> sorted, RangeEncoder& en
     for (size_t n = 0; n < size; ++n) {
       const Neighbourhood nb = GetNeighbourhood(level, n);
       if (nb.mask == 0 && remaining >= 2) {  // spec §8.3.2 step 2: direct coding
-        EncodeCountingBit(enc, ctx.Direct(remaining), direct[n]);
+        EncodeCountingBit(enc, ctx.Direct(remaining), direct[n], ctx.probes());
         if (direct[n]) {
           const Cell& c = sorted[ranges[n].begin];
           const uint32_t low = (1u << remaining) - 1;
@@ -83,7 +83,7 @@ void EncodeSetPositions(int bits, std::span<const Cell> sorted, RangeEncoder& en
       for (int j = 0; j < 8; ++j) {
         const int occupied = (occ >> j) & 1;
         if (!(j == 7 && so_far == 0)) {
-          EncodeCountingBit(enc, ctx.Occupancy(nb, occ, j, so_far), occupied);
+          EncodeCountingBit(enc, ctx.Occupancy(nb, occ, j, so_far), occupied, ctx.probes());
         }
         if (occupied) {
           ++so_far;
@@ -115,7 +115,7 @@ Status DecodeSetPositions(int bits, uint32_t count, RangeDecoder& dec, std::vect
     for (size_t n = 0; n < size; ++n) {
       const Cell& node = level.cells[n];
       const Neighbourhood nb = GetNeighbourhood(level, n);
-      if (nb.mask == 0 && remaining >= 2 && DecodeCountingBit(dec, ctx.Direct(remaining))) {
+      if (nb.mask == 0 && remaining >= 2 && DecodeCountingBit(dec, ctx.Direct(remaining), ctx.probes())) {
         Cell c;
         c.x = node.x << remaining | dec.DecodeBits(remaining);
         c.y = node.y << remaining | dec.DecodeBits(remaining);
@@ -130,7 +130,7 @@ Status DecodeSetPositions(int bits, uint32_t count, RangeDecoder& dec, std::vect
       for (int j = 0; j < 8; ++j) {
         const int occupied = (j == 7 && so_far == 0)
                                  ? 1
-                                 : DecodeCountingBit(dec, ctx.Occupancy(nb, occ, j, so_far));
+                                 : DecodeCountingBit(dec, ctx.Occupancy(nb, occ, j, so_far), ctx.probes());
         if (occupied) {
           occ |= 1u << j;
           ++so_far;

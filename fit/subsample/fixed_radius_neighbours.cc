@@ -1,9 +1,31 @@
 #include "fit/subsample/fixed_radius_neighbours.h"
 
+#include "fit/subsample/wendland_c2.h"
+
+#include <bit>
+#include <limits>
+
 namespace csrbf::subsample_internal {
 
+double RadiusThreshold(double inv_radius) {
+  // Binary search over the bit patterns of the non-negative doubles, which
+  // are ordered as the values are; f(0) = 0 < 1 and f(+inf) = inf.
+  auto inside = [&](uint64_t bits) { return std::sqrt(std::bit_cast<double>(bits)) * inv_radius < 1.0; };
+  uint64_t lo = 0;                                                         // inside
+  uint64_t hi = std::bit_cast<uint64_t>(std::numeric_limits<double>::infinity());  // outside
+  while (hi - lo > 1) {
+    const uint64_t mid = lo + (hi - lo) / 2;
+    if (inside(mid)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return std::bit_cast<double>(lo);
+}
+
 NeighbourGrid::NeighbourGrid(std::span<const Vec3> points, double radius)
-    : points_(points), r2_(radius * radius), inv_radius_(1.0 / radius) {
+    : inv_radius_(1.0 / radius), d2_max_(RadiusThreshold(1.0 / radius)) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   if (n == 0) return;
   Vec3 lo = points[0], hi = points[0];
@@ -22,76 +44,125 @@ NeighbourGrid::NeighbourGrid(std::span<const Vec3> points, double radius)
   for (int a = 0; a < 3; ++a) {
     while ((hi[a] - lo[a]) / cell + 3 >= axis_cells) cell *= 2;
   }
+  cell_ = cell;
+  origin_ = lo;
   const double inv_cell = 1.0 / cell;
-  keyed_.resize(n);
+  key_.resize(n);
+  uint64_t top[3] = {0, 0, 0};  // the largest coordinate per axis
   for (uint32_t i = 0; i < n; ++i) {
     uint64_t c[3];
     for (int a = 0; a < 3; ++a) {
       c[a] = 1 + static_cast<uint64_t>(std::floor((points[i][a] - lo[a]) * inv_cell));
+      top[a] = std::max(top[a], c[a]);
     }
-    keyed_[i] = {Pack(c[0], c[1], c[2]), i};
+    key_[i] = Pack(c[0], c[1], c[2]);  // by input index for now
   }
-  std::sort(keyed_.begin(), keyed_.end());
+  max_coordinate_ = std::max({top[0], top[1], top[2]});
+  // Slots: the points sorted by (key, input index), by a stable LSD radix
+  // sort of the dense cell number (x * Y + y) * Z + z, which orders as the
+  // packed key does, starting from input order.
+  {
+    const uint64_t ny = top[1] + 1, nz = top[2] + 1;
+    std::vector<uint64_t> dense(n);
+    uint64_t dense_max = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint64_t k = key_[i];
+      dense[i] = ((k >> (2 * kAxisBits)) * ny + ((k >> kAxisBits) & kMask)) * nz + (k & kMask);
+      dense_max = std::max(dense_max, dense[i]);
+    }
+    item_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) item_[i] = i;
+    std::vector<uint32_t> next(n);
+    constexpr int kDigitBits = 11;
+    constexpr size_t kBuckets = size_t{1} << kDigitBits;
+    std::vector<uint32_t> count(kBuckets + 1);
+    const int bits = std::bit_width(dense_max);
+    for (int shift = 0; shift < bits; shift += kDigitBits) {
+      std::fill(count.begin(), count.end(), 0);
+      for (uint32_t i = 0; i < n; ++i) ++count[((dense[item_[i]] >> shift) & (kBuckets - 1)) + 1];
+      for (size_t d = 1; d <= kBuckets; ++d) count[d] += count[d - 1];
+      for (uint32_t i = 0; i < n; ++i) {
+        next[count[(dense[item_[i]] >> shift) & (kBuckets - 1)]++] = item_[i];
+      }
+      item_.swap(next);
+    }
+  }
+  {
+    std::vector<uint64_t> by_input = std::move(key_);
+    key_.resize(n);
+    for (uint32_t s = 0; s < n; ++s) key_[s] = by_input[item_[s]];
+  }
   slot_.resize(n);
+  pos_.resize(n);
   for (uint32_t s = 0; s < n; ++s) {
-    slot_[keyed_[s].second] = s;
-    if (s == 0 || keyed_[s].first != keyed_[s - 1].first) {
-      cells_.push_back(keyed_[s].first);
+    slot_[item_[s]] = s;
+    pos_[s] = points[item_[s]];
+    if (s == 0 || key_[s] != key_[s - 1]) {
+      cells_.push_back(key_[s]);
       cell_start_.push_back(s);
     }
   }
   cell_start_.push_back(n);
 }
 
-NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours) {
+NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours,
+                              int64_t* phi_sums, size_t phi_stride, int frac_bits) {
   const uint32_t n = grid.size();
   NeighbourLists out;
   out.start.resize(static_cast<size_t>(n) + 1);
   if (n == 0) return out;
   out.indices.reserve(static_cast<size_t>(1.1 * mean_neighbours * n) + 16);
-  // Positions in slot (cell) order: the candidate scans below read memory
-  // sequentially instead of jumping through the input.
-  std::vector<Vec3> pos(n);
-  for (uint32_t s = 0; s < n; ++s) pos[s] = grid.points_[grid.keyed_[s].second];
-  const size_t cells = grid.cells_.size();
-  for (size_t c = 0; c < cells; ++c) {
-    const uint64_t key = grid.cells_[c];
-    const uint64_t cx = key >> (2 * NeighbourGrid::kAxisBits);
-    const uint64_t cy = (key >> NeighbourGrid::kAxisBits) & NeighbourGrid::kMask;
-    const uint64_t cz = key & NeighbourGrid::kMask;
-    uint32_t lo[9], hi[9];
-    int ranges = 0;
-    for (uint64_t x = cx - 1; x <= cx + 1; ++x) {
-      for (uint64_t y = cy - 1; y <= cy + 1; ++y) {
-        const uint64_t first = NeighbourGrid::Pack(x, y, cz - 1);
-        const uint64_t last = NeighbourGrid::Pack(x, y, cz + 1);
-        auto a = std::lower_bound(grid.cells_.begin(), grid.cells_.end(), first);
-        auto b = std::upper_bound(a, grid.cells_.end(), last);
-        if (a == b) continue;
-        lo[ranges] = grid.cell_start_[static_cast<size_t>(a - grid.cells_.begin())];
-        hi[ranges] = grid.cell_start_[static_cast<size_t>(b - grid.cells_.begin())];
-        ++ranges;
-      }
-    }
-    for (uint32_t s = grid.cell_start_[c]; s < grid.cell_start_[c + 1]; ++s) {
+  const double d2_max = grid.d2_max_;
+  const double inv_radius = grid.inv_radius_;
+  const double scale = std::ldexp(1.0, frac_bits);
+  const int64_t self_term = PhiFixed(0.0, scale);  // the point itself
+  const Vec3* pos = grid.pos_.data();
+  std::vector<uint32_t> buf;  // one point's neighbours, as slots
+  if (phi_sums) {
+    for (uint32_t s = 0; s < n; ++s) phi_sums[s * phi_stride] = self_term;  // the point itself
+  }
+  grid.ForEachCell([&](size_t, uint32_t first, uint32_t last, const uint32_t* lo,
+                       const uint32_t* hi) {
+    size_t candidates = 0;
+    for (int r = 0; r < 9; ++r) candidates += hi[r] - lo[r];
+    if (buf.size() < candidates) buf.resize(candidates);
+    uint32_t* const b = buf.data();
+    for (uint32_t s = first; s < last; ++s) {
       out.start[s] = out.indices.size();
       const Vec3 ps = pos[s];
-      for (int r = 0; r < ranges; ++r) {
+      // Branch-free: every candidate is written, the count advances only
+      // for the ones inside (RadiusThreshold), s itself excluded. Slot
+      // order: the integer sums do not depend on the order of their terms.
+      size_t w = 0;
+      for (int r = 0; r < 9; ++r) {
         for (uint32_t t = lo[r]; t < hi[r]; ++t) {
-          if (t != s && grid.Within(SquaredDistance(ps, pos[t]))) {
-            out.indices.push_back(grid.keyed_[t].second);
-          }
+          b[w] = t;
+          w += (SquaredDistance(ps, pos[t]) <= d2_max) & (t != s);
         }
       }
-      // Ascending input index, so that the sums do not depend on the grid's
-      // cell layout; then as slots.
-      const auto first = out.indices.begin() + static_cast<std::ptrdiff_t>(out.start[s]);
-      std::sort(first, out.indices.end());
-      for (auto it = first; it != out.indices.end(); ++it) *it = grid.slot_[*it];
+      out.indices.insert(out.indices.end(), b, b + w);
+      if (phi_sums) {
+        // Each pair's term once, added to both ends (the relation and the
+        // term are symmetric, integer addition is order-free): s collects
+        // the terms of its later neighbours and hands each to the neighbour,
+        // whose own scan skips the earlier s.
+        int64_t acc = phi_sums[s * phi_stride];
+        for (size_t e = 0; e < w; ++e) {
+          const uint32_t t = b[e];
+          if (t < s) continue;
+          const int64_t q = PhiFixed(std::sqrt(SquaredDistance(ps, pos[t])) * inv_radius, scale);
+          acc += q;
+          phi_sums[t * phi_stride] += q;
+        }
+        phi_sums[s * phi_stride] = acc;
+      }
     }
-  }
+  });
   out.start[n] = out.indices.size();
-  out.indices.shrink_to_fit();
+  // The reserve is an estimate: give back a large overshoot only (a copy).
+  if (out.indices.capacity() > out.indices.size() + out.indices.size() / 4 + 1024) {
+    out.indices.shrink_to_fit();
+  }
   return out;
 }
 

@@ -1,14 +1,21 @@
 // Prioritized subsampling, eq. 9 (subsample.h; algorithms.md §1 step 4).
 //
 // Neighbour lists within sigma are found once on the original points through a
-// uniform grid (self excluded, it is counted separately); removal walks
-// the removed point's list, skips dead entries and updates the live ones.
-// Distances are recomputed from positions in the same operation order as at
-// initialization, so each neighbour's sum loses exactly the term it gained.
+// uniform grid (self excluded, it is counted separately), and the initial sums
+// with them; removal walks the removed point's list, skips the entries no
+// longer in the winner tree and updates the others. The sums are 64-bit
+// fixed point (subsample.h, "Arithmetic"): integer addition is exact and
+// order-free, so the lists need no order, and each neighbour's sum loses
+// exactly the term it gained (PhiFixed from the same operands): after any
+// removals S_i equals its recomputation over the live points, bit for bit.
+// Every speed-up here (grid, slot order, fused sums, threshold test) keeps
+// the run bit for bit: tests/fit_curvature/subsample_reference_test.cc checks
+// it against a kd-tree + ordered-set implementation on the bunny.
 #include "csrbf/subsample.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -16,11 +23,13 @@
 #include "csrbf/header.h"
 #include "csrbf/support_size.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "fit/subsample/wendland_c2.h"
 #include "fit/subsample/winner_tree.h"
 
 namespace csrbf {
 namespace {
 
+using subsample_internal::PhiFixed;
 using subsample_internal::WinnerTree;
 
 double Median(std::vector<double> v) {
@@ -70,16 +79,6 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
 
 namespace {
 
-// phi_C2 with KernelValue's operations in KernelValue's order (bit-identical),
-// inlined: it runs twice per neighbour pair.
-inline double PhiC2(double r) {
-  if (!(r < 1.0)) return 0.0;
-  const double t = 1.0 - r;
-  const double t2 = t * t;
-  const double t4 = t2 * t2;
-  return t4 * (4.0 * r + 1.0);
-}
-
 // Estimated bytes of stored neighbour lists at this radius.
 double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neighbours) {
   return 4.0 * mean_neighbours * grid.size();
@@ -89,9 +88,8 @@ double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neig
 //
 // Internally the points are numbered by slot (cell order, NeighbourGrid), so
 // that a removal's neighbours, their positions, sums and lists lie close in
-// memory; the winner tree breaks ties by the input index, and every sum adds its
-// terms in ascending input index (stored lists; grid order in grid mode, as
-// before), so the result is the same as in input order, bit for bit.
+// memory; the winner tree breaks ties by the input index and the sums are
+// exact integers, so the result is the same as in input order, bit for bit.
 void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, bool min_density, uint64_t max_list_bytes,
              SubsampleResult* result) {
@@ -101,15 +99,39 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   // O(n) at any alpha. The list size is estimated from a strided sample.
   const double sigma = result->sigma;
   const double inv_sigma = 1.0 / sigma;
+  // Fixed-point sums: subsample.h, "Arithmetic".
+  const int frac_bits = subsample_internal::FixedFracBits(n);
+  const double scale = std::ldexp(1.0, frac_bits);
+  const double unscale = std::ldexp(1.0, -frac_bits);
   std::optional<subsample_internal::NeighbourGrid> grid(std::in_place, points, sigma);
   const double mean_neighbours = subsample_internal::EstimateMeanNeighbours(*grid);
   const bool stored = ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
-  std::vector<uint32_t> item(n);  // slot -> input index
-  for (uint32_t s = 0; s < n; ++s) item[s] = grid->item(s);
+  // What a removal reads and writes of each neighbour, in one place (slot
+  // order): one cache line instead of four arrays.
+  struct PointState {
+    Vec3 p;
+    int64_t sum;     // S_i over the live points, in units of 2^-frac_bits
+    double k;        // K_i
+    uint32_t count;  // N_i over the live points; 0 once removed
+  };
+  std::vector<PointState> state(n);
+  for (uint32_t s = 0; s < n; ++s) {
+    state[s].p = grid->sorted_point(s);
+    state[s].k = result->epsilon + max_abs_curvature[grid->item(s)];
+  }
   subsample_internal::NeighbourLists lists;
+  std::vector<uint32_t> item;  // slot -> input index
   if (stored) {
-    lists = subsample_internal::FindNeighbours(*grid, mean_neighbours);
+    // Also the initial S_i, in place (PointState::sum).
+    static_assert(sizeof(PointState) % sizeof(int64_t) == 0 &&
+                  offsetof(PointState, sum) % sizeof(int64_t) == 0);
+    lists = subsample_internal::FindNeighbours(*grid, mean_neighbours, &state[0].sum,
+                                               sizeof(PointState) / sizeof(int64_t), frac_bits);
+    item = grid->ReleaseItems();
     grid.reset();  // not needed any more: its memory goes back before the run
+  } else {
+    item.resize(n);
+    for (uint32_t s = 0; s < n; ++s) item[s] = grid->item(s);
   }
   auto for_each = [&](uint32_t s, auto&& f) {
     if (stored) {
@@ -120,38 +142,45 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
       grid->ForEach(item[s], [&](uint32_t j) { f(grid->slot(j)); });
     }
   };
-  std::vector<Vec3> pos(n);
-  std::vector<double> k(n);
+  uint32_t max_count = 0;
   for (uint32_t s = 0; s < n; ++s) {
-    pos[s] = points[item[s]];
-    k[s] = result->epsilon + max_abs_curvature[item[s]];
-  }
-  std::vector<uint32_t> count(n);
-  std::vector<double> sum(n);
-  for (uint32_t s = 0; s < n; ++s) {
-    double acc = 1.0;  // phi(0): the point itself
-    uint32_t c = 1;
-    const Vec3 ps = pos[s];
-    for_each(s, [&](uint32_t t) {
-      acc += PhiC2(std::sqrt(SquaredDistance(ps, pos[t])) * inv_sigma);
-      ++c;
-    });
-    sum[s] = acc;
-    count[s] = c;
+    if (stored) {
+      // sum: from FindNeighbours.
+      state[s].count = static_cast<uint32_t>(lists.start[s + 1] - lists.start[s]) + 1;
+    } else {
+      int64_t acc = PhiFixed(0.0, scale);  // the point itself
+      uint32_t c = 1;
+      const Vec3 ps = state[s].p;
+      for_each(s, [&](uint32_t t) {
+        acc += PhiFixed(std::sqrt(SquaredDistance(ps, state[t].p)) * inv_sigma, scale);
+        ++c;
+      });
+      state[s].sum = acc;
+      state[s].count = c;
+    }
+    max_count = std::max(max_count, state[s].count);
   }
   {
-    std::vector<double> counts(count.begin(), count.end());
-    result->median_initial_count = static_cast<uint32_t>(Median(std::move(counts)));
+    // The median (element n / 2 in ascending order) by a histogram.
+    std::vector<uint32_t> histogram(static_cast<size_t>(max_count) + 1);
+    for (uint32_t s = 0; s < n; ++s) ++histogram[state[s].count];
+    uint64_t below = 0;
+    uint32_t c = 0;
+    while (below + histogram[c] <= n / 2) below += histogram[c++];
+    result->median_initial_count = c;
   }
-  std::vector<double> keys(n);
-  std::vector<uint8_t> removable(n);
-  for (uint32_t s = 0; s < n; ++s) {
-    keys[s] = static_cast<double>(count[s]) * sum[s] / k[s];
-    removable[s] = !min_density || count[s] > 1;
-  }
-  WinnerTree heap(std::move(keys), removable, item.data());
-  removable = {};
-  std::vector<uint8_t> alive(n, 1);  // bytes, not vector<bool>: the hot loop reads it
+  // c_i = N_i * (S_i * 2^-frac_bits) / K_i (subsample.h, "Arithmetic").
+  auto cost = [&](const PointState& st) {
+    return static_cast<double>(st.count) * (static_cast<double>(st.sum) * unscale) / st.k;
+  };
+  WinnerTree heap(
+      n,
+      [&](size_t s) {
+        const PointState& st = state[s];
+        if (min_density && st.count == 1) return -1.0;  // alone: never removed
+        return cost(st);
+      },
+      item.data());
   uint64_t live = n;
   result->removal_order.reserve(target < n ? n - target : 0);
   result->removal_cost.reserve(target < n ? n - target : 0);
@@ -165,26 +194,45 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     result->removal_order.push_back(item[m]);
     result->removal_cost.push_back(heap.key(m));
     heap.Erase(m);
-    alive[m] = 0;
+    state[m].count = 0;
     --live;
-    const Vec3 pm = pos[m];
+    const Vec3 pm = state[m].p;
+    if (stored) {
+      // Issue every neighbour's cache misses at once (record and tree key)
+      // rather than one per dependent step of the update loop.
+      const uint32_t* nb = lists.indices.data() + lists.start[m];
+      const uint32_t* end = lists.indices.data() + lists.start[m + 1];
+      for (; nb != end; ++nb) {
+        __builtin_prefetch(&state[*nb]);
+        heap.Prefetch(*nb);
+      }
+      // The next removal is usually the runner-up now on top (unless one of
+      // the updates below lowers it): fetch its list during the updates.
+      const uint32_t next = heap.Top();
+      if (next != WinnerTree::kNone) {
+        __builtin_prefetch(lists.indices.data() + lists.start[next]);
+        __builtin_prefetch(&state[next]);
+      }
+    }
     for_each(m, [&](uint32_t t) {
-      if (!alive[t]) return;
-      // Same operands, same order as at initialization (SquaredDistance is
-      // symmetric): the exact term leaves.
-      sum[t] -= PhiC2(std::sqrt(SquaredDistance(pos[t], pm)) * inv_sigma);
-      --count[t];
+      // Not in the tree: removed, or alone for good (min_density), and a
+      // point alone has no live neighbour, so it is never reached here.
       if (!heap.contains(t)) return;
-      if (min_density && count[t] == 1) {
+      PointState& st = state[t];
+      // Same operands as at initialization (SquaredDistance is symmetric):
+      // the exact term leaves.
+      st.sum -= PhiFixed(std::sqrt(SquaredDistance(st.p, pm)) * inv_sigma, scale);
+      --st.count;
+      if (min_density && st.count == 1) {
         heap.Erase(t);  // alone in its support: kept for good
       } else {
-        heap.Decrease(t, static_cast<double>(count[t]) * sum[t] / k[t]);
+        heap.Decrease(t, cost(st));
       }
     });
   }
   result->kept.reserve(live);
   for (uint32_t s = 0; s < n; ++s) {
-    if (alive[s]) result->kept.push_back(item[s]);
+    if (state[s].count != 0) result->kept.push_back(item[s]);
   }
   std::sort(result->kept.begin(), result->kept.end());
 }

@@ -1,18 +1,157 @@
 // sigma_rec = 4/3 * mean distance to the 10th nearest neighbour (support_size.h).
+//
+// The 10th-neighbour distances come from a uniform grid (the subsampler's
+// NeighbourGrid) searched in growing cubes of cells: exact, so the result is
+// the same double a kd-tree gives (the same squared distances, the same
+// k-th smallest, summed in the same order), at a fraction of the cost of
+// building the tree. A grid only pays on evenly spread points; when the
+// cubes hold too many points (a dense cluster inside a large bounding box),
+// the kd-tree answers instead, with the same result.
 #include "csrbf/support_size.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "fit/io/point_index.h"
+#include "fit/subsample/fixed_radius_neighbours.h"
 
 namespace csrbf {
+namespace {
+
+constexpr size_t kK = kSupportSizeNeighbour + 1;  // the query point itself is counted too
+
+// A cell edge near the 10th-neighbour distance of evenly spread points,
+// from the bounding box alone: the spacing of n points filling the box as a
+// volume, a plane or a line (the largest of the three, so a flat or thin
+// cloud is not given tiny cells). Only speed depends on it.
+double GuessCell(std::span<const Vec3> points) {
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  double e[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+  std::sort(e, e + 3, [](double a, double b) { return a > b; });
+  const double n = static_cast<double>(points.size());
+  return std::max({std::cbrt(e[0] * e[1] * e[2] / n), 2.0 * std::sqrt(e[0] * e[1] / n),
+                   5.0 * e[0] / n});
+}
+
+// The kK smallest of the values offered, ascending (a short insertion list:
+// most candidates fail the first comparison).
+class SmallestK {
+ public:
+  void Clear() { size_ = 0; }
+  void Offer(double v) {
+    if (size_ == kK) {
+      if (!(v < v_[kK - 1])) return;
+      --size_;
+    }
+    size_t j = size_;
+    for (; j > 0 && v_[j - 1] > v; --j) v_[j] = v_[j - 1];
+    v_[j] = v;
+    ++size_;
+  }
+  bool full() const { return size_ == kK; }
+  double last() const { return v_[kK - 1]; }
+
+ private:
+  double v_[kK];
+  size_t size_ = 0;
+};
+
+// Sum of the sampled 10th-neighbour distances through the grid, or a
+// negative value when the scans exceed `budget` (points plus cell columns).
+// Queries are answered cell by cell (the 27 cells' slot ranges found once
+// per cell); a query whose 11th distance is not certain within one cell
+// (sparse regions) searches growing cubes. The sum runs over the queries in
+// input order, as the kd-tree's did.
+double GridSum(std::span<const Vec3> points, size_t stride, double cell, uint64_t budget) {
+  const subsample_internal::NeighbourGrid grid(points, cell);
+  // Points outside the cube of radius r are farther than r cells, less a
+  // margin far above the rounding of the cell coordinates.
+  const double reach = grid.cell_size() * (1.0 - 1e-6);
+  const size_t queries = (points.size() + stride - 1) / stride;
+  std::vector<double> d10(queries, -1.0);
+  uint64_t visits = 0;
+  SmallestK best;
+  grid.ForEachCell([&](size_t c, uint32_t first, uint32_t last, const uint32_t* lo,
+                       const uint32_t* hi) {
+    const Vec3 corner = grid.cell_corner(c);
+    const double edge = grid.cell_size();
+    const double margin = 1e-6 * edge;  // far above the binning's rounding
+    for (uint32_t s = first; s < last; ++s) {
+      if (visits > budget) return;  // the kd-tree takes over: stop scanning
+      const uint32_t i = grid.item(s);
+      if (i % stride != 0) continue;
+      const Vec3 p = grid.sorted_point(s);
+      // Gaps from p to the columns on either side (x and y), shrunk by the
+      // margin: every point of a column is at least that far from p.
+      const double gx[3] = {std::max(0.0, p.x - corner.x - margin), 0.0,
+                            std::max(0.0, corner.x + edge - p.x - margin)};
+      const double gy[3] = {std::max(0.0, p.y - corner.y - margin), 0.0,
+                            std::max(0.0, corner.y + edge - p.y - margin)};
+      best.Clear();
+      // The own column first, so that the bound prunes the others.
+      constexpr int kOrder[9] = {4, 1, 3, 5, 7, 0, 2, 6, 8};
+      for (int r : kOrder) {
+        if (best.full()) {
+          const double g = gx[r / 3] * gx[r / 3] + gy[r % 3] * gy[r % 3];
+          if (g > best.last()) continue;
+        }
+        for (uint32_t t = lo[r]; t < hi[r]; ++t) best.Offer(SquaredDistance(p, grid.sorted_point(t)));
+        visits += hi[r] - lo[r];
+      }
+      if (best.full() && best.last() <= reach * reach) d10[i / stride] = std::sqrt(best.last());
+    }
+  });
+  if (visits > budget) return -1;
+  for (size_t q = 0; q < queries; ++q) {
+    if (d10[q] >= 0) continue;
+    for (uint64_t r = 2;; ++r) {
+      best.Clear();
+      uint64_t cube = 0;
+      grid.ForEachInCube(static_cast<uint32_t>(q * stride), r, [&](double v) {
+        best.Offer(v);
+        ++cube;
+      });
+      visits += cube + (2 * r + 1) * (2 * r + 1);  // points and column searches
+      if (visits > budget) return -1;
+      // n >= kK: a large enough cube holds kK points.
+      const double bound = static_cast<double>(r) * reach;
+      if (best.full() && (best.last() <= bound * bound || r >= grid.max_coordinate())) {
+        d10[q] = std::sqrt(best.last());
+        break;
+      }
+    }
+  }
+  double sum = 0;
+  for (double d : d10) sum += d;
+  return sum;
+}
+
+double KdTreeSum(std::span<const Vec3> points, size_t stride) {
+  const fit_internal::PointIndex index(points);
+  uint32_t idx[kK];
+  double d2[kK];
+  double sum = 0;
+  for (size_t i = 0; i < points.size(); i += stride) {
+    const size_t found = index.Knn(points[i], kK, idx, d2);
+    sum += std::sqrt(d2[found - 1]);
+  }
+  return sum;
+}
+
+}  // namespace
 
 Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
-  constexpr size_t k = kSupportSizeNeighbour + 1;  // the query point itself is returned too
-  if (points.size() < k) {
+  if (points.size() < kK) {
     return Status(ErrorCode::kInvalidArgument,
-                  "support size: need at least " + std::to_string(k) + " points, got " +
+                  "support size: need at least " + std::to_string(kK) + " points, got " +
                       std::to_string(points.size()));
   }
   for (size_t i = 0; i < points.size(); ++i) {
@@ -22,18 +161,16 @@ Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
                     "support size: non-finite point at index " + std::to_string(i));
     }
   }
-  const fit_internal::PointIndex index(points);
   const size_t stride = (points.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
-  uint32_t idx[k];
-  double d2[k];
-  double sum = 0;
-  size_t count = 0;
-  for (size_t i = 0; i < points.size(); i += stride) {
-    const size_t found = index.Knn(points[i], k, idx, d2);
-    sum += std::sqrt(d2[found - 1]);
-    ++count;
+  const size_t queries = (points.size() + stride - 1) / stride;
+  double sum = -1;
+  const double cell = GuessCell(points);
+  if (cell > 0 && std::isfinite(cell)) {
+    // ~100 candidates per query on scans; 40x that means the grid does not fit.
+    sum = GridSum(points, stride, cell, 4096 * static_cast<uint64_t>(queries));
   }
-  const double sigma = kSupportSizeFactor * (sum / static_cast<double>(count));
+  if (sum < 0) sum = KdTreeSum(points, stride);  // also: all points coincide (cell 0)
+  const double sigma = kSupportSizeFactor * (sum / static_cast<double>(queries));
   if (!(sigma > 0)) {
     return Status(ErrorCode::kInvalidArgument, "support size: points coincide, sigma_rec = 0");
   }

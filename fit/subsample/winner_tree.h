@@ -8,6 +8,8 @@
 // of the node above (usually zero or one level), and removing the top
 // replays one leaf-to-root path of two-way comparisons; a heap re-sifts from
 // the top for every stale or removed entry, which measured 3x slower.
+// Keys in the nodes (no indirection, 32 bytes per item) measured no faster
+// on the bunny and doubled the memory, so the nodes hold item numbers.
 //
 // Order: best = larger key, ties to the smaller rank (ranks distinct; the
 // subsampler's rank is the input index, its items are cell-order slots), so
@@ -30,17 +32,27 @@ class WinnerTree {
 
   // keys > 0; items with include[i] == 0 start absent. rank[i] breaks ties
   // (smaller first); `rank` must outlive the tree. n >= 1.
-  WinnerTree(std::vector<double> keys, const std::vector<uint8_t>& include,
+  WinnerTree(const std::vector<double>& keys, const std::vector<uint8_t>& include,
              const uint32_t* rank)
-      : n_(keys.size()), key_(std::move(keys)), rank_(rank), node_(2 * n_) {
+      : WinnerTree(keys.size(), [&](size_t i) { return include[i] ? keys[i] : kAbsentKey; },
+                   rank) {}
+
+  // The same with key_of(i) giving item i's key, negative for an absent item
+  // (no temporary arrays).
+  template <typename KeyOf>
+  WinnerTree(size_t n, KeyOf&& key_of, const uint32_t* rank)
+      : n_(n), key_(n), rank_(rank), node_(2 * n_) {
     for (size_t i = 0; i < n_; ++i) {
-      if (!include[i]) key_[i] = kAbsentKey;
+      const double k = key_of(i);
+      key_[i] = k >= 0 ? k : kAbsentKey;
       node_[n_ + i] = static_cast<uint32_t>(i);
     }
     for (size_t v = n_; v-- > 1;) node_[v] = Best(node_[2 * v], node_[2 * v + 1]);
   }
 
   bool contains(uint32_t item) const { return key_[item] >= 0; }
+  // A hint: item's key will be read soon.
+  void Prefetch(uint32_t item) const { __builtin_prefetch(&key_[item]); }
   double key(uint32_t item) const { return key_[item]; }
 
   // The present item with the largest key (ties: smaller rank), or kNone.

@@ -58,6 +58,65 @@ TEST(NormalNeighboursTest, EqualsBruteForceWithTiesAndSmallSets) {
   }
 }
 
+// The kd-tree alone (the fallback of the grid search) is exact too.
+TEST(NormalNeighboursTest, KdTreeEqualsBruteForce) {
+  std::mt19937_64 rng(testing::TestSeed() + 7);
+  std::uniform_int_distribution<int> cell(0, 9);
+  std::vector<Vec3> p;
+  for (int i = 0; i < 600; ++i) p.push_back({double(cell(rng)), double(cell(rng)), 0.5 * cell(rng)});
+  for (int k : {1, 8}) ASSERT_EQ(geom::NearestNeighboursKdTree(p, k), BruteRows(p, k)) << k;
+}
+
+// The grid search on sets that exercise its exits: far outliers (rings beyond
+// kMaxGridRing, answered by the kd-tree), crowded cells (a dense core, a line
+// of repeated points: the whole set goes to the kd-tree), a flat set (one cell
+// thick), lattice ties, large offsets.
+TEST(NormalNeighboursTest, GridExitsEqualBruteForce) {
+  std::mt19937_64 rng(testing::TestSeed() + 3);
+  std::normal_distribution<double> g;
+  std::uniform_int_distribution<int> cell(0, 30);
+  std::uniform_real_distribution<double> u(-10, 10);
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Vec3> p;
+    for (int i = 0; i < 700; ++i) {
+      if (trial == 0) p.push_back({u(rng), u(rng), u(rng)});
+      if (trial == 1) p.push_back({1e-3 * g(rng), 1e-3 * g(rng), 1e-3 * g(rng)});  // crowded core
+      if (trial == 2) p.push_back({u(rng), u(rng), 0.0});
+      if (trial == 3) p.push_back({double(cell(rng)), double(cell(rng)), double(cell(rng) % 3)});
+      if (trial == 4) p.push_back({1e6 + 0.5 * cell(rng), -1e6 + 0.5 * cell(rng), 0.5 * cell(rng)});
+      if (trial == 5) p.push_back({double(cell(rng)), 0.0, 0.0});
+    }
+    // Outliers far from everything and from each other.
+    const double off = trial == 4 ? 1e6 : 0.0;
+    p.push_back({off + 40, -off + 40, 40});
+    p.push_back({off - 40, -off + 35, 2});
+    if (trial == 1) p.push_back({1, 1, 1});
+    std::vector<uint32_t> unresolved;
+    std::vector<uint32_t> rows(p.size() * 8, geom::kNoNeighbour);
+    const bool grid = geom::GridNeighbours(p, 8, rows.data(), &unresolved);
+    if (trial == 1 || trial == 5) {  // crowded cells: all by the kd-tree
+      EXPECT_FALSE(grid);
+    } else {
+      ASSERT_TRUE(grid) << trial;
+      if (trial == 0) {
+        EXPECT_EQ(unresolved.size(), 2u);  // the two outliers
+      }
+      EXPECT_LT(unresolved.size(), p.size() / 10) << trial;
+    }
+    for (int k : {1, 8}) ASSERT_EQ(geom::NearestNeighbours(p, k), BruteRows(p, k)) << trial << " " << k;
+  }
+}
+
+// A large scanned-like set: the grid (the decoder's path) equals the kd-tree.
+TEST(NormalNeighboursTest, GridEqualsKdTreeOnALargeSurface) {
+  const testing::Oriented o = testing::Torus(20000, testing::TestSeed());
+  std::vector<uint32_t> unresolved;
+  std::vector<uint32_t> rows(o.points.size() * 8);
+  ASSERT_TRUE(geom::GridNeighbours(o.points, 8, rows.data(), &unresolved));
+  EXPECT_LT(unresolved.size(), o.points.size() / 100);
+  EXPECT_EQ(geom::NearestNeighbours(o.points, 8), geom::NearestNeighboursKdTree(o.points, 8));
+}
+
 TEST(PredictedNormalsTest, GridSizes) {
   EXPECT_EQ(PredictedGridSize(8, 0), 254u);
   EXPECT_EQ(PredictedGridSize(8, 1), 277u);

@@ -104,17 +104,45 @@ TEST(CoefPrediction, ConvergesTowardsTheSolution) {
   }
 }
 
+// spec §10.12.3: the preconditioner solves each {surface, partner} block
+// exactly. With the points farther apart than sigma, Phi is block diagonal,
+// so one iteration already gives the analytic solution of every 2 x 2 system
+// [[1, a], [a, 1]] (on, off) = (0, s): on = -a s / (1 - a^2), off = s / (1 - a^2).
+TEST(CoefPrediction, BlockPreconditionerSolvesIsolatedDipolesInOneIteration) {
+  Sphere s;
+  for (int i = 0; i < 50; ++i) {
+    s.positions.push_back({1.5 * (i % 7), 1.5 * (i / 7), 0.0});
+    s.normals.push_back({0, 0, 1});
+    s.halvings.push_back(uint8_t(i % 3));
+  }
+  auto p = PredictCoefficients(s.geometry(0.5), 50, 1, ~uint64_t{0} >> 8);
+  ASSERT_TRUE(p.ok());
+  for (int i = 0; i < 50; ++i) {
+    const double step = std::ldexp(0.05, -(i % 3));
+    const double a = PredictionKernel(Kernel::kC2, step / 0.5);
+    const double on = -a * step / (1 - a * a), off = step / (1 - a * a);
+    EXPECT_NEAR((*p)[2 * i], on, 1e-6 * std::fabs(on)) << i;
+    EXPECT_NEAR((*p)[2 * i + 1], off, 1e-6 * off) << i;
+  }
+}
+
 // The prediction is part of the format: its bit patterns for a fixed geometry
 // must not change unless spec §10.4 does (then update the constant).
+// At K = 16 this small system is nearly converged (the hash then mostly
+// checks the pairs and the kernel); K = 3 stops far from the solution, so it
+// also pins the preconditioner and the order of every sum.
 TEST(CoefPrediction, FixedGeometryPredictionIsStable) {
   const Sphere s = MakeSphere(200);
-  auto p = PredictCoefficients(s.geometry(), 200, 16, ~uint64_t{0} >> 8);
-  ASSERT_TRUE(p.ok());
-  uint64_t h = 1469598103934665603ull;  // FNV-1a over the bit patterns
-  for (uint32_t b : Bits(*p)) {
-    for (int k = 0; k < 4; ++k) h = (h ^ ((b >> (8 * k)) & 255)) * 1099511628211ull;
+  for (const auto& [iterations, expected] :
+       {std::pair<int, uint64_t>{16, 0x0269b245e5cae571ull}, {3, 0x495505acc5eccbdbull}}) {
+    auto p = PredictCoefficients(s.geometry(), 200, iterations, ~uint64_t{0} >> 8);
+    ASSERT_TRUE(p.ok());
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the bit patterns
+    for (uint32_t b : Bits(*p)) {
+      for (int k = 0; k < 4; ++k) h = (h ^ ((b >> (8 * k)) & 255)) * 1099511628211ull;
+    }
+    EXPECT_EQ(h, expected) << iterations << " iterations: " << std::hex << h;
   }
-  EXPECT_EQ(h, 0x10f23ab676e1bb77ull) << std::hex << h;
 }
 
 TEST(CoefPrediction, PredictedRoundTripsAreBitExact) {
@@ -183,6 +211,103 @@ TEST(CoefPrediction, RejectsImpossibleStreams) {
   EXPECT_EQ(budget.status().code(), ErrorCode::kLimitExceeded);
   // An empty payload.
   EXPECT_FALSE(DecodeCoefficients(Ppm(1, -1), 0, s.geometry(), Bytes{}, 0).ok());
+}
+
+// The pairs of spec §10.12.1 counted by brute force over every {t, u}, with
+// the spec's own test (rho = sqrt((ex^2 + ey^2) + ez^2) / sigma < 1).
+uint64_t BruteForcePairs(const CoefficientGeometry& g, uint32_t n) {
+  std::vector<Vec3> c;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Vec3& p = g.positions[i];
+    const Vec3& nn = g.normals[i];
+    const double s = std::ldexp(g.delta, -int(g.halvings.empty() ? 0 : g.halvings[i]));
+    c.push_back(p);
+    c.push_back(Vec3{p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z});
+  }
+  uint64_t pairs = 0;
+  for (size_t t = 0; t < c.size(); ++t) {
+    for (size_t u = t + 1; u < c.size(); ++u) {
+      const double ex = c[u].x - c[t].x, ey = c[u].y - c[t].y, ez = c[u].z - c[t].z;
+      pairs += std::sqrt(ex * ex + ey * ey + ez * ez) / g.sigma < 1.0;
+    }
+  }
+  return pairs;
+}
+
+// The grid is only a search structure: the dense cell table, the sorted-array
+// search of sparse sets and a brute-force scan find the same pairs, and the
+// two searches give bit-identical predictions. A lattice whose spacing is a
+// quarter of sigma puts many centers at exactly sigma and on cell borders.
+TEST(CoefPrediction, GridFindsExactlyTheSpecPairs) {
+  Sphere lattice;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = 0; j < 12; ++j) {
+      lattice.positions.push_back({0.125 * i, 0.125 * j, 0.0625 * ((i + j) % 3)});
+      lattice.normals.push_back({0, 0, 1});
+      lattice.halvings.push_back(uint8_t((i * j) % 5 == 0));
+    }
+  }
+  std::mt19937_64 rng(testing::TestSeed(21));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Sphere cloud = MakeSphere(300);
+  for (Vec3& p : cloud.positions) p = {p.x + 0.03 * u(rng), p.y + 0.03 * u(rng), p.z};
+  // Two far clusters: a sparse bounding box (the sorted-array search).
+  Sphere clusters = MakeSphere(150);
+  for (size_t i = 0; i < clusters.positions.size(); i += 2) clusters.positions[i].x += 1e4;
+  for (const Sphere* s : {&lattice, &cloud, &clusters}) {
+    const uint32_t n = uint32_t(s->positions.size());
+    const CoefficientGeometry g = s->geometry(0.5);
+    uint64_t dense_pairs = 0, sorted_pairs = 0;
+    auto dense = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &dense_pairs, true);
+    auto sorted = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &sorted_pairs, false);
+    ASSERT_TRUE(dense.ok() && sorted.ok());
+    const uint64_t brute = BruteForcePairs(g, n);
+    EXPECT_GT(brute, 4u * n);
+    EXPECT_EQ(dense_pairs, brute);
+    EXPECT_EQ(sorted_pairs, brute);
+    EXPECT_EQ(Bits(*dense), Bits(*sorted));
+  }
+}
+
+// Coincident centers make every candidate a pair: the budget stops the search
+// early on both grid paths, long before the n^2 / 2 pairs are stored.
+TEST(CoefPrediction, CoincidentCentersHitTheBudget) {
+  Sphere s = MakeSphere(4000);
+  for (Vec3& p : s.positions) p = {0.25, 0.25, 0.25};
+  for (bool dense : {true, false}) {
+    auto p = PredictCoefficients(s.geometry(), 4000, 16, 48 * 2000, nullptr, dense);
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.status().code(), ErrorCode::kLimitExceeded);
+  }
+  Bytes payload{16};
+  payload.resize(2000, 0);
+  auto dec = DecodeCoefficients(Ppm(1, -1), 4000, s.geometry(), payload, 0);
+  ASSERT_FALSE(dec.ok());
+  EXPECT_EQ(dec.status().code(), ErrorCode::kLimitExceeded);
+}
+
+// spec §10.12.3: a partner on its center (a halving so large that s_i
+// underflows, or delta = 0) makes its 2 x 2 block singular; the block then
+// uses a_i = 0 and the prediction stays finite and still pays elsewhere.
+TEST(CoefPrediction, CoincidentPartnersKeepThePreconditionerDefined) {
+  Sphere s = MakeSphere(300);
+  for (size_t i = 0; i < 300; i += 5) s.halvings[i] = 250;  // 0.05 * 2^-250: rho ~ 1e-76
+  auto p = PredictCoefficients(s.geometry(), 300, 16, ~uint64_t{0} >> 8);
+  ASSERT_TRUE(p.ok());
+  for (float x : *p) EXPECT_TRUE(std::isfinite(x));
+  const auto lambda = NearSolution(s, testing::TestSeed(31));
+  auto enc = EncodeCoefficients(Ppm(1, 16), lambda, s.geometry(), nullptr);
+  ASSERT_TRUE(enc.ok());
+  EXPECT_EQ((*enc)[0], 16);
+  auto dec = DecodeCoefficients(Ppm(1, -1), 300, s.geometry(), *enc, 0);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  EXPECT_EQ(Bits(*dec), Bits(lambda));
+  Sphere flat = MakeSphere(100);
+  auto zero = PredictCoefficients(CoefficientGeometry(flat.positions, flat.normals, flat.halvings,
+                                                      Kernel::kC4, 0.5, 0.0),
+                                  100, 8, ~uint64_t{0} >> 8);
+  ASSERT_TRUE(zero.ok());  // d = 0: the iteration stops at once, P = 0
+  for (float x : *zero) EXPECT_EQ(x, 0.0f);
 }
 
 // Non-finite or degenerate geometry never crashes the prediction.

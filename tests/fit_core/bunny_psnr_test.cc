@@ -19,6 +19,7 @@
 #include "csrbf/offsurface.h"
 #include "csrbf/ply.h"
 #include "csrbf/psnr.h"
+#include "tests/fit_core/shuffled_bunny.h"
 
 namespace csrbf {
 namespace {
@@ -29,16 +30,14 @@ struct Case {
 };
 
 TEST(BunnyPsnrTest, UniformRandomSubsampleMatchesReference) {
-  const std::string path = std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
-  auto cloud = ReadPlyFile(path);
-  ASSERT_TRUE(cloud.ok()) << cloud.status().ToString();
+  std::string error;
+  const auto bunny = testing::LoadShuffledBunny(&error);
+  ASSERT_TRUE(error.empty()) << error;
+  if (!bunny) GTEST_SKIP() << "bunny.ply absent";
+  const PointCloud* cloud = &bunny->cloud;
   const std::vector<Vec3>& all = cloud->positions;
-  const double peak = BoundingBoxDiagonal(all);
-  std::vector<uint32_t> perm(all.size());
-  std::iota(perm.begin(), perm.end(), 0u);
-  std::mt19937 rng(2006);
-  std::shuffle(perm.begin(), perm.end(), rng);
+  const double peak = bunny->peak;
+  const std::vector<uint32_t>& perm = bunny->perm;
 
   for (const Case c : {Case{2000, 61.6}, Case{5000, 68.7}, Case{10000, 74.7}}) {
     std::vector<uint32_t> pick(perm.begin(), perm.begin() + c.n);
@@ -60,7 +59,7 @@ TEST(BunnyPsnrTest, UniformRandomSubsampleMatchesReference) {
     opt.kernel = Kernel::kC2;
     opt.sigma = sigma;
     // kAuto: LDL^T at 2,000 points, CG + IC above (the reference used LDL^T;
-    // the PSNR of both agrees to 0.01 dB, see solver_speed_test.cc).
+    // the PSNR of both agrees to 0.01 dB: fit_bench, SolvePcgTest).
     opt.solver = SolverKind::kAuto;
     FitReport rep;
     auto lambda = SolveCsrbf(*centers, *targets, opt, &rep);

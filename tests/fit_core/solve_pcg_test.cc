@@ -18,6 +18,7 @@
 #include "csrbf/ply.h"
 #include "csrbf/psnr.h"
 #include "tests/fit_core/shapes.h"
+#include "tests/fit_core/shuffled_bunny.h"
 
 namespace csrbf {
 namespace {
@@ -107,16 +108,14 @@ TEST(SolvePcgTest, DefaultToleranceAgreesWithLdltOnASphere) {
 TEST(SolvePcgTest, BunnyDefaultToleranceKeepsPsnr) {
   // The measurement behind FitOptions::tolerance = 1e-4: float32 lambda, PSNR
   // within 0.01 dB of a 1e-8 solve at 5,000 and 20,000 points (40,000 centers).
-  const std::string path = std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
-  auto cloud = ReadPlyFile(path);
-  ASSERT_TRUE(cloud.ok());
+  std::string error;
+  const auto bunny = testing::LoadShuffledBunny(&error);
+  ASSERT_TRUE(error.empty()) << error;
+  if (!bunny) GTEST_SKIP() << "bunny.ply absent";
+  const PointCloud* cloud = &bunny->cloud;
   const std::vector<Vec3>& all = cloud->positions;
-  const double peak = BoundingBoxDiagonal(all);
-  std::vector<uint32_t> perm(all.size());
-  std::iota(perm.begin(), perm.end(), 0u);
-  std::mt19937 rng(2006);
-  std::shuffle(perm.begin(), perm.end(), rng);
+  const double peak = bunny->peak;
+  const std::vector<uint32_t>& perm = bunny->perm;
   for (size_t n : {size_t{5000}, size_t{20000}}) {
     std::vector<Vec3> p, nn;
     for (size_t k = 0; k < n; ++k) {

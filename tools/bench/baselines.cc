@@ -1,5 +1,6 @@
 #include "tools/bench/baselines.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
@@ -94,6 +95,44 @@ Result<uint64_t> CompressedSize(Compressor c, const std::string& path) {
   unlink(out.c_str());
   if (size < 0) return Status(ErrorCode::kIoError, argv[0] + " wrote no " + out);
   return uint64_t(size);
+}
+
+Result<uint64_t> FpzipBestSize(const std::string& work_dir, std::span<const float> interleaved) {
+  if (FindProgram("fpzip").empty())
+    return Status(ErrorCode::kUnsupportedFeature, "fpzip not installed");
+  const size_t n = interleaved.size() / 2;
+  std::vector<float> split(2 * n);
+  for (size_t i = 0; i < n; ++i) {
+    split[i] = interleaved[2 * i];
+    split[n + i] = interleaved[2 * i + 1];
+  }
+  const std::string in_split = work_dir + "/fpzip_split.f32";
+  const std::string in_inter = work_dir + "/fpzip_interleaved.f32";
+  const std::string out = work_dir + "/fpzip.fpz";
+  CSRBF_RETURN_IF_ERROR(WriteFloats(in_split, split));
+  CSRBF_RETURN_IF_ERROR(WriteFloats(in_inter, interleaved.first(2 * n)));
+  const std::string ns = std::to_string(n), ms = std::to_string(2 * n);
+  struct Layout {
+    const std::string* input;
+    std::vector<std::string> dims;
+  };
+  const Layout layouts[] = {{&in_split, {"-1", ms}},
+                            {&in_inter, {"-2", "2", ns}},
+                            {&in_split, {"-2", ns, "2"}}};
+  uint64_t best = ~uint64_t{0};
+  for (const Layout& l : layouts) {
+    std::vector<std::string> argv = {"fpzip", "-q", "-t", "float"};
+    argv.insert(argv.end(), l.dims.begin(), l.dims.end());
+    argv.insert(argv.end(), {"-i", *l.input, "-o", out});
+    CSRBF_ASSIGN_OR_RETURN(ProcessResult p, RunProcess(argv, false));
+    const long long size = FileSize(out);
+    unlink(out.c_str());
+    if (p.exit_code != 0 || size < 0) return Status(ErrorCode::kIoError, "fpzip failed on " + *l.input);
+    best = std::min(best, uint64_t(size));
+  }
+  unlink(in_split.c_str());
+  unlink(in_inter.c_str());
+  return best;
 }
 
 Status WriteFloats(const std::string& path, std::span<const float> values) {

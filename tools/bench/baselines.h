@@ -1,6 +1,6 @@
 // The external baselines, run as subprocesses in the same run as our coder:
 // Draco point-cloud compression (draco_encoder / draco_decoder) and the
-// general-purpose compressors zstd -19, xz -9e and 7-Zip PPMd. A missing
+// general-purpose compressors zstd -19, xz -9e and 7-Zip PPMd, and fpzip. A missing
 // binary is reported as kUnsupportedFeature naming it, so callers can write
 // "not measured" and carry on.
 #ifndef CSRBF_TOOLS_BENCH_BASELINES_H_
@@ -39,6 +39,13 @@ const char* CompressorName(Compressor c);  // "zstd -19", "xz -9e", "7z PPMd"
 // Compressed size of the file at `path` (the compressor writes next to it).
 // 7z's size includes its archive headers (about 100-150 bytes).
 Result<uint64_t> CompressedSize(Compressor c, const std::string& path);
+
+// fpzip (Lindstrom & Isenburg's predictive float coder, the fpzip-utils
+// binary) on the 2N coefficients given in interleaved order (surface,
+// partner, surface, ...). Its predictor follows the array's layout, so this
+// returns the smallest of three: 1D over the surface values then the partner
+// values, and 2D as N rows of (surface, partner) or 2 rows of N.
+Result<uint64_t> FpzipBestSize(const std::string& work_dir, std::span<const float> interleaved);
 
 // Writes the raw little-endian float32 values.
 Status WriteFloats(const std::string& path, std::span<const float> values);

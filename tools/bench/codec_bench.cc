@@ -3,6 +3,7 @@
 //
 //   build/<dir>/tools/codec_bench                      # table + all benchmarks
 //   build/<dir>/tools/codec_bench --benchmark_filter=Decode
+//   CSRBF_BENCH_NO_TABLES=1 build/<dir>/tools/codec_bench ...   # benchmarks only
 //
 // The bunny (../shared/data/bunny.ply, area-weighted face normals through
 // csrbf::ReadPlyFile) is voxel-grid subsampled to about 1,000, 4,000 and
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "codec/entropy/range_coder.h"
+#include "codec/geom/normal_neighbours.h"
 #include "csrbf/normal_coder.h"
 #include "csrbf/ply.h"
 #include "csrbf/position_coder.h"
@@ -383,6 +385,34 @@ void BM_DecodePositionsNormals(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodePositionsNormals)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// Normals alone, and their neighbour rows (spec §9.4.1) alone.
+void BM_DecodeNormals(benchmark::State& state) {
+  if (!Bunny()) return state.SkipWithError("no bunny");
+  const Subsampled& s = BunnyAt(state.range(0));
+  const OursResult o = EncodeOurs(s, 8);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(DecodeNormals(NormalScheme::kPredicted, 8, o.decoded_positions, o.norm, 0).value());
+  }
+  state.SetItemsProcessed(state.iterations() * o.n);
+}
+BENCHMARK(BM_DecodeNormals)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The grid search the decoder uses, and the kd-tree it falls back to.
+template <std::vector<uint32_t> (*Rows)(std::span<const Vec3>, int)>
+void NeighbourRowsWith(benchmark::State& state) {
+  if (!Bunny()) return state.SkipWithError("no bunny");
+  const Subsampled& s = BunnyAt(state.range(0));
+  const OursResult o = EncodeOurs(s, 8);
+  for (auto _ : state) benchmark::DoNotOptimize(Rows(o.decoded_positions, 8));
+  state.SetItemsProcessed(state.iterations() * o.n);
+}
+void BM_NeighbourRows(benchmark::State& state) { NeighbourRowsWith<geom::NearestNeighbours>(state); }
+BENCHMARK(BM_NeighbourRows)->Arg(10000)->Unit(benchmark::kMillisecond);
+void BM_NeighbourRowsKdTree(benchmark::State& state) {
+  NeighbourRowsWith<geom::NearestNeighboursKdTree>(state);
+}
+BENCHMARK(BM_NeighbourRowsKdTree)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 // Positions alone (POSN set scheme), to see their share of the decode above.
 void BM_DecodePositions(benchmark::State& state) {
   if (!Bunny()) return state.SkipWithError("no bunny");
@@ -417,8 +447,11 @@ BENCHMARK(BM_DracoDecode)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  csrbf::PrintSizeTable();
-  csrbf::PrintEqualErrorTable();
+  // CSRBF_BENCH_NO_TABLES=1 skips the size tables (profiling the benchmarks).
+  if (!std::getenv("CSRBF_BENCH_NO_TABLES")) {
+    csrbf::PrintSizeTable();
+    csrbf::PrintEqualErrorTable();
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -196,11 +196,14 @@ CoefficientCoding CodingFor(int64_t id) {
     case 2: return {CoefficientMode::kLosslessPpm, 0, 1, 32};
     case 3: return {CoefficientMode::kLosslessZstd, 0, 0};
     case 4: return {CoefficientMode::kLossyUniform, 12, 0};
-    default: return {CoefficientMode::kLossyAdaptive, 14, 0};
+    case 5: return {CoefficientMode::kLossyAdaptive, 14, 0};
+    // The prediction's trade-off between rate and decode time (spec §10.11).
+    case 6: return {CoefficientMode::kLosslessPpm, 0, 1, 8};
+    default: return {CoefficientMode::kLosslessPpm, 0, 1, 12};
   }
 }
-const char* kCodingNames[] = {"ppm_k1_K0", "ppm_k1_K16", "ppm_k1_K32", "zstd", "uniform_B12",
-                              "adaptive_B14"};
+const char* kCodingNames[] = {"ppm_k1_K0",    "ppm_k1_K16",   "ppm_k1_K32", "zstd",
+                              "uniform_B12",  "adaptive_B14", "ppm_k1_K8",  "ppm_k1_K12"};
 
 void BM_Encode(benchmark::State& state) {
   const bench::CoefData& d = Data(size_t(state.range(1)));
@@ -233,8 +236,8 @@ void BM_Decode(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_Encode)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {5000}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Decode)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {5000}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Encode)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {5000}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Decode)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {5000}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace csrbf

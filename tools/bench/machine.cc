@@ -47,7 +47,8 @@ std::string DescribeMachine() {
   std::string s;
   s += "- CPU: " + ProcField("/proc/cpuinfo", "model name") + ", " +
        std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " logical CPUs online (shared with "
-       "other work during the run; every timing is single-threaded)\n";
+       "other work during the run; every timing is single-threaded except the fit, whose "
+       "assembly and CG products use both threads)\n";
   s += "- Memory: " + ProcField("/proc/meminfo", "MemTotal") + "\n";
   s += "- OS: " + kernel + "\n";
 #if defined(__clang__)

@@ -10,6 +10,10 @@
 //                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
+//   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
+//                                    the cost bits on the bunny at several
+//                                    settings: equal before and after a
+//                                    speed change means the same run
 //
 // One size of the scaling run alone (the encoder on N generated torus points
 // to PCT %; prints the scaling section's raw line of stage times, see
@@ -24,6 +28,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -282,6 +287,61 @@ int CurvatureStats() {
   return 0;
 }
 
+// FNV-1a over the removal order, the cost bits and the kept set, for a
+// before/after comparison of optimizations that must not change the run.
+int OrderHash() {
+  const Model& m = Bunny();
+  if (!m.ok) return 1;
+  struct Case {
+    const char* name;
+    SubsampleOptions o;
+  };
+  std::vector<Case> cases;
+  auto add = [&](const char* name, double alpha, uint32_t target, bool min_density,
+                 uint64_t budget) {
+    SubsampleOptions o;
+    o.alpha = alpha;
+    o.target_points = target;
+    o.min_density = min_density;
+    if (budget != 0) o.max_neighbour_list_bytes = budget;
+    cases.push_back({name, o});
+  };
+  const uint32_t tenth = static_cast<uint32_t>((m.points.size() + 9) / 10);
+  add("alpha 1, 10%, no min density", 1.0, tenth, false, 0);
+  add("alpha 2.5, 10%, no min density", 2.5, tenth, false, 0);
+  add("auto alpha, 10% (encoder)", 0, tenth, true, 0);
+  add("auto alpha, 2000", 0, 2000, true, 0);
+  add("auto alpha, 360 (two levels)", 0, 360, true, 0);
+  add("alpha 1, minimal density", 1.0, 0, true, 0);
+  add("alpha 1.5, 10%, grid mode", 1.5, tenth, false, 1);
+  for (const Case& c : cases) {
+    auto r = Subsample(m.points, m.kmax, c.o);
+    if (!r.ok()) {
+      std::printf("%-32s %s\n", c.name, r.status().ToString().c_str());
+      return 1;
+    }
+    uint64_t h = 1469598103934665603ull;
+    auto mix = [&](uint64_t v) {
+      for (int b = 0; b < 8; ++b) {
+        h ^= (v >> (8 * b)) & 0xff;
+        h *= 1099511628211ull;
+      }
+    };
+    for (uint32_t i : r->removal_order) mix(i);
+    for (double c : r->removal_cost) {
+      uint64_t bits;
+      std::memcpy(&bits, &c, 8);
+      mix(bits);
+    }
+    for (uint32_t i : r->kept) mix(i);
+    mix(r->second_level_begin);
+    std::printf("%-32s removed %6zu kept %6zu alpha %.6f sigma %.9g hash %016llx\n", c.name,
+                r->removal_order.size(), r->kept.size(), r->alpha, r->sigma,
+                static_cast<unsigned long long>(h));
+  }
+  return 0;
+}
+
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -379,6 +439,7 @@ BENCHMARK(BM_PipelineBunny5000)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--psnr-table") == 0) return csrbf::PsnrTable();
   if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }

@@ -236,10 +236,17 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
     t.AddRow({CompressorName(k), std::to_string(*size), FormatNumber(8.0 * double(*size) / count, 2),
               "yes"});
   }
+  if (auto size = FpzipBestSize(c.work_dir, lambda); size.ok()) {
+    t.AddRow({"fpzip (best of three layouts)", std::to_string(*size),
+              FormatNumber(8.0 * double(*size) / count, 2), "yes"});
+  } else {
+    missing += "fpzip: " + size.status().ToString() + ". ";
+  }
   r->Text("The same float32 coefficient array (COEF order, spec §10.1) given to every coder. "
           "Our sizes are the COEF payloads (padding included); zstd and xz sizes are their "
           "files (a few header bytes); the 7z archive includes its headers (about 100-150 "
-          "bytes). " + missing);
+          "bytes); fpzip's is the smallest of its 1D and two 2D layouts of the same values "
+          "(its predictor follows the layout). " + missing);
   return r->AddTable(t);
 }
 

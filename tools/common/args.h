@@ -68,6 +68,13 @@ class Args {
     std::fprintf(stderr, "%s: %s (see %s --help)\n", tool_, msg.c_str(), tool_);
     std::exit(kExitUsage);
   }
+  // An argument no option claimed: an unknown option is a usage error; the
+  // first operand goes to *operand; a second one is `second_operand_error`.
+  void Operand(const std::string& a, std::string* operand, const char* second_operand_error) const {
+    if (a.size() > 1 && a[0] == '-') Usage("unknown option " + a);
+    if (!operand->empty()) Usage(second_operand_error);
+    *operand = a;
+  }
   // For an option given a value with '=' that takes none.
   void NoValue() {
     if (has_pending_) Usage("option " + current_ + " takes no value");

@@ -21,7 +21,7 @@
 // Thread-safety: both functions are reentrant (no shared state). Memory: the
 // PPM model is bounded by a fixed arena (spec §10.4, at most ~6 MB); the
 // prediction by 48 neighbour pairs (12 bytes each) per payload byte plus
-// ~150 bytes per coefficient, at most 4 coefficients per byte (spec
+// ~220 bytes per coefficient, at most 4 coefficients per byte (spec
 // §10.12.4); the zstd
 // mode allocates 8N bytes, which the payload minimum of spec §3.4 bounds by
 // 64 x the payload size.
@@ -58,7 +58,9 @@ struct CoefficientCoding {
 };
 
 // Chosen by measurement (spec §10.11): on the bunny (beta = 2) 16 iterations
-// give 23.4-23.8 bits per coefficient against 25.4-26.4 without prediction.
+// give 21.4-22.0 bits per coefficient (k = 1) against 25.4-26.4 without
+// prediction, at ~5 ms of decode per 1,000 coefficients (8 iterations:
+// 23.7-24.5 bits at ~3.5 ms; most of the rest is finding the pairs).
 inline constexpr int kDefaultPredictionIterations = 16;
 
 // The library default, chosen by measurement (README, "Coefficients").

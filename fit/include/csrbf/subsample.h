@@ -11,8 +11,23 @@
 // S_j -= phi(|p_j - p_m| / sigma)), nothing is recomputed from scratch. Costs
 // therefore only fall, and so does the cost of each successive removal.
 //
+// Arithmetic: S_i is an exact 64-bit integer in units of 2^-k, k = 62 -
+// bit_width(n) (46 on the bunny, 30 at 2^32 points): each term is
+// q(r) = (int64) (phi(r) * 2^k + 0.5) (phi evaluated in double as
+// KernelValue does, with r = sqrt(|p_j - p_i|^2) * (1 / sigma)), so
+// 0 <= q <= 2^k, and S_i <= N_i * 2^k <= n * 2^k < 2^62: no overflow, no
+// fallback. Integer sums do not depend on the order of their terms, and a
+// removal subtracts exactly the q it added, so after any removals S_i equals
+// its recomputation from scratch over the live points, bit for bit (double
+// sums drifted in the last places). The cost is then, in double,
+// c_i = N_i * (S_i * 2^-k) / K_i. Rounding phi to 2^-k moves S_i by at most
+// N_i * 2^-(k+1) (S_i >= 1: below 1e-12 relative on the bunny); the removal
+// order and kept set on the bunny are those of the double sums at all eight
+// settings compared (subsample_bench --order-hash's and more), only cost
+// bits in the last places differ.
+//
 // Nesting: for a fixed alpha (or sigma) and epsilon the run is deterministic
-// (ties break towards the smaller index), so the result at a smaller target is the result at a larger target continued:
+// (ties in c break towards the smaller input index), so the result at a smaller target is the result at a larger target continued:
 // every kept set is a subset of the kept set at every larger target. The
 // removal order, reversed, is a strictly nested level-of-detail sequence: the
 // kept points, then removal_order.back(), then the one before, ...
@@ -24,8 +39,12 @@
 // Memory: about 100 bytes per point besides the input and the result, plus
 // 4 * (mean N_i) per point for stored neighbour lists up to
 // max_neighbour_list_bytes; automatic alpha runs twice, serially.
-// Time: about 2 microseconds of CPU per removal on the bunny at alpha = 1,
-// neighbour search included (BENCHMARKS.md, Timings).
+// Time: about 0.8 microseconds of CPU per removal on the bunny at alpha = 1
+// (to 10%: 32,352 removals in 24-28 ms of CPU, RecommendedSupportSize and
+// the neighbour search included, repeated calls on a shared machine; about
+// 40-46 ms for a first call, whose fresh pages the kernel must fault in);
+// automatic alpha about 2.5x that (its probe run included). BENCHMARKS.md,
+// Timings.
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_

@@ -1,0 +1,38 @@
+// phi_C2(r) = (1 - r)^4 (4r + 1) for r < 1, else 0, with KernelValue's
+// operations in KernelValue's order (bit-identical), inlined: the
+// subsampler evaluates it once per neighbour pair at the start and once per
+// live neighbour of each removal. Internal to csrbf_fit_subsample.
+#ifndef CSRBF_FIT_SUBSAMPLE_WENDLAND_C2_H_
+#define CSRBF_FIT_SUBSAMPLE_WENDLAND_C2_H_
+
+#include <bit>
+#include <cstdint>
+
+namespace csrbf::subsample_internal {
+
+inline double PhiC2(double r) {
+  if (!(r < 1.0)) return 0.0;
+  const double t = 1.0 - r;
+  const double t2 = t * t;
+  const double t4 = t2 * t2;
+  return t4 * (4.0 * r + 1.0);
+}
+
+// The subsampler's fixed-point phi (subsample.h, "Arithmetic"): PhiC2(r) in
+// units of 2^-frac_bits, rounded to nearest (halves up), in [0, 2^frac_bits].
+// `scale` = 2^frac_bits exactly (so the product is exact, and the only
+// rounding is that of +0.5 and the truncation). One definition for the
+// initial sums and every removal, so a removal subtracts exactly the term
+// that was added.
+inline int64_t PhiFixed(double r, double scale) {
+  return static_cast<int64_t>(PhiC2(r) * scale + 0.5);
+}
+
+// frac_bits for n points: every S_i is at most n * 2^frac_bits < 2^62
+// (each term <= 2^frac_bits, N_i <= n), so no sum can overflow int64.
+// 46 bits on the bunny, 30 at 2^32 points.
+inline int FixedFracBits(uint64_t n) { return 62 - std::bit_width(n); }
+
+}  // namespace csrbf::subsample_internal
+
+#endif  // CSRBF_FIT_SUBSAMPLE_WENDLAND_C2_H_
