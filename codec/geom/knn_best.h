@@ -44,7 +44,7 @@ class KnnBest {
   // Without short-circuit: equal distances are common (positions sit on a
   // lattice), and a branch on them mispredicts.
   static bool Less(double da, uint32_t ja, double db, uint32_t jb) {
-    return (da < db) | ((da == db) & (ja < jb));
+    return bool(int(da < db) | (int(da == db) & int(ja < jb)));
   }
 
   int k_;

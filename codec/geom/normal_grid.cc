@@ -170,7 +170,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       const double guess = kGuessWiden * last_worst;
       for (size_t s = 0; s < m; ++s) {
         bi[kept] = static_cast<uint32_t>(s);
-        kept += (bd[s] <= guess) & (bj[s] != q.j);
+        kept += int(bd[s] <= guess) & int(bj[s] != q.j);
       }
       if (kept < static_cast<size_t>(k)) {
         kept = 0;

@@ -137,7 +137,7 @@ NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours,
       for (int r = 0; r < 9; ++r) {
         for (uint32_t t = lo[r]; t < hi[r]; ++t) {
           b[w] = t;
-          w += (SquaredDistance(ps, pos[t]) <= d2_max) & (t != s);
+          w += int(SquaredDistance(ps, pos[t]) <= d2_max) & int(t != s);
         }
       }
       out.indices.insert(out.indices.end(), b, b + w);
