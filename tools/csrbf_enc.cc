@@ -56,10 +56,10 @@ Coding:
                       per coordinate in input order, as the paper does
   --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
                       most 0.01 dB against lossless on the bunny, at 12 to
-                      14 bits per coefficient instead of 23) | lossless (PPM, the
-                      paper's choice; each value predicted by a short solve
-                      the decoder repeats: ~23.5 bits, but ~12 ms to decode
-                      per 1,000 coefficients) | lossless-zstd (fast) |
+                      14 bits per coefficient instead of 21-22) | lossless (PPM,
+                      the paper's choice; each value predicted by a short
+                      solve the decoder repeats: ~21.5 bits, but ~5 ms to
+                      decode per 1,000 coefficients) | lossless-zstd (fast) |
                       lossy:B (the paper's uniform B-bit scheme)
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
