@@ -70,11 +70,7 @@ int Run(int argc, char** argv) {
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
   while (!args.Done()) {
     std::string a = args.Next();
-    if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--version") {
-      std::printf("csrbf-dec %s (format %d.%d)\n", kLibraryVersion, kFormatMajor, kFormatMinor);
+    if (PrintedHelpOrVersion(a, "csrbf-dec", kHelp)) {
       return 0;
     } else if (a == "-o" || a == "--output") {
       output = args.Value();

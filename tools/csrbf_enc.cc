@@ -120,11 +120,7 @@ int Run(int argc, char** argv) {
   EncodeOptions opt;
   while (!args.Done()) {
     std::string a = args.Next();
-    if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--version") {
-      std::printf("csrbf-enc %s\n", kLibraryVersion);
+    if (PrintedHelpOrVersion(a, "csrbf-enc", kHelp)) {
       return 0;
     } else if (a == "-o" || a == "--output") {
       output = args.Value();

@@ -84,11 +84,7 @@ int Run(int argc, char** argv) {
   bool json = false;
   while (!args.Done()) {
     std::string a = args.Next();
-    if (a == "-h" || a == "--help") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--version") {
-      std::printf("csrbf-info %s (format %d.%d)\n", kLibraryVersion, kFormatMajor, kFormatMinor);
+    if (PrintedHelpOrVersion(a, "csrbf-info", kHelp)) {
       return 0;
     } else if (a == "--json") {
       json = true;

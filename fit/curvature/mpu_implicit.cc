@@ -16,7 +16,7 @@
 
 #include "csrbf/curvature.h"
 #include "fit/curvature/mpu_local_fit.h"
-#include "fit/io/point_index.h"
+#include "fit/io/kd_tree.h"
 
 namespace csrbf {
 
@@ -24,7 +24,6 @@ using curvature_internal::BSpline;
 using curvature_internal::CellFitInput;
 using curvature_internal::FitCell;
 using curvature_internal::LocalQuadric;
-using fit_internal::PointIndex;
 
 namespace {
 
@@ -117,7 +116,7 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
     nn[i] = len > 0 ? (1.0 / len) * normals[i] : Vec3{0, 0, 0};
   }
   for (int a = 0; a < 3; ++a) max_extent = std::max(max_extent, (hi[a] - lo[a]) * inv_scale);
-  const PointIndex index(np);
+  const KdTree index(np, 16);
 
   std::vector<Node>& nodes = impl->nodes;
   nodes.push_back(Node{Eigen::Vector3d::Zero(), 0.5 * max_extent * (1.0 + 1e-6), 0, 0, -1, 0, -1});
@@ -136,9 +135,10 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
     bool may_subdivide = node.depth < options.max_depth;
     // A coarse cell is only counted up to max_fit_points: it is subdivided
     // unfitted, and collecting its whole ball was most of the build time.
+    const double r02 = r0 * r0;
     const bool complete = may_subdivide
-                              ? index.RadiusLimited(c, radius, options.max_fit_points, &ball)
-                              : (index.Radius(c, radius, &ball), true);
+                              ? index.RadiusLimited(c, r02, options.max_fit_points, &ball)
+                              : (index.Radius(c, r02, &ball), true);
     const bool skip_fit = !complete;
     if (complete && ball.size() < options.min_subdivide_points) may_subdivide = false;
     if (ball.size() < static_cast<size_t>(options.min_points)) {
@@ -150,7 +150,7 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
       double steps = std::ceil((need - r0) / step);
       radius = r0 + std::max(1.0, steps) * step;
       if (radius <= need) radius += step;
-      index.Radius(c, radius, &ball);
+      index.Radius(c, radius * radius, &ball);
       may_subdivide = false;
     }
     CellFitInput in;
@@ -183,7 +183,7 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
       }
       if (count == 0) {
         if (skip_fit) {
-          index.Radius(c, radius, &ball);
+          index.Radius(c, radius * radius, &ball);
           fit = FitCell(in);
         }
         accept = true;

@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "csrbf/vec3.h"
-#include "fit/io/point_index.h"
+#include "fit/io/kd_tree.h"
 
 namespace csrbf::curvature_internal {
 
-using fit_internal::PointIndex;
 
 // Q(x) = y^T A y + b^T y + c0 with y = x - center: every local fit is stored
 // in this one form so that evaluation has a single code path. The centre is
@@ -46,7 +45,7 @@ inline double BSpline(double t) {
 struct CellFitInput {
   std::span<const Vec3> points;   // normalized
   std::span<const Vec3> normals;  // unit
-  const PointIndex* index = nullptr;
+  const KdTree* index = nullptr;
   Eigen::Vector3d center;
   double half_size = 0;  // half the cell's edge
   double radius = 0;     // support radius R

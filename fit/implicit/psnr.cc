@@ -17,13 +17,7 @@ double PsnrFromDistance(double peak, double mean_distance) {
 
 double BoundingBoxDiagonal(std::span<const Vec3> points) {
   if (points.size() < 2) return 0.0;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  }
+  const auto [lo, hi] = BoundingBox(points);
   return Norm(hi - lo);
 }
 

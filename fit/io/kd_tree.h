@@ -1,5 +1,6 @@
 // Internal, header-only: a 3-D kd-tree over a span of Vec3 (nanoflann), for
-// the encoder-side modules (fit/io, fit/solve, ...). Never include from a
+// the encoder-side modules (fit/io, fit/curvature, fit/subsample, fit/solve,
+// the tools). Never include from a
 // public header or from fit/implicit (the decoder library has no nanoflann).
 //
 // The tree references the caller's points: the span must outlive the tree and
@@ -22,9 +23,13 @@ namespace csrbf {
 
 class KdTree {
  public:
-  explicit KdTree(std::span<const Vec3> points) : adaptor_{points} {
+  // `leaf_size` trades build time against query time; it never changes which
+  // points a query finds, but it does change the order of Radius's results,
+  // so a caller whose output depends on that order keeps its value.
+  explicit KdTree(std::span<const Vec3> points, size_t leaf_size = 12) : adaptor_{points} {
     if (!points.empty()) {
-      index_ = std::make_unique<Index>(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(12));
+      index_ = std::make_unique<Index>(3, adaptor_,
+                                       nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size));
       index_->buildIndex();
     }
   }
@@ -51,6 +56,18 @@ class KdTree {
     index_->radiusSearch(p, radius2, *out, params);
   }
 
+  // Like Radius, but stops once more than `limit` points are found and
+  // returns false then (`out` holds limit + 1 of them, an arbitrary choice).
+  bool RadiusLimited(const Vec3& q, double radius2, size_t limit,
+                     std::vector<std::pair<uint32_t, double>>* out) const {
+    out->clear();
+    if (!index_) return true;
+    const double p[3] = {q.x, q.y, q.z};
+    LimitedResultSet set{radius2, limit, out};
+    index_->findNeighbors(set, p, nanoflann::SearchParams(32, 0.0f, false));
+    return out->size() <= limit;
+  }
+
  private:
   struct Adaptor {
     std::span<const Vec3> points;
@@ -58,6 +75,19 @@ class KdTree {
     double kdtree_get_pt(size_t i, size_t dim) const { return points[i][static_cast<int>(dim)]; }
     template <class Box>
     bool kdtree_get_bbox(Box&) const { return false; }
+  };
+  // nanoflann's result-set protocol; addPoint returning false ends the search.
+  struct LimitedResultSet {
+    double radius2;
+    size_t limit;
+    std::vector<std::pair<uint32_t, double>>* out;
+    size_t size() const { return out->size(); }
+    bool full() const { return true; }
+    double worstDist() const { return radius2; }
+    bool addPoint(double dist, uint32_t index) {
+      if (dist < radius2) out->emplace_back(index, dist);
+      return out->size() <= limit;
+    }
   };
   using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>,
                                                     Adaptor, 3, uint32_t>;

@@ -7,13 +7,7 @@ namespace csrbf {
 NormalizeTransform ComputeNormalization(std::span<const Vec3> points) {
   NormalizeTransform t;
   if (points.empty()) return t;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  }
+  const auto [lo, hi] = BoundingBox(points);
   t.origin = lo;
   const double diag = Norm(hi - lo);
   t.scale = diag > 0 ? 1.0 / diag : 1.0;

@@ -52,13 +52,7 @@ class Mesher {
 
  private:
   Status SetUpGrid(std::span<const Vec3> points) {
-    Vec3 lo = points[0], hi = points[0];
-    for (const Vec3& p : points) {
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
-      }
-    }
+    const auto [lo, hi] = BoundingBox(points);
     double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, f_.sigma()});
     h_ = longest / options_.resolution;
     if (!(h_ > 0) || !std::isfinite(h_))

@@ -23,13 +23,8 @@ Status AssembleColumns(std::span<const Vec3> centers, Kernel kernel, double sigm
                        bool lower_only, int threads, CsrbfMatrix* out,
                        std::span<const uint32_t> names) {
   const size_t m = centers.size();
-  Vec3 lo = m ? centers[0] : Vec3{}, hi = lo;
-  for (const Vec3& c : centers) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
-    }
-  }
+  const Box box = BoundingBox(centers);
+  const Vec3 lo = box.lo, hi = box.hi;  // plain variables: the lambdas below capture them
   // Cell edge >= sigma so the 27 cells around a center hold all its
   // neighbours; grown when the box would need too many cells.
   const double budget = std::max<double>(4.0 * static_cast<double>(m), 4096.0);

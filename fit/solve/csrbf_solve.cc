@@ -57,10 +57,7 @@ std::string Sci(double v) {
 // work well (and costs far less than an AMD ordering of the whole matrix).
 std::vector<uint32_t> SpatialOrder(std::span<const Vec3> centers, double sigma) {
   const size_t m = centers.size();
-  Vec3 lo = centers[0];
-  for (const Vec3& c : centers) {
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]);
-  }
+  const Vec3 lo = BoundingBox(centers).lo;
   auto spread = [](uint64_t v) {  // 21 bits -> every third bit
     v &= 0x1fffff;
     v = (v | v << 32) & 0x1f00000000ffffULL;

@@ -28,13 +28,7 @@ NeighbourGrid::NeighbourGrid(std::span<const Vec3> points, double radius)
     : inv_radius_(1.0 / radius), d2_max_(RadiusThreshold(1.0 / radius)) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   if (n == 0) return;
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  }
+  const auto [lo, hi] = BoundingBox(points);
   // Cells at least as large as the radius, so the 27 cells around a point's
   // cell cover its ball; doubled until every axis fits its bits (only a far
   // outlier forces that, and it costs time, not correctness). One cell of

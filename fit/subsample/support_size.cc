@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "fit/io/point_index.h"
+#include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 
 namespace csrbf {
@@ -27,13 +27,7 @@ constexpr size_t kK = kSupportSizeNeighbour + 1;  // the query point itself is c
 // volume, a plane or a line (the largest of the three, so a flat or thin
 // cloud is not given tiny cells). Only speed depends on it.
 double GuessCell(std::span<const Vec3> points) {
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
-  }
+  const auto [lo, hi] = BoundingBox(points);
   double e[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
   std::sort(e, e + 3, [](double a, double b) { return a > b; });
   const double n = static_cast<double>(points.size());
@@ -135,7 +129,7 @@ double GridSum(std::span<const Vec3> points, size_t stride, double cell, uint64_
 }
 
 double KdTreeSum(std::span<const Vec3> points, size_t stride) {
-  const fit_internal::PointIndex index(points);
+  const KdTree index(points, 16);
   uint32_t idx[kK];
   double d2[kK];
   double sum = 0;

@@ -25,7 +25,7 @@
 #include "csrbf/curvature.h"
 #include "csrbf/ply.h"
 #include "csrbf/subsample.h"
-#include "fit/io/point_index.h"
+#include "fit/io/kd_tree.h"
 
 namespace csrbf {
 namespace {
@@ -70,11 +70,11 @@ struct Fixed {
 
 std::vector<std::vector<uint32_t>> Neighbours(const std::vector<Vec3>& p, double sigma) {
   const double inv_sigma = 1.0 / sigma;
-  const fit_internal::PointIndex index(p);
+  const KdTree index(p, 16);
   std::vector<std::vector<uint32_t>> nb(p.size());
   std::vector<std::pair<uint32_t, double>> found;
   for (size_t i = 0; i < p.size(); ++i) {
-    index.Radius(p[i], 1.01 * sigma, &found);
+    index.Radius(p[i], (1.01 * sigma) * (1.01 * sigma), &found);
     for (const auto& [j, d2] : found) {
       if (j != i && std::sqrt(SquaredDistance(p[i], p[j])) * inv_sigma < 1.0) nb[i].push_back(j);
     }

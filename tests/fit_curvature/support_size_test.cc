@@ -12,7 +12,7 @@
 
 #include "csrbf/ply.h"
 #include "csrbf/support_size.h"
-#include "fit/io/point_index.h"
+#include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "tests/fit_curvature/shapes.h"
 
@@ -21,7 +21,7 @@ namespace {
 
 double KdTreeReference(const std::vector<Vec3>& p) {
   constexpr size_t k = kSupportSizeNeighbour + 1;
-  const fit_internal::PointIndex index(p);
+  const KdTree index(p, 16);
   const size_t stride = (p.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
   uint32_t idx[k];
   double d2[k];

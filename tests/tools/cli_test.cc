@@ -22,7 +22,12 @@ TEST_F(Cli, HelpAndVersionExitZero) {
     EXPECT_EQ(h.exit_code, 0) << t;
     EXPECT_NE(h.out.find("Usage:"), std::string::npos) << t;
     EXPECT_NE(h.out.find("Examples:"), std::string::npos) << t;
-    EXPECT_EQ(Sh(t + " --version").exit_code, 0) << t;
+    CmdResult v = Sh(t + " --version");
+    EXPECT_EQ(v.exit_code, 0) << t;
+    // One line: tool, library version and the format it reads and writes.
+    EXPECT_EQ(Lines(v.out), 1) << v.out;
+    EXPECT_NE(v.out.find("csrbf-"), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("(format 1.0)"), std::string::npos) << v.out;
   }
 }
 

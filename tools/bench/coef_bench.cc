@@ -21,6 +21,8 @@
 #include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -175,7 +177,7 @@ void PrintReport() {
                                std::to_string(kDefaultPredictionIterations);
       run(name.c_str(), {CoefficientMode::kLosslessPpm, 0, k}, false);
     }
-    for (int iterations : {0, 4, 8, 12, 16, 20, 24, 32}) {
+    for (int iterations : {0, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32}) {
       const std::string name = "csrbf PPM k=1 K=" + std::to_string(iterations);
       run(name.c_str(), {CoefficientMode::kLosslessPpm, 0, 1, iterations}, false);
     }
@@ -236,8 +238,114 @@ void BM_Decode(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The floor under any K >= 1 decode (spec §10.11): the prediction's pairs
+// (rho < 1 between the 2N interleaved centers of §10.12.1, found here by a
+// plain grid outside the timing) and the cheapest passes over them. Arg 0:
+// the C2 kernel values from given rho; 1: one symmetric product y = Phi x
+// from the upper triangle (what an iteration does at least once); 2: its row
+// sums alone with four partial sums (half the product, as fast as a loop over
+// scattered x can be).
+struct PairList {
+  std::vector<uint64_t> start;
+  std::vector<uint32_t> col;
+  std::vector<double> rho;
+};
+
+PairList PairsOf(const bench::CoefData& d) {
+  const size_t n = d.positions.size(), m = 2 * n;
+  std::vector<Vec3> c(m);
+  for (size_t i = 0; i < n; ++i) {
+    c[2 * i] = d.centers[i];
+    c[2 * i + 1] = d.centers[n + i];
+  }
+  std::map<std::array<int64_t, 3>, std::vector<uint32_t>> grid;
+  auto cell = [&](const Vec3& p) {
+    return std::array<int64_t, 3>{int64_t(std::floor(p.x / d.sigma)),
+                                  int64_t(std::floor(p.y / d.sigma)),
+                                  int64_t(std::floor(p.z / d.sigma))};
+  };
+  for (size_t t = 0; t < m; ++t) grid[cell(c[t])].push_back(uint32_t(t));
+  PairList l;
+  l.start.assign(m + 1, 0);
+  std::vector<std::pair<uint32_t, double>> row;
+  for (size_t t = 0; t < m; ++t) {
+    const auto k = cell(c[t]);
+    row.clear();
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (uint32_t u : it->second) {
+            const double rho = std::sqrt(SquaredDistance(c[u], c[t])) / d.sigma;
+            if (u > t && rho < 1) row.emplace_back(u, rho);
+          }
+        }
+    std::sort(row.begin(), row.end());
+    for (const auto& [u, rho] : row) {
+      l.col.push_back(u);
+      l.rho.push_back(rho);
+    }
+    l.start[t + 1] = l.col.size();
+  }
+  return l;
+}
+
+void BM_PredictionFloor(benchmark::State& state) {
+  const bench::CoefData& d = Data(size_t(state.range(1)));
+  if (d.lambda.empty()) return state.SkipWithError("no bunny data");
+  static std::map<size_t, PairList> cache;
+  if (!cache.count(d.positions.size())) cache[d.positions.size()] = PairsOf(d);
+  const PairList& l = cache[d.positions.size()];
+  const size_t m = l.start.size() - 1, pairs = l.col.size();
+  std::vector<double> val(pairs), x(m, 1.0), y(m);
+  for (size_t k = 0; k < pairs; ++k) {
+    const double a = 1 - l.rho[k], a2 = a * a;
+    val[k] = (a2 * a2) * (4 * l.rho[k] + 1);
+  }
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      for (size_t k = 0; k < pairs; ++k) {
+        const double a = 1 - l.rho[k], a2 = a * a;
+        val[k] = (a2 * a2) * (4 * l.rho[k] + 1);
+      }
+      benchmark::DoNotOptimize(val.data());
+    } else if (state.range(0) == 1) {
+      for (size_t t = 0; t < m; ++t) y[t] = x[t];
+      for (size_t t = 0; t < m; ++t) {
+        double s = y[t];
+        const double xt = x[t];
+        for (uint64_t k = l.start[t]; k < l.start[t + 1]; ++k) {
+          s = s + val[k] * x[l.col[k]];
+          y[l.col[k]] = y[l.col[k]] + val[k] * xt;
+        }
+        y[t] = s;
+      }
+      benchmark::DoNotOptimize(y.data());
+    } else {
+      for (size_t t = 0; t < m; ++t) {
+        double s[4] = {0, 0, 0, 0};
+        uint64_t k = l.start[t];
+        const uint64_t e = l.start[t + 1];
+        for (; k + 4 <= e; k += 4)
+          for (int j = 0; j < 4; ++j) s[j] = s[j] + val[k + j] * x[l.col[k + j]];
+        for (; k < e; ++k) s[0] = s[0] + val[k] * x[l.col[k]];
+        y[t] = (s[0] + s[1]) + (s[2] + s[3]);
+      }
+      benchmark::DoNotOptimize(y.data());
+    }
+  }
+  static const char* kNames[] = {"kernel_values", "symmetric_product", "row_sums_4_lanes"};
+  state.SetLabel(kNames[state.range(0)]);
+  state.counters["pairs"] = double(pairs);
+  state.counters["us_per_1000_coef"] = benchmark::Counter(
+      double(state.iterations()) * double(m) / 1000.0,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK(BM_Encode)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {5000}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Decode)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {5000}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PredictionFloor)->ArgsProduct({{0, 1, 2}, {5000}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace csrbf

@@ -7,8 +7,10 @@
 #ifndef CSRBF_VEC3_H_
 #define CSRBF_VEC3_H_
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 namespace csrbf {
 
@@ -29,6 +31,28 @@ inline Vec3 Cross(const Vec3& a, const Vec3& b) {
 }
 inline double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
 inline double SquaredDistance(const Vec3& a, const Vec3& b) { return Dot(a - b, a - b); }
+
+// An axis-aligned box, lo <= hi per axis.
+struct Box {
+  Vec3 lo, hi;
+};
+
+// The smallest box holding `points`; both corners are (0, 0, 0) when there
+// are none. Starts from the first point and widens with std::min / std::max,
+// so a NaN coordinate after the first point leaves the bounds as they were
+// (callers that need finite input check it themselves).
+inline Box BoundingBox(std::span<const Vec3> points) {
+  Box b;
+  if (points.empty()) return b;
+  b.lo = b.hi = points[0];
+  for (const Vec3& p : points) {
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = std::min(b.lo[a], p[a]);
+      b.hi[a] = std::max(b.hi[a], p[a]);
+    }
+  }
+  return b;
+}
 
 }  // namespace csrbf
 
