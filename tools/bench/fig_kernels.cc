@@ -1,6 +1,8 @@
 // Paper Figure 1: PSNR against point count for the four Wendland kernels at
 // one support size (beta = 1.5), over the same eq. 9 subsets (alpha = 1).
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "tools/bench/sections.h"
 
@@ -18,18 +20,25 @@ std::vector<uint32_t> CurveCounts(const Model& m, const BenchConfig& c) {
   return out;
 }
 
-Status RunKernels(const Model& m, const BenchConfig& c, Report* r) {
-  const std::vector<uint32_t> counts = CurveCounts(m, c);
-  r->BeginSection("fig1_kernels_" + m.name, "Figure 1: PSNR against point count per kernel (" + m.name + ")");
+std::optional<Ladder> CurveLadder(const Model& m, const std::vector<uint32_t>& counts,
+                                  Report* r) {
   if (counts.empty()) {
     r->Text("Model too small for this figure.");
-    return Status::Ok();
+    return std::nullopt;
   }
   auto ladder = MakeLadder(m, 1.0, counts.front());
   if (!ladder.ok()) {
     r->Text("Subsampling failed: " + ladder.status().ToString());
-    return Status::Ok();
+    return std::nullopt;
   }
+  return std::move(*ladder);
+}
+
+Status RunKernels(const Model& m, const BenchConfig& c, Report* r) {
+  const std::vector<uint32_t> counts = CurveCounts(m, c);
+  r->BeginSection("fig1_kernels_" + m.name, "Figure 1: PSNR against point count per kernel (" + m.name + ")");
+  const std::optional<Ladder> ladder = CurveLadder(m, counts, r);
+  if (!ladder) return Status::Ok();
   r->Text("Our subsampling (alpha = 1.0), the same subsets for every kernel; reconstruction "
           "support sigma = 1.5 x the recommended support size of the kept points (beta = 1.5); "
           "V = 12, N = 8 bits, default coefficient coding (lossy-adaptive, 16 bits). PSNR is the paper's eq. 5 over all " +

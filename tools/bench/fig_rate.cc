@@ -12,15 +12,8 @@ namespace csrbf::bench {
 Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r) {
   const std::vector<uint32_t> counts = CurveCounts(m, c);
   r->BeginSection("fig6_rate_" + m.name, "Figure 6: rate-distortion (" + m.name + ")");
-  if (counts.empty()) {
-    r->Text("Model too small for this figure.");
-    return Status::Ok();
-  }
-  auto ladder = MakeLadder(m, 1.0, counts.front());
-  if (!ladder.ok()) {
-    r->Text("Subsampling failed: " + ladder.status().ToString());
-    return Status::Ok();
-  }
+  const std::optional<Ladder> ladder = CurveLadder(m, counts, r);
+  if (!ladder) return Status::Ok();
   Table t{"fig6_rate_" + m.name, "File size against PSNR",
           {"scheme", "points", "V", "N", "coefficients", "file_bytes", "bits_per_point",
            "psnr_db", "psnr_between_centers_db"}, {}};

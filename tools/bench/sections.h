@@ -7,6 +7,7 @@
 #define CSRBF_TOOLS_BENCH_SECTIONS_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct BenchConfig {
 
 // Point counts the PSNR curves are drawn at, for model m.
 std::vector<uint32_t> CurveCounts(const Model& m, const BenchConfig& c);
+// The alpha = 1 ladder down to the smallest of `counts`, for the curve
+// sections; nullopt, with the reason written into the open section, when
+// the model is too small for the figure or the subsampling fails.
+std::optional<Ladder> CurveLadder(const Model& m, const std::vector<uint32_t>& counts,
+                                  Report* r);
 
 Status RunKernels(const Model& m, const BenchConfig& c, Report* r);        // paper Figure 1
 Status RunCostHistogram(const Model& m, const BenchConfig& c, Report* r);  // paper Figure 3
