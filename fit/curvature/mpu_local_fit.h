@@ -16,7 +16,6 @@
 
 namespace csrbf::curvature_internal {
 
-
 // Q(x) = y^T A y + b^T y + c0 with y = x - center: every local fit is stored
 // in this one form so that evaluation has a single code path. The centre is
 // the cell centre, so the coefficients stay well scaled.

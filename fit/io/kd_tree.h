@@ -1,7 +1,7 @@
 // Internal, header-only: a 3-D kd-tree over a span of Vec3 (nanoflann), for
-// the encoder-side modules (fit/io, fit/curvature, fit/subsample, fit/solve,
-// the tools). Never include from a
-// public header or from fit/implicit (the decoder library has no nanoflann).
+// the encoder-side modules (fit/io, fit/curvature, fit/subsample, fit/solve)
+// and the tools. Never include from a public header or from fit/implicit (the
+// decoder library has no nanoflann).
 //
 // The tree references the caller's points: the span must outlive the tree and
 // must not change. An empty point set is allowed (every query finds nothing);
@@ -23,9 +23,10 @@ namespace csrbf {
 
 class KdTree {
  public:
-  // `leaf_size` trades build time against query time; it never changes which
-  // points a query finds, but it does change the order of Radius's results,
-  // so a caller whose output depends on that order keeps its value.
+  // `leaf_size` trades build time against query time. Queries find the same
+  // points whatever it is (up to ties in distance), but Radius returns them in
+  // an order that depends on it, so a caller whose output depends on that
+  // order keeps its value.
   explicit KdTree(std::span<const Vec3> points, size_t leaf_size = 12) : adaptor_{points} {
     if (!points.empty()) {
       index_ = std::make_unique<Index>(3, adaptor_,

@@ -243,8 +243,8 @@ void BM_Decode(benchmark::State& state) {
 // plain grid outside the timing) and the cheapest passes over them. Arg 0:
 // the C2 kernel values from given rho; 1: one symmetric product y = Phi x
 // from the upper triangle (what an iteration does at least once); 2: its row
-// sums alone with four partial sums (half the product, as fast as a loop over
-// scattered x can be).
+// sums alone, the dependency chain split into four partial sums (half the
+// product with no latency left to hide).
 struct PairList {
   std::vector<uint64_t> start;
   std::vector<uint32_t> col;
