@@ -21,8 +21,6 @@
 #include <unistd.h>
 #include <zstd.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -33,6 +31,7 @@
 #include "csrbf/coefficient_coder.h"
 #include "csrbf/implicit.h"
 #include "csrbf/psnr.h"
+#include "fit/solve/assemble.h"
 #include "tools/bench/coef_data.h"
 
 namespace csrbf {
@@ -239,14 +238,14 @@ void BM_Decode(benchmark::State& state) {
 }
 
 // The floor under any K >= 1 decode (spec §10.11): the prediction's pairs
-// (rho < 1 between the 2N interleaved centers of §10.12.1, found here by a
-// plain grid outside the timing) and the cheapest passes over them. Arg 0:
-// the C2 kernel values from given rho; 1: one symmetric product y = Phi x
-// from the upper triangle (what an iteration does at least once); 2: its row
-// sums alone, the dependency chain split into four partial sums (half the
-// product with no latency left to hide).
+// (rho < 1 between the 2N interleaved centers of §10.12.1; the fitter's own
+// assembly finds them, outside the timing) and the cheapest passes over them.
+// Arg 0: the C2 kernel values from given rho; 1: one symmetric product
+// y = Phi x from the upper triangle (what an iteration does at least once);
+// 2: its row sums alone, the dependency chain split into four partial sums
+// (half the product with no latency left to hide).
 struct PairList {
-  std::vector<uint64_t> start;
+  std::vector<uint64_t> start;  // row t's pairs u > t are [start[t], start[t + 1])
   std::vector<uint32_t> col;
   std::vector<double> rho;
 };
@@ -258,33 +257,18 @@ PairList PairsOf(const bench::CoefData& d) {
     c[2 * i] = d.centers[i];
     c[2 * i + 1] = d.centers[n + i];
   }
-  std::map<std::array<int64_t, 3>, std::vector<uint32_t>> grid;
-  auto cell = [&](const Vec3& p) {
-    return std::array<int64_t, 3>{int64_t(std::floor(p.x / d.sigma)),
-                                  int64_t(std::floor(p.y / d.sigma)),
-                                  int64_t(std::floor(p.z / d.sigma))};
-  };
-  for (size_t t = 0; t < m; ++t) grid[cell(c[t])].push_back(uint32_t(t));
   PairList l;
+  CsrbfMatrix a;
+  if (!AssembleCsrbfMatrix(c, Kernel::kC2, d.sigma, /*lower_only=*/true, &a).ok()) return l;
+  // Column t of the lower triangle holds rows u >= t, ascending: the
+  // diagonal, then row t's pairs above it (Phi is symmetric).
   l.start.assign(m + 1, 0);
-  std::vector<std::pair<uint32_t, double>> row;
   for (size_t t = 0; t < m; ++t) {
-    const auto k = cell(c[t]);
-    row.clear();
-    for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy)
-        for (int64_t dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
-          if (it == grid.end()) continue;
-          for (uint32_t u : it->second) {
-            const double rho = std::sqrt(SquaredDistance(c[u], c[t])) / d.sigma;
-            if (u > t && rho < 1) row.emplace_back(u, rho);
-          }
-        }
-    std::sort(row.begin(), row.end());
-    for (const auto& [u, rho] : row) {
+    for (int k = a.outerIndexPtr()[t]; k < a.outerIndexPtr()[t + 1]; ++k) {
+      const uint32_t u = uint32_t(a.innerIndexPtr()[k]);
+      if (u <= t) continue;
       l.col.push_back(u);
-      l.rho.push_back(rho);
+      l.rho.push_back(std::sqrt(SquaredDistance(c[u], c[t])) / d.sigma);
     }
     l.start[t + 1] = l.col.size();
   }
@@ -297,6 +281,7 @@ void BM_PredictionFloor(benchmark::State& state) {
   static std::map<size_t, PairList> cache;
   if (!cache.count(d.positions.size())) cache[d.positions.size()] = PairsOf(d);
   const PairList& l = cache[d.positions.size()];
+  if (l.start.empty()) return state.SkipWithError("assembly failed");
   const size_t m = l.start.size() - 1, pairs = l.col.size();
   std::vector<double> val(pairs), x(m, 1.0), y(m);
   for (size_t k = 0; k < pairs; ++k) {
