@@ -7,3 +7,5 @@ csrbf_add_module(csrbf_fit_subsample DIR fit/subsample LINK Eigen3::Eigen nanofl
 csrbf_add_module(csrbf_fit_solve DIR fit/solve LINK Eigen3::Eigen nanoflann::nanoflann)
 # Mesh extraction of the decoded zero set (decoder side).
 csrbf_add_module(csrbf_mesh DIR fit/mesh DECODER)
+# Exact distances between a decoded surface and its input (decoder side).
+csrbf_add_module(csrbf_metric DIR fit/metric DECODER)

@@ -86,3 +86,10 @@ if(TARGET csrbf-bench)
     add_dependencies(bench_tests csrbf-bench)
   endif()
 endif()
+
+# The exact error metric (fit/metric): analytic shapes, brute-force
+# references, and end to end on the shared models.
+if(TARGET csrbf_tool_common)
+  csrbf_add_test_suite(metric_tests DIR metric
+    MODULES csrbf_format csrbf_implicit csrbf_mesh csrbf_metric csrbf_tool_common)
+endif()
