@@ -24,6 +24,7 @@ namespace csrbf {
 
 using metric_internal::BoxTree;
 using metric_internal::ClosestPointOnTriangle;
+using metric_internal::Finite;
 using metric_internal::ProjectAlongGradient;
 using metric_internal::ProjectionLimits;
 using metric_internal::RefineFootPoint;
@@ -74,6 +75,15 @@ DistanceStats Summarize(std::vector<double> d, double peak) {
   s.psnr_db = PsnrFromDistance(peak, s.mean);
   s.rms_psnr_db = PsnrFromDistance(peak, s.rms);
   return s;
+}
+
+Status CheckFinite(std::span<const Vec3> points, const char* what) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!Finite(points[i]))
+      return Status(ErrorCode::kInvalidArgument,
+                    std::string("exact error: ") + what + " " + std::to_string(i) + " is not finite");
+  }
+  return Status::Ok();
 }
 
 Status CheckTriangles(Triangles t, size_t vertices, const char* what) {
@@ -266,6 +276,14 @@ Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleM
       !std::isfinite(o.max_projection_distance))
     return Status(ErrorCode::kInvalidArgument,
                   "exact error: peak and max_projection_distance must be finite and >= 0");
+  CSRBF_RETURN_IF_ERROR(CheckFinite(ref.points, "reference point"));
+  CSRBF_RETURN_IF_ERROR(CheckFinite(ref.normals, "reference normal"));
+  for (size_t i = 0; i < ref.normals.size(); ++i) {
+    if (!(Norm(ref.normals[i]) > 0))
+      return Status(ErrorCode::kInvalidArgument,
+                    "exact error: reference normal " + std::to_string(i) + " is zero");
+  }
+  CSRBF_RETURN_IF_ERROR(CheckFinite(decoded_mesh.vertices, "decoded mesh vertex"));
   CSRBF_RETURN_IF_ERROR(CheckTriangles(ref.triangles, ref.points.size(), "reference"));
   CSRBF_RETURN_IF_ERROR(
       CheckTriangles(decoded_mesh.triangles, decoded_mesh.vertices.size(), "decoded mesh"));

@@ -46,8 +46,6 @@ constexpr double kFootTolerance = 1e-6;
 constexpr double kSecantSkip = 0.05;
 constexpr double kMinShare = 1.0 / 64, kMaxShare = 4.0;
 
-bool Finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 struct LineSample {
   double t = 0, h = 0, dh = 0;
   Vec3 gradient;

@@ -4,6 +4,7 @@
 #ifndef CSRBF_FIT_METRIC_ZERO_SET_PROJECTION_H_
 #define CSRBF_FIT_METRIC_ZERO_SET_PROJECTION_H_
 
+#include <cmath>
 #include <optional>
 
 #include "csrbf/exact_error.h"
@@ -16,6 +17,10 @@ struct ProjectionLimits {
   double tolerance = 1e-13; // a step below this (length units) has converged
   int max_refinements = 16;  // accepted foot-point steps
 };
+
+inline bool Finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // A point of f = 0 with grad f there (or at a point within the tolerance).
 struct SurfacePoint {

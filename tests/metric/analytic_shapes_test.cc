@@ -355,6 +355,12 @@ TEST(ExactError, RejectsBadInput) {
   ExactErrorOptions o;
   o.threads = 0;
   EXPECT_EQ(MeasureExactError(f, {}, {p, {}, {}}, o).status().code(), ErrorCode::kInvalidArgument);
+  const std::vector<Vec3> nan_point = {{0, NAN, 0}};
+  EXPECT_EQ(MeasureExactError(f, {}, {nan_point, {}, {}}).status().code(),
+            ErrorCode::kInvalidArgument);
+  const std::vector<Vec3> zero_normals = {{0, 0, 1}, {0, 0, 0}};
+  EXPECT_EQ(MeasureExactError(f, {}, {p, zero_normals, {}}).status().code(),
+            ErrorCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -164,8 +164,9 @@ inline constexpr int kMaxLineEvaluations = 48;
 // The general form: `decoded_mesh` is a triangulation of f = 0 (it may be
 // empty: then nothing is sampled and forward points rely on projection).
 // kInvalidArgument: no reference points, normals of the wrong count, a
-// triangle index out of range (either mesh), a non-finite peak, threads
-// outside 1..64.
+// non-finite point, vertex or normal, a zero normal, a triangle index out
+// of range (either mesh), a negative or non-finite peak or
+// max_projection_distance, threads outside 1..64.
 Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleMesh& decoded_mesh,
                                            const ReferenceSurface& reference,
                                            const ExactErrorOptions& options = {});
