@@ -68,7 +68,9 @@ Output:
   -q, --quiet         print nothing but errors
   -v, --verbose       print the stages and their timings
   --json              print the run's figures as one JSON object on stdout
-                      (with -o -, the JSON goes to stderr)
+                      (with -o -, the JSON goes to stderr), including the
+                      exact error of the file against the input (see
+                      csrbf-info --help; -v prints it too; a few seconds)
   -h, --help          this help
   --version           print the version
 
@@ -203,6 +205,10 @@ int Run(int argc, char** argv) {
   if (!cloud.ok()) return Fail("csrbf-enc", cloud.status());
   if (verbose) std::fprintf(stderr, "csrbf-enc: input %s\n", cloud->description.c_str());
 
+  // The exact error beside the paper's figure (--json and -v only: it costs
+  // seconds), against the input's faces when it has them.
+  opt.measure_exact_error = json || verbose;
+  opt.input_triangles = cloud->triangles;
   EncodeReport rep;
   Result<Bytes> file = Status(ErrorCode::kInvalidArgument, "unreachable");
   std::string search_note;

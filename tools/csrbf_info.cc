@@ -1,15 +1,18 @@
 // csrbf-info: what a .csrbf file holds, and how good its surface is.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
+#include "csrbf/exact_error.h"
 #include "csrbf/psnr.h"
 #include "csrbf/support_size.h"
 #include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
+#include "tools/common/exact_report.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
 #include "tools/common/version.h"
@@ -33,7 +36,19 @@ Options:
                        this figure can sit below the encoder's, which knows
                        exactly which points it kept), and MPEG's D1
                        (point-to-point) and D2 (point-to-plane) PSNR between
-                       the original points and the decoded surface points
+                       the original points and the decoded surface points;
+                       and the exact distances between the decoded surface
+                       (its mesh at resolution 256 and f = 0 itself) and
+                       the original: forward (the original points to the
+                       surface, at most 100,000 of them, evenly spread) and
+                       reverse (100,000 area-uniform surface samples to the
+                       original's faces, or to its points and normals), each
+                       as RMS, mean, p99 and max distance and as PSNR from
+                       the mean (the paper's form) and from the RMS, plus the
+                       symmetric figure (the worse RMS) and the Hausdorff
+                       distance (a few seconds: about 4 s of CPU and 250 MB
+                       for the bunny; the caps above bound it for larger
+                       inputs)
   --json               print one JSON object (a stable interface, see README)
   -h, --help           this help
   --version            print the version
@@ -120,6 +135,8 @@ int Run(int argc, char** argv) {
   QualityReport q;
   PointToSurfaceReport pq;
   bool have_quality = false;
+  Result<ExactErrorReport> exact = Status(ErrorCode::kInvalidArgument, "not asked for");
+  double exact_seconds = 0;
   if (!original.empty()) {
     auto cloud = LoadPointCloud(original);
     if (!cloud.ok()) return Fail("csrbf-info", cloud.status());
@@ -129,6 +146,13 @@ int Run(int argc, char** argv) {
     q = MeasureQuality(*fx, cloud->positions, peak, KeptInputPoints(cloud->positions, f));
     pq = MeasurePointToSurface(cloud->positions, f.positions, f.normals, peak, cloud->normals);
     have_quality = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    exact = MeasureExactError(*fx, f.positions,
+                              {cloud->positions, cloud->normals, cloud->triangles});
+    exact_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!exact.ok() && !json)
+      std::fprintf(stderr, "csrbf-info: exact error not measured: %s\n",
+                   exact.status().ToString().c_str());
   }
 
   if (json) {
@@ -172,6 +196,12 @@ int Run(int argc, char** argv) {
       j.Field("holes", uint64_t(q.holes));
       j.Field("d1_psnr_db", pq.d1_psnr_db);
       j.Field("d2_psnr_db", pq.d2_psnr_db);
+      if (exact.ok()) {
+        WriteExactErrorJson(j, *exact);
+        j.Field("exact_seconds", exact_seconds);
+      } else {
+        j.Field("exact_error_status", exact.status().ToString());
+      }
     }
     std::string out = j.Finish();
     std::fputs(out.c_str(), stdout);
@@ -211,6 +241,7 @@ int Run(int argc, char** argv) {
                 (unsigned long long)q.holes, (unsigned long long)q.evaluated);
     std::printf("    D1 PSNR (point to point)         %.2f dB\n", pq.d1_psnr_db);
     std::printf("    D2 PSNR (point to plane)         %.2f dB\n", pq.d2_psnr_db);
+    if (exact.ok()) PrintExactError(stdout, *exact, "    ");
   }
   return 0;
 }

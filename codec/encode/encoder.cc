@@ -358,6 +358,7 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   }
   CSRBF_ASSIGN_OR_RETURN(Bytes out,
                          EncodeKept(positions, normals, kept, opt, &rep, s ? &*s : nullptr));
+  MeasureExactQuality(out, positions, normals, opt, &rep);
   rep.t_total = Since(t_start);
   if (opt.progress) opt.progress("done", 1.0);
   if (report_out) *report_out = rep;

@@ -64,6 +64,13 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                          std::span<const uint32_t> kept, const EncodeOptions& opt,
                          EncodeReport* rep, const Selection* selection = nullptr);
 
+// With opt.measure_quality and opt.measure_exact_error: decodes `file` and
+// fills rep->exact (exact_error.h) against the input, or
+// rep->exact_error_status with the reason it could not, and rep->t_exact.
+void MeasureExactQuality(const Bytes& file, std::span<const Vec3> positions,
+                         std::span<const Vec3> normals, const EncodeOptions& opt,
+                         EncodeReport* rep);
+
 }  // namespace csrbf::encode_internal
 
 #endif  // CSRBF_CODEC_ENCODE_PIPELINE_H_

@@ -191,6 +191,8 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
                   depths.size(), best->rep.psnr_db, best->file.size());
     *choice = m;
   }
+  // The exact error of the chosen file only (the probes compare the paper's figure).
+  encode_internal::MeasureExactQuality(best->file, positions, normals, options, &best->rep);
   if (report) *report = best->rep;
   if (ctx.progress) ctx.progress("done", 1.0);
   return std::move(best->file);

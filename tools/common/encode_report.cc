@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "csrbf/container.h"
+#include "tools/common/exact_report.h"
 #include "tools/common/json_writer.h"
 
 namespace csrbf::tools {
@@ -45,6 +46,11 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
     j.Field("psnr_between_centers_db", r.psnr_between_centers_db);
     j.Field("holes", r.holes);
   }
+  if (r.exact_measured) {
+    WriteExactErrorJson(j, r.exact);
+  } else if (!r.exact_error_status.empty()) {
+    j.Field("exact_error_status", r.exact_error_status);
+  }
   j.Field("fit_relative_residual", r.fit_relative_residual);
   j.Field("solver", r.solver);
   j.BeginObject("seconds");
@@ -54,6 +60,7 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("fit", r.t_fit);
   j.Field("coefficients", r.t_coefficients);
   j.Field("quality", r.t_quality);
+  if (opt.measure_exact_error) j.Field("exact", r.t_exact);
   j.Field("total", r.t_total);
   j.EndObject();
   return j.Finish();
@@ -69,6 +76,14 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
                8.0 * r.position_bytes / n, 8.0 * r.normal_bytes / n, 8.0 * r.coefficient_bytes / n);
   if (r.halving_bytes) std::fprintf(out, ", halvings %.2f", 8.0 * r.halving_bytes / n);
   std::fprintf(out, "\n");
+  if (r.exact_measured) {
+    std::fprintf(out, "  exact forward PSNR %.2f dB (mean), %.2f dB (RMS); reverse %.2f / %.2f dB; "
+                 "symmetric %.2f dB; Hausdorff %.3g\n",
+                 r.exact.forward.psnr_db, r.exact.forward.rms_psnr_db, r.exact.reverse.psnr_db,
+                 r.exact.reverse.rms_psnr_db, r.exact.symmetric_psnr_db, r.exact.hausdorff);
+  } else if (!r.exact_error_status.empty()) {
+    std::fprintf(out, "  exact error not measured: %s\n", r.exact_error_status.c_str());
+  }
   if (r.merged_points)
     std::fprintf(out, "  %u points shared a quantization cell with another and were merged\n",
                  r.merged_points);
@@ -80,9 +95,9 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
                  r.psnr_between_centers_db, r.sigma, r.delta, r.solver.c_str(), r.fit_relative_residual);
     std::fprintf(out,
                  "  seconds: curvature %.3f, subsample %.3f, geometry %.3f, fit %.3f, "
-                 "coefficients %.3f, quality %.3f, total %.3f\n",
+                 "coefficients %.3f, quality %.3f, exact %.3f, total %.3f\n",
                  r.t_curvature, r.t_subsample, r.t_geometry, r.t_fit, r.t_coefficients, r.t_quality,
-                 r.t_total);
+                 r.t_exact, r.t_total);
   }
 }
 

@@ -87,12 +87,14 @@ Result<InputCloud> LoadPointCloud(const std::string& spec) {
                   "unknown built-in shape '" + name + "' (known: " + BuiltinShapeNames() + ")");
   }
   Result<PointCloud> cloud = Status(ErrorCode::kIoError, "unreachable");
+  PlyReadOptions options;
+  options.keep_triangles = true;
   if (spec == "-") {
     CSRBF_ASSIGN_OR_RETURN(Bytes bytes, ReadInput(spec));
-    cloud = ReadPly(bytes);
+    cloud = ReadPly(bytes, options);
     if (!cloud.ok()) return cloud.status().WithContext("standard input");
   } else {
-    cloud = ReadPlyFile(spec);  // its errors already name the file
+    cloud = ReadPlyFile(spec, options);  // its errors already name the file
     if (!cloud.ok()) return cloud.status();
   }
   if (cloud->normals.size() != cloud->positions.size())
@@ -100,6 +102,7 @@ Result<InputCloud> LoadPointCloud(const std::string& spec) {
   InputCloud c;
   c.positions = std::move(cloud->positions);
   c.normals = std::move(cloud->normals);
+  c.triangles = std::move(cloud->triangles);
   c.normal_source = std::string(NormalSourceName(cloud->normal_source));
   c.description = spec + " (" + std::to_string(c.positions.size()) + " points, normals from " +
                   c.normal_source + ")";

@@ -3,6 +3,8 @@
 #ifndef CSRBF_TOOLS_PLY_INPUT_H_
 #define CSRBF_TOOLS_PLY_INPUT_H_
 
+#include <array>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,6 +17,9 @@ namespace csrbf::tools {
 struct InputCloud {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
+  // The file's faces as triangles (empty for a point set or a built-in
+  // shape): the reference of the exact error's reverse direction.
+  std::vector<std::array<uint32_t, 3>> triangles;
   std::string normal_source;  // "file", "faces", "estimated", "analytic"
   std::string description;
 };

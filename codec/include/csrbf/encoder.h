@@ -18,6 +18,7 @@
 #ifndef CSRBF_ENCODER_H_
 #define CSRBF_ENCODER_H_
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -27,6 +28,7 @@
 #include "csrbf/bytes.h"
 #include "csrbf/coefficient_coder.h"
 #include "csrbf/container.h"
+#include "csrbf/exact_error.h"
 #include "csrbf/header.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
@@ -89,6 +91,17 @@ struct EncodeOptions {
 
   // --- Reporting ---
   bool measure_quality = true;    // PSNR of the decoded function against the input
+  // Also the exact two-sided error of the file as written (exact_error.h):
+  // decodes it, extracts its mesh and measures both directions with
+  // `exact_error` (by default at most 100,000 input points, a stated
+  // subset above that). Off by default: it costs about as much as the
+  // encode itself on small inputs (csrbf-enc turns it on).
+  bool measure_exact_error = false;
+  ExactErrorOptions exact_error;
+  // The input's triangles (indices into positions), for the reverse
+  // direction against the input mesh; empty: against the points and their
+  // normals. Not owned: must outlive the call.
+  std::span<const std::array<uint32_t, 3>> input_triangles;
   std::string meta;               // extra `meta` chunk text (key=value lines)
   // Called at the start of each stage with its name and the fraction of the
   // work done so far (0..1). May be empty. Called from the encoding thread.
@@ -115,9 +128,15 @@ struct EncodeReport {
   uint64_t holes = 0;
   double fit_relative_residual = 0;
   std::string solver;
+  // The exact error of the file as written, with measure_exact_error: valid
+  // when exact_measured; otherwise exact_error_status says why not (the
+  // encode itself still succeeded).
+  bool exact_measured = false;
+  ExactErrorReport exact;
+  std::string exact_error_status;
   // Seconds per stage.
   double t_curvature = 0, t_subsample = 0, t_geometry = 0, t_fit = 0, t_coefficients = 0,
-         t_quality = 0, t_total = 0;
+         t_quality = 0, t_total = 0, t_exact = 0;
 };
 
 // Encodes positions with their unit normals (same length, N >= 1, all finite,

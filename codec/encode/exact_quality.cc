@@ -1,0 +1,33 @@
+// The exact error of an encoded file (EncodeOptions::measure_exact_error):
+// measured on the file decoded as any decoder would, so it is the figure
+// csrbf-info --psnr prints for the same file and input.
+#include <chrono>
+
+#include "codec/encode/pipeline.h"
+#include "csrbf/decoder.h"
+#include "csrbf/exact_error.h"
+
+namespace csrbf::encode_internal {
+
+void MeasureExactQuality(const Bytes& file, std::span<const Vec3> positions,
+                         std::span<const Vec3> normals, const EncodeOptions& opt,
+                         EncodeReport* rep) {
+  if (!opt.measure_quality || !opt.measure_exact_error) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto measure = [&]() -> Result<ExactErrorReport> {
+    CSRBF_ASSIGN_OR_RETURN(DecodedFile decoded, DecodeFile(file));
+    CSRBF_ASSIGN_OR_RETURN(Implicit f, decoded.MakeImplicit());
+    return MeasureExactError(f, decoded.positions, {positions, normals, opt.input_triangles},
+                             opt.exact_error);
+  };
+  Result<ExactErrorReport> r = measure();
+  if (r.ok()) {
+    rep->exact = *r;
+    rep->exact_measured = true;
+  } else {
+    rep->exact_error_status = r.status().ToString();
+  }
+  rep->t_exact = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace csrbf::encode_internal
