@@ -99,7 +99,7 @@ Status CheckTriangles(Triangles t, size_t vertices, const char* what) {
   return Status::Ok();
 }
 
-// Triangles (or points) of one mesh with their hierarchy, for nearest queries.
+// The triangles of one mesh with their hierarchy, for nearest-point queries.
 class NearestTriangle {
  public:
   NearestTriangle(std::span<const Vec3> vertices, Triangles triangles)
@@ -111,7 +111,6 @@ class NearestTriangle {
     }
     tree_ = BoxTree(boxes);
   }
-  bool empty() const { return tree_.empty(); }
   // The nearest point of the mesh to p (empty mesh: false).
   bool Closest(const Vec3& p, Vec3* closest) const {
     double best2 = kInf;

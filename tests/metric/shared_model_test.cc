@@ -51,6 +51,15 @@ struct Encoded {
   EncodeReport report;
 };
 
+// The exact error of the encoded file measured from the file alone, as
+// csrbf-info does.
+Result<ExactErrorReport> MeasureDecoded(const Encoded& e, const ReferenceSurface& reference,
+                                        const ExactErrorOptions& o) {
+  CSRBF_ASSIGN_OR_RETURN(DecodedFile decoded, DecodeFile(e.file));
+  CSRBF_ASSIGN_OR_RETURN(Implicit f, decoded.MakeImplicit());
+  return MeasureExactError(f, decoded.positions, reference, o);
+}
+
 const Encoded* BunnyAt2000() {
   static const Encoded* e = []() -> const Encoded* {
     const PointCloud* b = Bunny();
@@ -103,15 +112,11 @@ TEST(ExactErrorBunny, EncoderFiguresAreConsistent) {
 TEST(ExactErrorBunny, DecodedFileGivesTheEncodersFiguresOnAnyThreadCount) {
   const Encoded* e = BunnyAt2000();
   if (!e) GTEST_SKIP() << "no bunny.ply";
-  auto decoded = DecodeFile(e->file);
-  ASSERT_TRUE(decoded.ok());
-  auto f = decoded->MakeImplicit();
-  ASSERT_TRUE(f.ok());
   const PointCloud& b = *Bunny();
   for (int threads : {1, 2}) {
     ExactErrorOptions o = QuickOptions();
     o.threads = threads;
-    auto r = MeasureExactError(*f, decoded->positions, {b.positions, b.normals, b.triangles}, o);
+    auto r = MeasureDecoded(*e, {b.positions, b.normals, b.triangles}, o);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
     const ExactErrorReport& x = e->report.exact;
     EXPECT_EQ(r->forward.rms, x.forward.rms);
@@ -127,14 +132,10 @@ TEST(ExactErrorBunny, DecodedFileGivesTheEncodersFiguresOnAnyThreadCount) {
 TEST(ExactErrorBunny, CapTakesAnEvenSubsetAndPointInputUsesTheNormals) {
   const Encoded* e = BunnyAt2000();
   if (!e) GTEST_SKIP() << "no bunny.ply";
-  auto decoded = DecodeFile(e->file);
-  ASSERT_TRUE(decoded.ok());
-  auto f = decoded->MakeImplicit();
-  ASSERT_TRUE(f.ok());
   const PointCloud& b = *Bunny();
   ExactErrorOptions o = QuickOptions();
   o.max_forward_points = 5000;
-  auto r = MeasureExactError(*f, decoded->positions, {b.positions, b.normals, {}}, o);
+  auto r = MeasureDecoded(*e, {b.positions, b.normals, {}}, o);
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   EXPECT_EQ(r->forward_points, 5000u);
   EXPECT_EQ(r->input_points, b.positions.size());
