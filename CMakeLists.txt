@@ -17,6 +17,9 @@ option(CSRBF_BUILD_TOOLS "Build csrbf-enc, csrbf-dec, csrbf-info, csrbf-bench" O
 option(CSRBF_BUILD_BENCHMARKS "Build Google Benchmark throughput benchmarks" ON)
 option(CSRBF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(CSRBF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Under emcmake: only the decoder modules, as csrbf.js + csrbf.wasm and the
+# viewer page (wasm/, web/; scripts/build-web.sh).
+option(CSRBF_WASM "Build the WebAssembly decoder and the viewer page instead (needs emcmake)" OFF)
 
 # Determinism (spec §5.1): the decoder must rebuild the encoder's floats bit for
 # bit, so no contraction of a*b+c into FMA and no fast-math anywhere.
@@ -38,10 +41,14 @@ if(CSRBF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nanoflann REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+if(CSRBF_WASM)
+  include(wasm/dependencies.cmake)  # zstd for the browser; no Eigen, no nanoflann
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(nanoflann REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+endif()
 
 include(GNUInstallDirs)
 
@@ -59,6 +66,9 @@ set(CSRBF_PUBLIC_INCLUDE_DIRS
 # dependency order so the combined libraries link in that order.
 function(csrbf_add_module name)
   cmake_parse_arguments(M "DECODER" "DIR" "LINK" ${ARGN})
+  if(CSRBF_WASM AND NOT M_DECODER)
+    return()
+  endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${M_DIR}/*.cc)
   if(NOT srcs)  # a module not written yet still configures
     set(srcs ${PROJECT_BINARY_DIR}/empty_module_${name}.cc)
@@ -91,6 +101,10 @@ set(dec_objects "")
 foreach(m IN LISTS CSRBF_DECODER_MODULES)
   list(APPEND dec_objects $<TARGET_OBJECTS:${m}>)
 endforeach()
+if(CSRBF_WASM)
+  add_subdirectory(wasm)  # builds from ${dec_objects}
+  return()
+endif()
 
 add_library(csrbfcodec STATIC ${all_objects})
 add_library(csrbfcodec_shared SHARED ${all_objects})
@@ -118,6 +132,7 @@ if(CSRBF_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(fuzz)
+add_subdirectory(wasm)  # natively: the benchmark that times the module's C++ side
 
 # --- install: headers, libraries, tools, CMake package, pkg-config file ---
 foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
