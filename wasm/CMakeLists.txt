@@ -43,3 +43,13 @@ target_link_options(csrbf_wasm PRIVATE
   --extern-post-js ${CMAKE_CURRENT_SOURCE_DIR}/api.js)
 set_property(TARGET csrbf_wasm APPEND PROPERTY LINK_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/api.js ${CMAKE_CURRENT_BINARY_DIR}/fzstd_pre.js)
+# The page: copied beside the module, so <build>/web is the whole site.
+set(page_files index.html viewer.js worker.js)
+set(page_outputs "")
+foreach(f IN LISTS page_files)
+  add_custom_command(OUTPUT ${web_out}/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/web/${f} ${web_out}/${f}
+    DEPENDS ${PROJECT_SOURCE_DIR}/web/${f})
+  list(APPEND page_outputs ${web_out}/${f})
+endforeach()
+add_custom_target(csrbf_web_page ALL DEPENDS ${page_outputs})

@@ -1,0 +1,298 @@
+// The WebAssembly decoder under Node against the native decoder: every
+// conformance vector decodes to the same canonical dump as `csrbf-dec --dump`,
+// every invalid vector and every truncation or bit flip of a valid one gives
+// a CsrbfError (the native tool's error, on a sample), never a crash, and
+// release() gives back every byte.
+'use strict';
+const assert = require('node:assert/strict');
+const fs = require('fs');
+const path = require('path');
+const test = require('node:test');
+const zlib = require('zlib');
+const { webDir, loadDecoderClass, run, tempDir, vectors, rng, execFileSync } = require('./common');
+
+const CsrbfDecoder = loadDecoderClass();
+const valid = vectors('valid');
+const invalid = vectors('invalid');
+let decoder;
+
+test.before(async () => {
+  decoder = await CsrbfDecoder.create();
+});
+
+// decode() of hostile bytes: a CsrbfError or a model, nothing else.
+function decodeOutcome(bytes) {
+  try {
+    decoder.decode(bytes);
+    return { ok: true };
+  } catch (e) {
+    assert.ok(e instanceof CsrbfDecoder.Error, `not a CsrbfError: ${e && e.stack}`);
+    assert.ok(Number.isInteger(e.code) && e.code > 1 && e.code <= 12, `code ${e.code}`);
+    assert.ok(e.message.startsWith(e.codeName + ': '), e.message);
+    return { ok: false, error: e };
+  }
+}
+
+// What csrbf-dec says about a file: its dump, or its error line.
+function native(file) {
+  const r = run('csrbf-dec', [file, '--dump', '-', '-q']);
+  return r.status === 0 ? { ok: true, dump: r.stdout.toString() } : { ok: false, stderr: r.stderr };
+}
+
+// csrbf-dec prints the library's error with the file name as context.
+function nativeErrorLine(e, file) {
+  return `csrbf-dec: ${e.codeName}: ${file}: ${e.message.slice(e.codeName.length + 2)}\n`;
+}
+
+test('every valid vector: the dump is csrbf-dec --dump byte for byte', () => {
+  for (const v of valid) {
+    const model = decoder.decode(v.bytes);
+    const dump = decoder.dump();
+    const n = native(v.file);
+    assert.ok(n.ok, `${v.name}: csrbf-dec failed: ${n.stderr}`);
+    assert.ok(dump === n.dump, `${v.name}: the WebAssembly dump differs from csrbf-dec's`);
+    assert.equal(dump, fs.readFileSync(v.file.replace(/\.csrbf$/, '.dump'), 'utf8'), v.name);
+    const N = model.info.points;
+    assert.equal(model.points.length, 3 * N);
+    assert.equal(model.normals.length, 3 * N);
+    assert.equal(model.centers.length, 6 * N);
+    assert.equal(model.coefficients.length, 2 * N);
+  }
+  // Every coefficient mode is among them, the zstd one (spec §10.6) included.
+  const modes = new Set(valid.map((v) => decoder.decode(v.bytes).info.coefficient_mode));
+  assert.deepEqual([...modes].sort(), ['lossless-ppm', 'lossless-zstd', 'lossy-adaptive', 'lossy-uniform']);
+});
+
+test('info has csrbf-info --json figures', () => {
+  for (const v of valid) {
+    const info = decoder.decode(v.bytes).info;
+    const ref = JSON.parse(run('csrbf-info', [v.file, '--json']).stdout.toString());
+    for (const key of Object.keys(info)) {
+      if (key === 'streams') continue;
+      assert.deepEqual(info[key], ref[key], `${v.name}: ${key}`);
+    }
+    for (const [name, s] of Object.entries(info.streams)) {
+      assert.equal(s.bytes, ref.streams[name].bytes, `${v.name}: ${name}`);
+      assert.equal(s.bits_per_point, ref.streams[name].bits_per_point, `${v.name}: ${name}`);
+    }
+    assert.deepEqual(Object.keys(info.streams).sort(), Object.keys(ref.streams).sort(), v.name);
+  }
+});
+
+test('evaluate() gives the vectors\' probe values (spec §12.3)', () => {
+  let probes = 0;
+  for (const v of valid) {
+    const lines = v.txt.split('\n').filter((l) => l.startsWith('probe '));
+    const q = new Float64Array(3 * lines.length);
+    const want = lines.map((l, i) => {
+      const [x, y, z, f] = l.split(/\s+/).slice(1).map(Number);
+      q.set([x, y, z], 3 * i);
+      return f;
+    });
+    decoder.decode(v.bytes);
+    const { values, gradients } = decoder.evaluate(q);
+    assert.equal(gradients.length, q.length);
+    want.forEach((f, i) => {
+      assert.ok(Math.abs(values[i] - f) <= 1e-9 * Math.max(1, Math.abs(f)),
+                `${v.name} probe ${i}: ${values[i]} against ${f}`);
+    });
+    probes += want.length;
+  }
+  assert.ok(probes > 0);
+});
+
+test('mesh() is the native mesh: same triangle count, valid indices, unit normals', () => {
+  const dir = tempDir();
+  for (const v of valid.filter((x) => /sphere-300|torus-c6/.test(x.name))) {
+    decoder.decode(v.bytes);
+    const mesh = decoder.mesh(48);
+    const ply = path.join(dir, 'mesh.ply');
+    const r = run('csrbf-dec', [v.file, '--mesh', ply, '--resolution', '48', '-f']);
+    assert.equal(r.status, 0, r.stderr);
+    const header = fs.readFileSync(ply).subarray(0, 1024).toString('latin1');
+    assert.equal(mesh.triangleCount, Number(/element face (\d+)/.exec(header)[1]), v.name);
+    assert.equal(mesh.vertexCount, Number(/element vertex (\d+)/.exec(header)[1]), v.name);
+    assert.ok(mesh.triangleCount > 100);
+    assert.equal(mesh.indices.length, 3 * mesh.triangleCount);
+    assert.ok(mesh.indices.every((i) => i < mesh.vertexCount));
+    for (let i = 0; i < mesh.normals.length; i += 3) {
+      const len = Math.hypot(mesh.normals[i], mesh.normals[i + 1], mesh.normals[i + 2]);
+      assert.ok(Math.abs(len - 1) < 1e-5, `normal ${i / 3} has length ${len}`);
+    }
+  }
+  fs.rmSync(dir, { recursive: true });
+});
+
+test('every invalid vector: the error spec/vectors names, with the native message', () => {
+  for (const v of invalid) {
+    const expect = /^expect (.+)$/m.exec(v.txt)[1];
+    const says = /^# this decoder says: (.+)$/m.exec(v.txt);
+    const out = decodeOutcome(v.bytes);
+    assert.ok(!out.ok, `${v.name} was accepted`);
+    assert.equal(out.error.codeName, expect, v.name);
+    if (says) assert.equal(out.error.message, says[1], v.name);
+    const n = native(v.file);
+    assert.ok(!n.ok);
+    assert.equal(n.stderr, nativeErrorLine(out.error, v.file), v.name);
+  }
+});
+
+test('every truncation of every valid vector is a clean error', () => {
+  let count = 0;
+  for (const v of valid) {
+    for (let len = 0; len < v.bytes.length; ++len) {
+      const out = decodeOutcome(v.bytes.subarray(0, len));
+      assert.ok(!out.ok, `${v.name} cut to ${len} bytes was accepted`);
+      ++count;
+    }
+  }
+  console.log(`# ${count} truncations rejected`);
+});
+
+test('bit flips: clean errors, and on a sample the native decoder\'s own error', () => {
+  const random = rng(19);
+  const dir = tempDir();
+  const file = path.join(dir, 'flipped.csrbf');
+  let flips = 0, accepted = 0, compared = 0;
+  for (const v of valid) {
+    const bits = 8 * v.bytes.length;
+    // Every bit of the small vectors, 1,500 random bits of the others.
+    const positions = bits <= 4000 ? [...Array(bits).keys()]
+                                   : Array.from({ length: 1500 }, () => Math.floor(random() * bits));
+    positions.forEach((bit, k) => {
+      const bytes = v.bytes.slice();
+      bytes[bit >> 3] ^= 1 << (bit & 7);
+      const out = decodeOutcome(bytes);
+      ++flips;
+      if (out.ok) ++accepted;
+      if (k % 100 === 0) {  // the same verdict as csrbf-dec, word for word
+        fs.writeFileSync(file, bytes);
+        const n = native(file);
+        assert.equal(out.ok, n.ok, `${v.name} bit ${bit}`);
+        if (out.ok) assert.equal(decoder.dump(), n.dump, `${v.name} bit ${bit}`);
+        else assert.equal(n.stderr, nativeErrorLine(out.error, file), `${v.name} bit ${bit}`);
+        ++compared;
+      }
+    });
+  }
+  fs.rmSync(dir, { recursive: true });
+  console.log(`# ${flips} bit flips, ${accepted} accepted, ${compared} compared with csrbf-dec`);
+  // The decoder still works after all of them.
+  decoder.decode(valid[2].bytes);
+  assert.equal(decoder.dump(), fs.readFileSync(valid[2].file.replace(/\.csrbf$/, '.dump'), 'utf8'));
+});
+
+test('limits: maxPoints and the mesh limits are limit-exceeded errors', async () => {
+  const small = await CsrbfDecoder.create({ maxPoints: 100 });
+  assert.throws(() => small.decode(valid[2].bytes), (e) => e.codeName === 'limit exceeded');
+  small.dispose();
+  decoder.decode(valid[2].bytes);
+  assert.throws(() => decoder.mesh(64, { maxTriangles: 1000 }), (e) => e.code === 8);
+  assert.throws(() => decoder.mesh(64, { maxCells: 10 }), (e) => e.code === 8);
+  await assert.rejects(CsrbfDecoder.create({ maxPoints: 0 }), (e) => e.code === 9);
+});
+
+test('misuse is an invalid-argument CsrbfError', async () => {
+  const d = await CsrbfDecoder.create();
+  const invalidArgument = (e) => e instanceof CsrbfDecoder.Error && e.code === 9;
+  assert.throws(() => d.evaluate(new Float64Array(3)), invalidArgument);  // nothing decoded
+  assert.throws(() => d.mesh(), invalidArgument);
+  assert.throws(() => d.decode([1, 2, 3]), invalidArgument);
+  d.decode(valid[2].bytes);
+  assert.throws(() => d.evaluate(new Float64Array(4)), invalidArgument);
+  assert.throws(() => d.mesh(4), invalidArgument);      // below kMinMeshResolution
+  assert.throws(() => d.mesh(5000), invalidArgument);   // above kMaxMeshResolution
+  assert.throws(() => d.mesh(64.5), invalidArgument);
+  assert.equal(d.evaluate(new Float32Array(0)).values.length, 0);
+  d.dispose();
+  assert.throws(() => d.decode(valid[2].bytes), invalidArgument);
+});
+
+test('release() returns every byte the decoded model and its meshes took', async () => {
+  const d = await CsrbfDecoder.create();
+  const round = () => {
+    for (const v of valid) {
+      d.decode(v.bytes);
+      d.mesh(32);
+      d.evaluate(new Float64Array([0, 0, 0, 1, 1, 1]));
+      d.dump();
+    }
+    for (const v of invalid) assert.throws(() => d.decode(v.bytes));
+  };
+  // What stays between calls is bounded: the text of the last error.
+  round();
+  d.release();
+  const baseline = d.heapInUse();
+  for (let r = 0; r < 3; ++r) {
+    round();
+    d.decode(valid[2].bytes);
+    assert.ok(d.heapInUse() > baseline + 10000);
+    d.release();
+    assert.equal(d.heapInUse(), baseline, `round ${r}: bytes still allocated after release()`);
+  }
+  d.dispose();
+});
+
+test('zstd in the module: frames from the zstd tool, and broken ones', () => {
+  // The module's zstd.h (wasm/zstd) against frames libzstd's own CLI wrote.
+  const m = decoder._m;  // white box: the raw exports under the API
+  const random = rng(7);
+  const dir = tempDir();
+  const probe = (frame, capacity) => {
+    const src = m._malloc(frame.length + 1), dst = m._malloc(capacity + 1), out = m._malloc(24);
+    m.HEAPU8.set(frame, src);
+    m._csrbf_test_zstd(src, frame.length, dst, capacity, out);
+    const r = Array.from(new Float64Array(m.HEAPU8.buffer, out, 3));
+    const data = m.HEAPU8.slice(dst, dst + Math.max(0, r[2]));
+    for (const p of [src, dst, out]) m._free(p);
+    return { contentSize: r[0], frameSize: r[1], result: r[2], data };
+  };
+  for (const size of [0, 1, 100, 5000, 300000]) {
+    // Compressible but not trivial: small random integers.
+    const plain = Buffer.from(Array.from({ length: size }, () => Math.floor(random() * 16)));
+    fs.writeFileSync(path.join(dir, 'plain'), plain);
+    for (const flags of [['--check'], ['--no-check'], ['--check', '--ultra', '-22']]) {
+      execFileSync('zstd', ['-q', '-f', ...flags, path.join(dir, 'plain'), '-o', path.join(dir, 'z')]);
+      const frame = new Uint8Array(fs.readFileSync(path.join(dir, 'z')));
+      const what = `${size} bytes, zstd ${flags.join(' ')}`;
+      const ok = probe(frame, size);
+      assert.equal(ok.contentSize, size, what);
+      assert.equal(ok.frameSize, frame.length, what);
+      assert.equal(ok.result, size, what);
+      assert.ok(Buffer.from(ok.data).equals(plain), what);
+      assert.equal(probe(frame, Math.max(0, size - 1)).result, size ? -70 : 0, what);  // dst too small
+      assert.equal(probe(frame.subarray(0, frame.length - 1), size).result, -72, what);  // truncated
+      const extra = new Uint8Array(frame.length + 1);
+      extra.set(frame);
+      assert.equal(probe(extra, size).result, -72, what);  // a byte after the frame
+      if (flags.includes('--check')) {
+        const bad = frame.slice();
+        bad[bad.length - 1] ^= 0x40;
+        assert.equal(probe(bad, size).result, -22, `${what}: checksum`);
+      }
+    }
+  }
+  // A frame declaring one byte more than it holds is corrupt, not short output.
+  const plain = Buffer.alloc(4000, 7);
+  fs.writeFileSync(path.join(dir, 'plain'), plain);
+  execFileSync('zstd', ['-q', '-f', '--no-check', path.join(dir, 'plain'), '-o', path.join(dir, 'z')]);
+  const frame = new Uint8Array(fs.readFileSync(path.join(dir, 'z')));
+  assert.equal(frame[4] >> 6, 1, 'expected a 2-byte content size field');
+  const longer = frame.slice();
+  longer[5] += 1;
+  assert.equal(probe(longer, 4001).result, -20);
+  assert.equal(probe(new Uint8Array([1, 2, 3, 4, 5, 6]), 10).contentSize, -2);  // no magic
+  fs.rmSync(dir, { recursive: true });
+});
+
+test('module size: decoder and mesher under 300 KB gzip', () => {
+  let total = 0;
+  for (const f of ['csrbf.wasm', 'csrbf.js']) {
+    const bytes = fs.readFileSync(path.join(webDir, f));
+    const gz = zlib.gzipSync(bytes, { level: 9 }).length;
+    console.log(`# ${f}: ${bytes.length} bytes, ${gz} gzip -9`);
+    total += gz;
+  }
+  console.log(`# module total ${total} bytes gzip`);
+  assert.ok(total < 300 * 1024, `${total} bytes gzip`);
+});
