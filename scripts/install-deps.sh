@@ -19,20 +19,39 @@ packages=(
   xz-utils p7zip-full fpzip-utils # general-purpose and float baselines for the coefficient benchmark
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
+  emscripten nodejs   # the WebAssembly decoder and its tests (wasm/, web/, scripts/build-web.sh)
 )
+# npm comes with some nodejs builds; Debian's nodejs needs the npm package.
+if ! command -v npm >/dev/null; then packages+=(npm); fi
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 
+# Chromium runs the viewer's browser test (web/test/browser.test.js), which
+# skips, saying so, where it cannot be installed.
+optional=(chromium)
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
+missing_optional=()
+for p in "${optional[@]}"; do
+  installed "$p" || missing_optional+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_optional[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
   exit 0
 fi
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-echo "install-deps: installing ${missing[*]}"
 $SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+for p in "${missing_optional[@]}"; do
+  echo "install-deps: installing optional $p"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "$p" >/dev/null ||
+    echo "install-deps: could not install $p; the tests that need it will skip"
+done
 echo "install-deps: done"

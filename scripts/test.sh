@@ -4,11 +4,14 @@
 #  1. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
 #     conformance vectors, end-to-end and CLI tests, the install check and the
 #     replay of every fuzz regression and corpus file.
-#  2. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
+#  2. The WebAssembly decoder and the viewer page (scripts/test-web.sh):
+#     against the native tools of stage 1 under Node, and in headless
+#     Chromium when Chromium is installed (the test says when it skips).
+#  3. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the unit tests again under it.
-#  3. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#  4. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
 #
-# CSRBF_QUICK=1 runs only stage 1 (for a fast local check).
+# CSRBF_QUICK=1 runs only stages 1 and 2 (for a fast local check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -20,6 +23,9 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
 stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
+
+stage "WebAssembly decoder and viewer page"
+CSRBF_BUILD_DIR="$build" bash scripts/test-web.sh
 
 if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
 
