@@ -1,8 +1,10 @@
 // csrbf-wasm-bench-native FILE.csrbf [RESOLUTION [REPEATS]]: the native time
 // of what the WebAssembly module does for decode() and mesh() (the same
 // decoder_session.cc functions), for web/test/bench.js to set beside the
-// module's time on the same file in the same run. Prints one JSON object with
-// the median and minimum of each step in milliseconds and the mesh's size.
+// module's time on the same file in the same run. One untimed run first (the
+// module's figures are warm too: its heap has grown, its code is compiled),
+// then REPEATS timed ones. Prints one JSON object with the median and minimum
+// of each step in milliseconds and the mesh's size.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
   std::vector<double> decode_ms, mesh_ms;
   size_t triangles = 0;
-  for (int r = 0; r < repeats; ++r) {
+  for (int r = -1; r < repeats; ++r) {
     const auto t0 = Clock::now();
     auto model = csrbf::web::DecodeModel(bytes, csrbf::web::kBrowserMaxPoints);
     const auto t1 = Clock::now();
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     triangles = mesh->indices.size() / 3;
+    if (r < 0) continue;
     decode_ms.push_back(ms(t1 - t0));
     mesh_ms.push_back(ms(t2 - t1));
   }

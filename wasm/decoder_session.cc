@@ -1,65 +1,13 @@
 #include "wasm/decoder_session.h"
 
-#include <cstdio>
 #include <utility>
 
 #include "csrbf/container.h"
 #include "csrbf/header.h"
+#include "tools/common/json_writer.h"
 
 namespace csrbf::web {
 namespace {
-
-// A flat JSON object writer: keys are fixed ASCII words, values numbers or
-// fixed ASCII words, so nothing needs escaping.
-class Json {
- public:
-  void Key(const char* key) {
-    out_ += first_ ? "" : ",";
-    first_ = false;
-    out_ += '"';
-    out_ += key;
-    out_ += "\":";
-  }
-  void Number(const char* key, double v) {
-    Key(key);
-    AppendNumber(v);
-  }
-  void Text(const char* key, std::string_view v) {
-    Key(key);
-    out_ += '"';
-    out_ += v;
-    out_ += '"';
-  }
-  void Triple(const char* key, const Vec3& v) {
-    Key(key);
-    out_ += '[';
-    AppendNumber(v.x);
-    out_ += ',';
-    AppendNumber(v.y);
-    out_ += ',';
-    AppendNumber(v.z);
-    out_ += ']';
-  }
-  void Open(const char* key) {
-    Key(key);
-    out_ += '{';
-    first_ = true;
-  }
-  void Close() {
-    out_ += '}';
-    first_ = false;
-  }
-  std::string Finish() { return "{" + out_ + "}"; }
-
- private:
-  void AppendNumber(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    out_ += buf;
-  }
-  std::string out_;
-  bool first_ = true;
-};
 
 // csrbf-info's names for the streams (tools/csrbf_info.cc).
 const char* StreamKey(ChunkTag t) {
@@ -99,35 +47,35 @@ std::string InfoJson(const DecodedFile& file) {
   const Header& h = file.header;
   // A file without points has no per-point figures (0, as JSON has no inf).
   auto per_point = [&](double bytes) { return h.point_count ? 8.0 * bytes / h.point_count : 0.0; };
-  Json j;
-  j.Text("format_version", std::to_string(kFormatMajor) + "." + std::to_string(file.format_minor));
-  j.Text("kernel", KernelName(h.kernel));
-  j.Number("points", h.point_count);
-  j.Number("centers", h.center_count);
-  j.Number("sigma", h.sigma);
-  j.Number("delta", h.delta);
-  j.Number("position_bits", h.position_bits);
-  j.Number("normal_bits", h.normal_bits);
-  j.Text("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-  j.Text("normal_scheme", NormalSchemeName(h.normal_scheme));
-  j.Text("coefficient_mode", CoefficientModeName(h.coefficient_mode));
-  j.Number("coefficient_bits", h.coefficient_bits);
-  j.Number("ppm_order", h.ppm_order);
-  j.Text("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
-  j.Triple("bbox_min", h.bbox_min);
-  j.Triple("bbox_extent", h.bbox_extent);
-  j.Number("file_bytes", double(file.file_bytes));
-  j.Number("bits_per_point", per_point(double(file.file_bytes)));
-  j.Open("streams");
+  tools::JsonWriter j;
+  j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(file.format_minor));
+  j.Field("kernel", KernelName(h.kernel));
+  j.Field("points", h.point_count);
+  j.Field("centers", h.center_count);
+  j.Field("sigma", h.sigma);
+  j.Field("delta", h.delta);
+  j.Field("position_bits", int(h.position_bits));
+  j.Field("normal_bits", int(h.normal_bits));
+  j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
+  j.Field("normal_scheme", NormalSchemeName(h.normal_scheme));
+  j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
+  j.Field("coefficient_bits", int(h.coefficient_bits));
+  j.Field("ppm_order", int(h.ppm_order));
+  j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
+  j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
+  j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+  j.Field("file_bytes", file.file_bytes);
+  j.Field("bits_per_point", per_point(double(file.file_bytes)));
+  j.BeginObject("streams");
   for (const ChunkSize& c : file.chunks) {
     const char* key = StreamKey(c.tag);
     if (!key) continue;
-    j.Open(key);
-    j.Number("bytes", c.payload_bytes);
-    j.Number("bits_per_point", per_point(c.payload_bytes));
-    j.Close();
+    j.BeginObject(key);
+    j.Field("bytes", uint64_t(c.payload_bytes));
+    j.Field("bits_per_point", per_point(c.payload_bytes));
+    j.EndObject();
   }
-  j.Close();
+  j.EndObject();
   return j.Finish();
 }
 

@@ -41,8 +41,8 @@ Result<DecodedModel> DecodeModel(ByteView bytes, uint32_t max_points);
 // normal_bits, position_scheme, normal_scheme, coefficient_mode,
 // coefficient_bits, ppm_order, offsurface_rule, bbox_min, bbox_extent,
 // file_bytes, bits_per_point, and streams (bytes and bits_per_point of each
-// header, positions, normals, halvings, coefficients and meta chunk). Numbers
-// print with 17 significant digits, so they parse back exactly.
+// header, positions, normals, halvings, coefficients and meta chunk), written
+// by the tools' JsonWriter, so numbers parse back exactly.
 std::string InfoJson(const DecodedFile& file);
 
 // The zero-set mesh as WebGL draws it: float32 positions and normals (3 per

@@ -59,5 +59,5 @@ function rng(defaultSeed) {
   };
 }
 
-module.exports = { repo, webDir, vectorsDir, loadDecoderClass, tool, run, tempDir, vectors, rng,
+module.exports = { repo, webDir, nativeTools, vectorsDir, loadDecoderClass, tool, run, tempDir, vectors, rng,
                    execFileSync };
