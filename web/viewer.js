@@ -134,8 +134,11 @@ class Renderer {
   // Replaces what is drawn; frames the camera on the points' bounding box.
   setModel(mesh, points, centers) {
     const gl = this.gl;
-    for (const old of [this.surface, this.points, this.centers])
-      if (old) gl.deleteVertexArray(old.vao);
+    for (const old of [this.surface, this.points, this.centers]) {
+      if (!old) continue;
+      gl.deleteVertexArray(old.vao);
+      for (const b of old.buffers) gl.deleteBuffer(b);
+    }
     this.surface = this.makeVao([[0, mesh.positions], [1, mesh.normals]], mesh.indices);
     this.surface.count = mesh.indices.length;
     this.points = this.makeVao([[0, points]]);
@@ -158,15 +161,16 @@ class Renderer {
   makeVao(attributes, indices) {
     const gl = this.gl;
     const vao = gl.createVertexArray();
+    const buffers = [];
     gl.bindVertexArray(vao);
     for (const [location, data] of attributes) {
-      this.buffer(gl.ARRAY_BUFFER, data);
+      buffers.push(this.buffer(gl.ARRAY_BUFFER, data));
       gl.enableVertexAttribArray(location);
       gl.vertexAttribPointer(location, 3, gl.FLOAT, false, 0, 0);
     }
-    if (indices) this.buffer(gl.ELEMENT_ARRAY_BUFFER, indices);
+    if (indices) buffers.push(this.buffer(gl.ELEMENT_ARRAY_BUFFER, indices));
     gl.bindVertexArray(null);
-    return { vao };
+    return { vao, buffers };
   }
 
   redraw() {

@@ -233,6 +233,26 @@ test('release() returns every byte the decoded model and its meshes took', async
   d.dispose();
 });
 
+test('a decoder whose heap runs out stops with an out-of-memory CsrbfError; a new one works', async () => {
+  const d = await CsrbfDecoder.create();
+  d.decode(valid[2].bytes);
+  // White box: fill the 2 GiB heap from outside so that the mesher's next
+  // allocation fails inside C++ (which aborts the module).
+  const m = d._m, blocks = [];
+  for (const size of [64 << 20, 1 << 20, 64 << 10]) {
+    for (let p; (p = m._malloc(size)); ) blocks.push(p);
+  }
+  assert.ok(m.HEAPU8.length > 1.9 * 2 ** 30, `heap only ${m.HEAPU8.length} bytes`);
+  const outOfMemory = (e) => e instanceof CsrbfDecoder.Error && e.code === 10 && e.codeName === 'out of memory';
+  assert.throws(() => d.mesh(128), (e) => outOfMemory(e) && /module stopped/.test(e.message));
+  assert.throws(() => d.decode(valid[2].bytes), (e) => outOfMemory(e) && /module stopped/.test(e.message));
+  d.dispose();
+  const fresh = await CsrbfDecoder.create();
+  fresh.decode(valid[2].bytes);
+  assert.ok(fresh.mesh(32).triangleCount > 0);
+  fresh.dispose();
+});
+
 test('zstd in the module: frames from the zstd tool, and broken ones', () => {
   // The module's zstd.h (wasm/zstd) against frames libzstd's own CLI wrote.
   const m = decoder._m;  // white box: the raw exports under the API
