@@ -12,6 +12,7 @@
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
+#include "tools/common/stream_key.h"
 #include "tools/common/version.h"
 
 namespace csrbf::tools {
@@ -45,16 +46,6 @@ Examples:
   csrbf-info bunny.csrbf
   csrbf-info bunny.csrbf --psnr bunny.ply --json
 )";
-
-const char* StreamKey(ChunkTag t) {
-  if (t == kTagPositions) return "positions";
-  if (t == kTagNormals) return "normals";
-  if (t == kTagHalvings) return "halvings";
-  if (t == kTagCoefficients) return "coefficients";
-  if (t == kTagHead) return "header";
-  if (t == kTagMeta) return "meta";
-  return nullptr;
-}
 
 // Which original points became centers: those within half a quantization
 // cell of a decoded surface point (the file does not say which input points

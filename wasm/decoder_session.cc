@@ -5,20 +5,10 @@
 #include "csrbf/container.h"
 #include "csrbf/header.h"
 #include "tools/common/json_writer.h"
+#include "tools/common/stream_key.h"
 
 namespace csrbf::web {
 namespace {
-
-// csrbf-info's names for the streams (tools/csrbf_info.cc).
-const char* StreamKey(ChunkTag t) {
-  if (t == kTagHead) return "header";
-  if (t == kTagPositions) return "positions";
-  if (t == kTagNormals) return "normals";
-  if (t == kTagHalvings) return "halvings";
-  if (t == kTagCoefficients) return "coefficients";
-  if (t == kTagMeta) return "meta";
-  return nullptr;
-}
 
 std::string_view NormalSchemeName(NormalScheme s) {
   switch (s) {
@@ -68,7 +58,7 @@ std::string InfoJson(const DecodedFile& file) {
   j.Field("bits_per_point", per_point(double(file.file_bytes)));
   j.BeginObject("streams");
   for (const ChunkSize& c : file.chunks) {
-    const char* key = StreamKey(c.tag);
+    const char* key = tools::StreamKey(c.tag);
     if (!key) continue;
     j.BeginObject(key);
     j.Field("bytes", uint64_t(c.payload_bytes));
