@@ -351,6 +351,13 @@ function main() {
   }
   const r = state.renderer;
   r.redraw();
+  if (location.protocol === 'file:') {
+    // Browsers refuse a Worker and a .wasm fetch from file:// pages.
+    setState('error', '');
+    $('error').textContent = 'Open this page over http://, for example: python3 -m http.server -d ' +
+                             '<this folder> 8000, then http://localhost:8000/';
+    return;
+  }
   window.addEventListener('resize', () => r.redraw());
   bindCamera($('canvas'), r);
   state.worker = new Worker('worker.js');
