@@ -17,6 +17,7 @@
 //   decoder.dump()             the canonical dump (spec §12.2) as a string
 //   decoder.release()          frees the decoded model (the decoder stays usable)
 //   decoder.dispose()          frees everything; the decoder cannot be used again
+//   decoder.heapInUse()        bytes allocated in the module's heap (for leak checks)
 //
 // Errors are thrown as CsrbfDecoder.Error (a CsrbfError): `code` is the
 // library's ErrorCode value (spec §11.2), `codeName` its name ("truncated"),
