@@ -1,74 +1,88 @@
-// csrbf-wasm-bench-native FILE.csrbf [RESOLUTION [REPEATS]]: the native time
-// of what the WebAssembly module does for decode() and mesh() (the same
-// decoder_session.cc functions), for web/test/bench.js to set beside the
-// module's time on the same file in the same run. One untimed run first (the
-// module's figures are warm too: its heap has grown, its code is compiled),
-// then REPEATS timed ones. Prints one JSON object with the median and minimum
-// of each step in milliseconds and the mesh's size.
-#include <algorithm>
+// csrbf-wasm-bench-native FILE.csrbf [RESOLUTION [DECODES [MESHES]]]: the
+// native time of what the WebAssembly module does for decode() and mesh()
+// (the same decoder_session.cc functions), for web/bench.js to set beside the
+// module's time on the same file in the same run. One untimed decode and mesh
+// first (the module's figures are warm too: its heap has grown, its code is
+// compiled), then DECODES timed decodes (default 10) and MESHES timed meshes
+// (default 1). Prints one JSON object: every time in milliseconds and the
+// mesh's triangle count.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 #include "wasm/decoder_session.h"
 
 namespace {
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+std::string JsonList(const std::vector<double>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%s%.4f", i ? "," : "", v[i]);
+    s += b;
+  }
+  return s + "]";
+}
+
+int Fail(const csrbf::Status& s) {
+  std::fprintf(stderr, "csrbf-wasm-bench-native: %s\n", s.ToString().c_str());
+  return 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 4) {
-    std::fprintf(stderr, "usage: csrbf-wasm-bench-native FILE.csrbf [RESOLUTION [REPEATS]]\n");
+  if (argc < 2 || argc > 5) {
+    std::fprintf(stderr, "usage: csrbf-wasm-bench-native FILE.csrbf [RESOLUTION [DECODES [MESHES]]]\n");
     return 2;
   }
   const int resolution = argc > 2 ? std::atoi(argv[2]) : 128;
-  const int repeats = argc > 3 ? std::atoi(argv[3]) : 10;
-  if (repeats < 1) {
-    std::fprintf(stderr, "csrbf-wasm-bench-native: REPEATS must be at least 1\n");
+  const int decodes = argc > 3 ? std::atoi(argv[3]) : 10;
+  const int meshes = argc > 4 ? std::atoi(argv[4]) : 1;
+  if (decodes < 1 || meshes < 1) {
+    std::fprintf(stderr, "csrbf-wasm-bench-native: DECODES and MESHES must be at least 1\n");
     return 2;
   }
   std::ifstream in(argv[1], std::ios::binary);
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-  if (!in.good() && !in.eof()) {
-    std::fprintf(stderr, "csrbf-wasm-bench-native: cannot read %s\n", argv[1]);
+  if (!in) {
+    std::fprintf(stderr, "csrbf-wasm-bench-native: cannot open %s\n", argv[1]);
     return 1;
   }
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  auto decode = [&] { return csrbf::web::DecodeModel(bytes, csrbf::web::kBrowserMaxPoints); };
+  auto mesh = [&](const csrbf::web::DecodedModel& m) {
+    return csrbf::web::MeshModel(m, resolution, csrbf::web::kBrowserMaxMeshCells,
+                                 csrbf::web::kBrowserMaxMeshTriangles);
+  };
+
+  auto model = decode();  // untimed warm-up
+  if (!model.ok()) return Fail(model.status());
+  auto warm = mesh(*model);
+  if (!warm.ok()) return Fail(warm.status());
   std::vector<double> decode_ms, mesh_ms;
-  size_t triangles = 0;
-  for (int r = -1; r < repeats; ++r) {
+  for (int r = 0; r < decodes; ++r) {
     const auto t0 = Clock::now();
-    auto model = csrbf::web::DecodeModel(bytes, csrbf::web::kBrowserMaxPoints);
-    const auto t1 = Clock::now();
-    if (!model.ok()) {
-      std::fprintf(stderr, "csrbf-wasm-bench-native: %s\n", model.status().ToString().c_str());
-      return 1;
-    }
-    auto mesh = csrbf::web::MeshModel(*model, resolution, csrbf::web::kBrowserMaxMeshCells,
-                                      csrbf::web::kBrowserMaxMeshTriangles);
-    const auto t2 = Clock::now();
-    if (!mesh.ok()) {
-      std::fprintf(stderr, "csrbf-wasm-bench-native: %s\n", mesh.status().ToString().c_str());
-      return 1;
-    }
-    triangles = mesh->indices.size() / 3;
-    if (r < 0) continue;
-    decode_ms.push_back(ms(t1 - t0));
-    mesh_ms.push_back(ms(t2 - t1));
+    auto m = decode();
+    decode_ms.push_back(Ms(Clock::now() - t0));
+    if (!m.ok()) return Fail(m.status());
   }
-  std::printf("{\"decode_ms\":%.4f,\"decode_min_ms\":%.4f,\"mesh_ms\":%.4f,\"mesh_min_ms\":%.4f,"
-              "\"triangles\":%zu,\"resolution\":%d,\"repeats\":%d}\n",
-              Median(decode_ms), *std::min_element(decode_ms.begin(), decode_ms.end()),
-              Median(mesh_ms), *std::min_element(mesh_ms.begin(), mesh_ms.end()), triangles,
-              resolution, repeats);
+  size_t triangles = 0;
+  for (int r = 0; r < meshes; ++r) {
+    const auto t0 = Clock::now();
+    auto m = mesh(*model);
+    mesh_ms.push_back(Ms(Clock::now() - t0));
+    if (!m.ok()) return Fail(m.status());
+    triangles = m->indices.size() / 3;
+  }
+  std::printf("{\"decode_ms\":%s,\"mesh_ms\":%s,\"triangles\":%zu,\"resolution\":%d}\n",
+              JsonList(decode_ms).c_str(), JsonList(mesh_ms).c_str(), triangles, resolution);
   return 0;
 }

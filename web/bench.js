@@ -2,7 +2,8 @@
 // each shared model is encoded at 5,000 points (csrbf-enc defaults), then
 // decoded and meshed at resolution 128 by the module under Node (through the
 // JavaScript API, copies into JavaScript arrays included) and by
-// csrbf-wasm-bench-native (the same C++ functions, natively), alternating.
+// csrbf-wasm-bench-native (the same C++ functions, natively), in alternating
+// rounds.
 // Writes wasm/BENCHMARKS.md (or the file given as the first argument).
 //
 //   node web/bench.js [OUT.md]     (after scripts/build-web.sh and a native
@@ -15,13 +16,18 @@ const { repo, webDir, nativeTools, loadDecoderClass, run, tempDir, execFileSync 
 
 const kPoints = 5000;
 const kResolution = 128;
-const kRepeats = Number(process.env.CSRBF_BENCH_REPEATS) || 5;
+// Rounds alternate native and WebAssembly; each round times kDecodes decodes
+// and one mesh on each side. On a shared machine the minimum is the figure
+// least disturbed by other jobs; the median is given too.
+const kRounds = Number(process.env.CSRBF_BENCH_ROUNDS) || 3;
+const kDecodes = 10;
 const dataDir = process.env.CSRBF_SHARED_DATA_DIR || path.join(repo, '..', 'shared', 'data');
 const nativeBench = process.env.CSRBF_NATIVE_BENCH ||
                     path.join(nativeTools, '..', 'wasm', 'csrbf-wasm-bench-native');
 const out = process.argv[2] || path.join(repo, 'wasm', 'BENCHMARKS.md');
 
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const min = (v) => Math.min(...v);
 const f1 = (v) => v.toFixed(1);
 
 async function main() {
@@ -49,54 +55,59 @@ async function main() {
 
     const wasm = { decode: [], mesh: [] }, native = { decode: [], mesh: [] };
     let triangles = 0, nativeTriangles = 0, info = null;
-    for (let r = 0; r < kRepeats; ++r) {
-      const a = performance.now();
-      info = decoder.decode(bytes).info;
+    for (let r = 0; r < kRounds; ++r) {
+      const n = JSON.parse(execFileSync(nativeBench, [file, String(kResolution), String(kDecodes), '1']).toString());
+      native.decode.push(...n.decode_ms);
+      native.mesh.push(...n.mesh_ms);
+      nativeTriangles = n.triangles;
+      for (let k = 0; k < kDecodes; ++k) {
+        const a = performance.now();
+        info = decoder.decode(bytes).info;
+        wasm.decode.push(performance.now() - a);
+      }
       const b = performance.now();
       triangles = decoder.mesh(kResolution).triangleCount;
-      const c = performance.now();
-      wasm.decode.push(b - a);
-      wasm.mesh.push(c - b);
-      const n = JSON.parse(execFileSync(nativeBench, [file, String(kResolution), '1']).toString());
-      native.decode.push(n.decode_ms);
-      native.mesh.push(n.mesh_ms);
-      nativeTriangles = n.triangles;
+      wasm.mesh.push(performance.now() - b);
     }
     decoder.dispose();
     if (triangles !== nativeTriangles) throw new Error(`${m}: ${triangles} triangles, native ${nativeTriangles}`);
+    const stats = (v) => ({ min: min(v), median: median(v) });
     const row = {
       model: m.replace(/\.ply$/, ''), points: info.points, bytes: bytes.length, triangles, cold,
-      native: { decode: median(native.decode), mesh: median(native.mesh) },
-      wasm: { decode: median(wasm.decode), mesh: median(wasm.mesh) },
+      native: { decode: stats(native.decode), mesh: stats(native.mesh) },
+      wasm: { decode: stats(wasm.decode), mesh: stats(wasm.mesh) },
     };
     rows.push(row);
-    console.log(`${row.model}: decode ${f1(row.wasm.decode)} ms (native ${f1(row.native.decode)}), ` +
-                `mesh ${f1(row.wasm.mesh)} ms (native ${f1(row.native.mesh)})`);
+    console.log(`${row.model}: decode min ${f1(row.wasm.decode.min)} ms (native ${f1(row.native.decode.min)}), ` +
+                `mesh min ${f1(row.wasm.mesh.min)} ms (native ${f1(row.native.mesh.min)})`);
   }
   fs.rmSync(dir, { recursive: true });
 
   const emcc = fs.readFileSync('/usr/share/emscripten/emscripten-version.txt', 'utf8').trim().replace(/"/g, '');
   const cpu = (os.cpus()[0] || { model: 'unknown' }).model;
+  const cell = (r, step) => `${f1(r.native[step].min)} / ${f1(r.native[step].median)} | ` +
+      `${f1(r.wasm[step].min)} / ${f1(r.wasm[step].median)} | ${(r.wasm[step].min / r.native[step].min).toFixed(2)}`;
+  const total = (r, side) => r[side].decode.min + r[side].mesh.min;
   const lines = [
     '# The WebAssembly decoder against the native decoder',
     '',
-    `Written by \`node web/bench.js\` (${new Date().toISOString().slice(0, 10)}). Each shared model`,
+    `Written by \`node web/bench.js\` (${new Date().toISOString().slice(0, 10)}). Each shared model is`,
     `encoded by csrbf-enc at ${kPoints} points (defaults), then decoded (decode(): DecodeFile and`,
     `MakeImplicit, plus the copies into JavaScript arrays) and meshed at resolution ${kResolution}`,
     '(mesh(): ExtractMesh with normals and refined vertices, plus the float32 copies) by',
-    'csrbf.wasm under Node, and by csrbf-wasm-bench-native (the same C++ functions, gcc -O3) in',
-    `the same run, alternating (each native run after an untimed one in its process); median of ${kRepeats}`,
-    'warm runs (the module\'s after one cold run). Ratio = WebAssembly / native.',
+    'csrbf.wasm under Node and by csrbf-wasm-bench-native (the same C++ functions, gcc -O3), in',
+    `${kRounds} alternating rounds of ${kDecodes} decodes and one mesh on each side, all warm (the`,
+    'native process after an untimed decode and mesh, the module after its cold run). Times in ms',
+    'as min / median; ratio = WebAssembly min / native min.',
     '',
     `Machine: ${cpu}, ${os.cpus().length} cores, load average ${load.toFixed(1)} at the start` +
-        ' (shared with other jobs: absolute times are inflated, ratios less so);' +
+        ' (shared with other jobs, so medians are inflated and noisy; minima are the steadier figure);' +
         ` Node ${process.version}, Emscripten ${emcc} (-O3).`,
     '',
-    '| model | points | file bytes | triangles | decode native ms | decode wasm ms | ratio | mesh native ms | mesh wasm ms | ratio | cold: instantiate / decode / mesh ms |',
-    '|---|---|---|---|---|---|---|---|---|---|---|',
-    ...rows.map((r) => `| ${r.model} | ${r.points} | ${r.bytes} | ${r.triangles} | ${f1(r.native.decode)} | ` +
-        `${f1(r.wasm.decode)} | ${(r.wasm.decode / r.native.decode).toFixed(2)} | ${f1(r.native.mesh)} | ` +
-        `${f1(r.wasm.mesh)} | ${(r.wasm.mesh / r.native.mesh).toFixed(2)} | ` +
+    '| model | points | file bytes | triangles | decode native | decode wasm | ratio | mesh native | mesh wasm | ratio | decode + mesh ratio | cold: instantiate / decode / mesh |',
+    '|---|---|---|---|---|---|---|---|---|---|---|---|',
+    ...rows.map((r) => `| ${r.model} | ${r.points} | ${r.bytes} | ${r.triangles} | ${cell(r, 'decode')} | ` +
+        `${cell(r, 'mesh')} | ${(total(r, 'wasm') / total(r, 'native')).toFixed(2)} | ` +
         `${f1(r.cold.instantiate)} / ${f1(r.cold.decode)} / ${f1(r.cold.mesh)} |`),
     '',
   ];
