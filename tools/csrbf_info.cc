@@ -12,7 +12,7 @@
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
-#include "tools/common/stream_key.h"
+#include "tools/common/report_fields.h"
 #include "tools/common/version.h"
 
 namespace csrbf::tools {
@@ -124,26 +124,10 @@ int Run(int argc, char** argv) {
 
   if (json) {
     JsonWriter j;
-    j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
-    j.Field("kernel", KernelName(h.kernel));
-    j.Field("points", h.point_count);
-    j.Field("centers", h.center_count);
-    j.Field("sigma", h.sigma);
-    j.Field("delta", h.delta);
+    WriteHeaderSummary(j, h, f.format_minor);
     j.Field("recommended_support", rec);
     j.Field("beta", rec > 0 ? h.sigma / rec : 0.0);
-    j.Field("position_bits", int(h.position_bits));
-    j.Field("normal_bits", int(h.normal_bits));
-    j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-    j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
-                             : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
-                                                                            : "predicted");
-    j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
-    j.Field("coefficient_bits", int(h.coefficient_bits));
-    j.Field("ppm_order", int(h.ppm_order));
-    j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
-    j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
-    j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+    WriteHeaderCoding(j, h);
     j.Field("file_bytes", uint64_t(bytes->size()));
     j.Field("bits_per_point", 8.0 * bytes->size() / n);
     j.BeginObject("streams");

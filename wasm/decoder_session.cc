@@ -4,22 +4,9 @@
 
 #include "csrbf/container.h"
 #include "csrbf/header.h"
-#include "tools/common/json_writer.h"
-#include "tools/common/stream_key.h"
+#include "tools/common/report_fields.h"
 
 namespace csrbf::web {
-namespace {
-
-std::string_view NormalSchemeName(NormalScheme s) {
-  switch (s) {
-    case NormalScheme::kPaper: return "paper";
-    case NormalScheme::kOctahedral: return "octahedral";
-    case NormalScheme::kPredicted: return "predicted";
-  }
-  return "unknown";
-}
-
-}  // namespace
 
 Result<DecodedModel> DecodeModel(ByteView bytes, uint32_t max_points) {
   if (max_points == 0 || max_points > kSpecMaxPoints)
@@ -38,22 +25,8 @@ std::string InfoJson(const DecodedFile& file) {
   // A file without points has no per-point figures (0, as JSON has no inf).
   auto per_point = [&](double bytes) { return h.point_count ? 8.0 * bytes / h.point_count : 0.0; };
   tools::JsonWriter j;
-  j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(file.format_minor));
-  j.Field("kernel", KernelName(h.kernel));
-  j.Field("points", h.point_count);
-  j.Field("centers", h.center_count);
-  j.Field("sigma", h.sigma);
-  j.Field("delta", h.delta);
-  j.Field("position_bits", int(h.position_bits));
-  j.Field("normal_bits", int(h.normal_bits));
-  j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-  j.Field("normal_scheme", NormalSchemeName(h.normal_scheme));
-  j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
-  j.Field("coefficient_bits", int(h.coefficient_bits));
-  j.Field("ppm_order", int(h.ppm_order));
-  j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
-  j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
-  j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+  tools::WriteHeaderSummary(j, h, file.format_minor);
+  tools::WriteHeaderCoding(j, h);
   j.Field("file_bytes", file.file_bytes);
   j.Field("bits_per_point", per_point(double(file.file_bytes)));
   j.BeginObject("streams");

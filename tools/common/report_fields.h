@@ -1,0 +1,58 @@
+// Fields the JSON reports share: `csrbf-info --json` and the WebAssembly
+// module's info object (wasm/decoder_session.cc) describe a file's header and
+// streams under the same keys, written here once.
+#ifndef CSRBF_TOOLS_REPORT_FIELDS_H_
+#define CSRBF_TOOLS_REPORT_FIELDS_H_
+
+#include <string>
+
+#include "csrbf/container.h"
+#include "csrbf/header.h"
+#include "tools/common/json_writer.h"
+
+namespace csrbf::tools {
+
+// The name of a chunk's stream under "streams": "header", "positions",
+// "normals", "halvings", "coefficients", "meta", or nullptr for a chunk that
+// is not reported (DONE, unknown optional chunks).
+inline const char* StreamKey(ChunkTag t) {
+  if (t == kTagPositions) return "positions";
+  if (t == kTagNormals) return "normals";
+  if (t == kTagHalvings) return "halvings";
+  if (t == kTagCoefficients) return "coefficients";
+  if (t == kTagHead) return "header";
+  if (t == kTagMeta) return "meta";
+  return nullptr;
+}
+
+// format_version, kernel, points, centers, sigma, delta.
+inline void WriteHeaderSummary(JsonWriter& j, const Header& h, uint16_t format_minor) {
+  j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(format_minor));
+  j.Field("kernel", KernelName(h.kernel));
+  j.Field("points", h.point_count);
+  j.Field("centers", h.center_count);
+  j.Field("sigma", h.sigma);
+  j.Field("delta", h.delta);
+}
+
+// position_bits, normal_bits, position_scheme, normal_scheme,
+// coefficient_mode, coefficient_bits, ppm_order, offsurface_rule, bbox_min,
+// bbox_extent.
+inline void WriteHeaderCoding(JsonWriter& j, const Header& h) {
+  j.Field("position_bits", int(h.position_bits));
+  j.Field("normal_bits", int(h.normal_bits));
+  j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
+  j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
+                           : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
+                                                                          : "predicted");
+  j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
+  j.Field("coefficient_bits", int(h.coefficient_bits));
+  j.Field("ppm_order", int(h.ppm_order));
+  j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
+  j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
+  j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
+}
+
+}  // namespace csrbf::tools
+
+#endif  // CSRBF_TOOLS_REPORT_FIELDS_H_
