@@ -3,7 +3,7 @@
 # Under emcmake with -DCSRBF_WASM=ON: csrbf.js + csrbf.wasm (the decoder-side
 # modules, wasm/exports.cc and the JavaScript API wasm/api.js) and the page
 # from web/, all in <build>/web/. Natively: csrbf-wasm-bench-native, which
-# times the module's C++ side (decoder_session.cc) for web/test/bench.js.
+# times the module's C++ side (decoder_session.cc) for web/bench.js.
 
 if(NOT CSRBF_WASM)
   if(CSRBF_BUILD_TOOLS)
@@ -43,6 +43,7 @@ target_link_options(csrbf_wasm PRIVATE
   --extern-post-js ${CMAKE_CURRENT_SOURCE_DIR}/api.js)
 set_property(TARGET csrbf_wasm APPEND PROPERTY LINK_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/api.js ${CMAKE_CURRENT_BINARY_DIR}/fzstd_pre.js)
+
 # The page: copied beside the module, so <build>/web is the whole site.
 set(page_files index.html viewer.js worker.js)
 set(page_outputs "")
