@@ -5,51 +5,11 @@
 
 #include "csrbf/ply.h"
 #include "fit/io/kd_tree.h"
+#include "tools/common/builtin_shapes.h"
 #include "tools/common/cli_io.h"
 
 namespace csrbf::tools {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// Deterministic low-discrepancy samples (golden-ratio sequences), so the
-// built-in models are the same on every machine.
-double Frac(double x) { return x - std::floor(x); }
-
-InputCloud Torus(int n) {
-  // Ring radius 1, tube radius 0.35; area element proportional to
-  // (R + r cos v), sampled by rejection-free inversion along u only.
-  const double R = 1.0, r = 0.35;
-  InputCloud c;
-  for (int i = 0; i < n; ++i) {
-    double u = 2 * kPi * Frac(0.5 + i * 0.6180339887498949);
-    double v = 2 * kPi * Frac(0.5 + i * 0.7548776662466927);
-    // Correct the density: accept proportionally to (R + r cos v) / (R + r).
-    if (Frac(i * 0.5698402909980532) > (R + r * std::cos(v)) / (R + r)) continue;
-    Vec3 n{std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)};
-    c.positions.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                           r * std::sin(v)});
-    c.normals.push_back(n);
-  }
-  c.normal_source = "analytic";
-  c.description = "builtin:torus (R = 1, r = 0.35, " + std::to_string(c.positions.size()) + " points)";
-  return c;
-}
-
-InputCloud Sphere(int n) {
-  InputCloud c;
-  for (int i = 0; i < n; ++i) {  // Fibonacci sphere
-    double z = 1 - (2.0 * i + 1) / n;
-    double rho = std::sqrt(std::max(0.0, 1 - z * z));
-    double phi = 2 * kPi * Frac(i * 0.6180339887498949);
-    Vec3 p{rho * std::cos(phi), rho * std::sin(phi), z};
-    c.positions.push_back(p);
-    c.normals.push_back(p);
-  }
-  c.normal_source = "analytic";
-  c.description = "builtin:sphere (radius 1, " + std::to_string(n) + " points)";
-  return c;
-}
 
 // One direction of D1/D2: mean squared error from each point of `from` to its
 // nearest point of `to` (D1), and of that error along the nearest point's
@@ -76,15 +36,18 @@ double Psnr(double peak, double mse) { return 10 * std::log10(peak * peak / mse)
 
 }  // namespace
 
-const char* BuiltinShapeNames() { return "builtin:torus, builtin:sphere"; }
+const char* BuiltinShapeNames() {
+  static const std::string names = [] {
+    std::string s;
+    for (const std::string& n : BuiltinShapes()) s += (s.empty() ? "builtin:" : ", builtin:") + n;
+    return s;
+  }();
+  return names.c_str();
+}
 
 Result<InputCloud> LoadPointCloud(const std::string& spec) {
   if (spec.rfind("builtin:", 0) == 0) {
-    std::string name = spec.substr(8);
-    if (name == "torus") return Torus(40000);
-    if (name == "sphere") return Sphere(20000);
-    return Status(ErrorCode::kInvalidArgument,
-                  "unknown built-in shape '" + name + "' (known: " + BuiltinShapeNames() + ")");
+    return GenerateShape(spec.substr(8));
   }
   Result<PointCloud> cloud = Status(ErrorCode::kIoError, "unreachable");
   PlyReadOptions options;
