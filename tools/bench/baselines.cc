@@ -5,8 +5,10 @@
 #include <cstring>
 #include <unistd.h>
 
+#include "csrbf/mesh.h"
 #include "csrbf/ply.h"
 #include "tools/bench/bench_model.h"
+#include "tools/bench/report.h"
 #include "tools/bench/subprocess.h"
 
 namespace csrbf::bench {
@@ -54,6 +56,45 @@ Result<DracoResult> DracoRoundTrip(const std::string& work_dir, const std::strin
   r.normals = std::move(pc.normals);
   if (r.normals.size() != r.positions.size())
     return Status(ErrorCode::kCorrupt, "draco_decoder output has no normals");
+  unlink(in.c_str());
+  unlink(out.c_str());
+  unlink(drc.c_str());
+  return r;
+}
+
+Result<DracoMeshResult> DracoMeshRoundTrip(const std::string& work_dir, const std::string& stem,
+                                           std::span<const Vec3> vertices,
+                                           std::span<const std::array<uint32_t, 3>> triangles,
+                                           int qp) {
+  if (FindProgram("draco_encoder").empty() || FindProgram("draco_decoder").empty())
+    return Status(ErrorCode::kUnsupportedFeature, "draco_encoder/draco_decoder not installed");
+  const std::string in = work_dir + "/" + stem + ".mesh.ply";
+  const std::string drc = work_dir + "/" + stem + ".mesh.drc";
+  const std::string out = work_dir + "/" + stem + ".mesh.draco.ply";
+  TriangleMesh mesh;
+  mesh.vertices.assign(vertices.begin(), vertices.end());
+  mesh.triangles.assign(triangles.begin(), triangles.end());
+  CSRBF_ASSIGN_OR_RETURN(Bytes ply, WriteMeshPly(mesh, false));
+  CSRBF_RETURN_IF_ERROR(WriteTextFile(in, std::string(ply.begin(), ply.end())));
+  DracoMeshResult r;
+  CSRBF_ASSIGN_OR_RETURN(ProcessResult e,
+                         RunProcess({"draco_encoder", "-i", in, "-o", drc, "-cl", "10", "-qp",
+                                     std::to_string(qp)},
+                                    false));
+  if (e.exit_code != 0) return Status(ErrorCode::kIoError, "draco_encoder failed on " + in);
+  r.encode_seconds = e.seconds;
+  CSRBF_ASSIGN_OR_RETURN(ProcessResult d, RunProcess({"draco_decoder", "-i", drc, "-o", out}, false));
+  if (d.exit_code != 0) return Status(ErrorCode::kIoError, "draco_decoder failed on " + drc);
+  r.decode_seconds = d.seconds;
+  r.bytes = uint64_t(FileSize(drc));
+  PlyReadOptions ro;
+  ro.keep_extra_properties = false;
+  ro.keep_triangles = true;
+  ro.compute_normals = false;
+  CSRBF_ASSIGN_OR_RETURN(PointCloud pc, ReadPlyFile(out, ro));
+  r.vertices = std::move(pc.positions);
+  r.triangles = std::move(pc.triangles);
+  if (r.triangles.empty()) return Status(ErrorCode::kCorrupt, "draco_decoder output has no faces");
   unlink(in.c_str());
   unlink(out.c_str());
   unlink(drc.c_str());

@@ -6,6 +6,7 @@
 #ifndef CSRBF_TOOLS_BENCH_BASELINES_H_
 #define CSRBF_TOOLS_BENCH_BASELINES_H_
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -32,6 +33,21 @@ struct DracoResult {
 Result<DracoResult> DracoRoundTrip(const std::string& work_dir, const std::string& stem,
                                    std::span<const Vec3> positions, std::span<const Vec3> normals,
                                    int qp, int qn, int repeats);
+
+struct DracoMeshResult {
+  uint64_t bytes = 0;
+  double encode_seconds = 0, decode_seconds = 0;  // process wall time, one run each
+  std::vector<Vec3> vertices;                      // decoded
+  std::vector<std::array<uint32_t, 3>> triangles;  // decoded
+};
+
+// The mesh through Draco's mesh coder as a user runs it: written as a
+// binary PLY (float32 x y z, no normals), `draco_encoder -i IN -o OUT -cl 10
+// -qp qp` (edgebreaker, positions only) and `draco_decoder` back to PLY.
+Result<DracoMeshResult> DracoMeshRoundTrip(const std::string& work_dir, const std::string& stem,
+                                           std::span<const Vec3> vertices,
+                                           std::span<const std::array<uint32_t, 3>> triangles,
+                                           int qp);
 
 enum class Compressor { kZstd19, kXz9e, kPpmd7z };
 const char* CompressorName(Compressor c);  // "zstd -19", "xz -9e", "7z PPMd"

@@ -63,6 +63,11 @@ std::vector<Vec3> OrientedVertexNormals(std::span<const Vec3> vertices,
 
 bool DecimatorsAvailable() { return false; }
 
+Result<DecimatedMesh> DecimateToMesh(Decimator, std::span<const Vec3>,
+                                     std::span<const std::array<uint32_t, 3>>, uint32_t, int) {
+  return Status(ErrorCode::kUnsupportedFeature, "csrbf-bench was built without VTK");
+}
+
 Result<DecimatedPoints> Decimate(Decimator, std::span<const Vec3>,
                                  std::span<const std::array<uint32_t, 3>>,
                                  std::span<const Vec3>, uint32_t) {
@@ -143,10 +148,9 @@ vtkSmartPointer<vtkPolyData> RunFilter(Decimator d, vtkPolyData* in, double para
 
 }  // namespace
 
-Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
-                                 std::span<const std::array<uint32_t, 3>> triangles,
-                                 std::span<const Vec3> reference_normals,
-                                 uint32_t target_vertices) {
+Result<DecimatedMesh> DecimateToMesh(Decimator d, std::span<const Vec3> vertices,
+                                     std::span<const std::array<uint32_t, 3>> triangles,
+                                     uint32_t target_vertices, int max_passes) {
   if (triangles.empty())
     return Status(ErrorCode::kInvalidArgument, "decimation needs a mesh (the input has no faces)");
   auto in = ToPolyData(vertices, triangles);
@@ -158,7 +162,7 @@ Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
   double param = d == Decimator::kQuadricClustering ? 2.0 * std::sqrt(goal) : 1.0 - goal / n;
   vtkSmartPointer<vtkPolyData> best;
   double best_err = 1e300;
-  for (int pass = 0; pass < 6; ++pass) {
+  for (int pass = 0; pass < std::max(1, max_passes); ++pass) {
     if (d != Decimator::kQuadricClustering) param = std::min(0.999, std::max(0.0, param));
     auto out = RunFilter(d, in, param);
     const double got = double(out->GetNumberOfPoints());
@@ -171,26 +175,37 @@ Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
     if (d == Decimator::kQuadricClustering) param *= std::sqrt(goal / got);
     else param = 1.0 - (1.0 - param) * goal / got;
   }
-  DecimatedPoints r;
+  DecimatedMesh r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!best || best->GetNumberOfPoints() == 0)
     return Status(ErrorCode::kNumericalFailure, std::string(DecimatorName(d)) + " produced no points");
-  r.positions.resize(size_t(best->GetNumberOfPoints()));
+  r.vertices.resize(size_t(best->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < best->GetNumberOfPoints(); ++i) {
     double p[3];
     best->GetPoint(i, p);
-    r.positions[size_t(i)] = {p[0], p[1], p[2]};
+    r.vertices[size_t(i)] = {p[0], p[1], p[2]};
   }
-  std::vector<std::array<uint32_t, 3>> tris;
   vtkCellArray* polys = best->GetPolys();
   vtkNew<vtkIdList> ids;
   polys->InitTraversal();
   while (polys->GetNextCell(ids)) {
     // Polygons from clustering may have more than 3 vertices: fan them.
     for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
-      tris.push_back({uint32_t(ids->GetId(0)), uint32_t(ids->GetId(k)), uint32_t(ids->GetId(k + 1))});
+      r.triangles.push_back(
+          {uint32_t(ids->GetId(0)), uint32_t(ids->GetId(k)), uint32_t(ids->GetId(k + 1))});
   }
-  r.normals = OrientedVertexNormals(r.positions, tris, vertices, reference_normals);
+  return r;
+}
+
+Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
+                                 std::span<const std::array<uint32_t, 3>> triangles,
+                                 std::span<const Vec3> reference_normals,
+                                 uint32_t target_vertices) {
+  CSRBF_ASSIGN_OR_RETURN(DecimatedMesh mesh, DecimateToMesh(d, vertices, triangles, target_vertices));
+  DecimatedPoints r;
+  r.seconds = mesh.seconds;
+  r.normals = OrientedVertexNormals(mesh.vertices, mesh.triangles, vertices, reference_normals);
+  r.positions = std::move(mesh.vertices);
   return r;
 }
 

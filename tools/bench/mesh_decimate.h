@@ -39,6 +39,21 @@ struct DecimatedPoints {
   double seconds = 0;         // VTK time (the filter only)
 };
 
+struct DecimatedMesh {
+  std::vector<Vec3> vertices;  // only those the triangles use
+  std::vector<std::array<uint32_t, 3>> triangles;
+  double seconds = 0;          // VTK time (the filter only, all passes)
+};
+
+// Decimates the mesh to about `target_vertices` vertices in at most
+// `max_passes` runs of the filter: the first with the reduction (or grid
+// size) the target suggests, the next ones corrected by the count the
+// previous one reached, until within 2% (polygons from clustering are fanned
+// into triangles). One pass is what a user running the filter once gets.
+Result<DecimatedMesh> DecimateToMesh(Decimator d, std::span<const Vec3> vertices,
+                                     std::span<const std::array<uint32_t, 3>> triangles,
+                                     uint32_t target_vertices, int max_passes = 6);
+
 // Decimates the mesh (vertices + triangles) to about `target_vertices`
 // vertices (the filters take a reduction ratio or a grid size, so a few
 // passes adjust it; the result may differ by a few percent) and returns the
