@@ -13,6 +13,7 @@
 
 #include "csrbf/status.h"
 #include "tools/bench/bench_model.h"
+#include "tools/bench/corpus_models.h"
 #include "tools/bench/report.h"
 
 namespace csrbf::bench {
@@ -43,6 +44,11 @@ Status RunTimings(const Model& m, const BenchConfig& c, Report* r);
 Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r);
 Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfig& c, Report* r);
 Status RunScaling(const BenchConfig& c, Report* r);
+// The corpus table (issue 15) and the rate-distortion section against the
+// Draco-mesh frontier (issue 17), over the models of `cc`, each model loaded
+// and measured once for both; `inputs` gets one Markdown line per model.
+Status RunCorpusSections(const BenchConfig& c, const CorpusConfig& cc, bool corpus, bool rd,
+                         Report* r, std::string* inputs);
 
 // The hidden child mode of the scaling section: encodes a generated torus of
 // n points to `percent` % and prints one line of figures on stdout. Returns

@@ -1,0 +1,240 @@
+#include "tools/bench/corpus_measure.h"
+
+#include <cstdio>
+#include <numeric>
+
+#include "codec/encode/pipeline.h"
+#include "tools/bench/baselines.h"
+#include "tools/bench/bench_model.h"
+#include "tools/bench/cpu_time.h"
+#include "tools/bench/mesh_decimate.h"
+
+namespace csrbf::bench {
+
+namespace {
+
+MeasuredSurface NewRow(std::string method, std::string setting, std::string size, uint32_t asked) {
+  MeasuredSurface row;
+  row.method = std::move(method);
+  row.setting = std::move(setting);
+  row.size = std::move(size);
+  row.asked = asked;
+  return row;
+}
+
+}  // namespace
+
+EncodeOptions OptionsFor(const CodingSetting& s) {
+  EncodeOptions o;
+  o.position_bits = s.position_bits;
+  o.normal_bits = s.normal_bits;
+  o.coefficients = DefaultCoefficientCoding();
+  o.coefficients.bits = s.coefficient_bits;
+  return o;
+}
+
+ModelRun::ModelRun(const CorpusModel& model, const CorpusConfig& config, std::string work_dir)
+    : model_(model), config_(config), work_dir_(std::move(work_dir)) {
+  metric_.mesh_resolution = config.quick ? 64 : 256;
+  metric_.reverse_samples = config.quick ? 10000 : 100000;
+  metric_.max_forward_points = 0;  // every input point
+  metric_.peak = model.peak;
+  metric_.threads = config.threads;
+}
+
+ModelRun::~ModelRun() = default;
+
+Status ModelRun::EnsureSelection() {
+  if (selection_ || !selection_status_.ok()) return selection_status_;
+  const double t0 = ProcessCpuSeconds();
+  EncodeReport rep;
+  auto s = encode_internal::PrepareSelection(model_.positions, model_.normals, EncodeOptions(), &rep);
+  selection_cpu_s_ = ProcessCpuSeconds() - t0;
+  if (!s.ok()) selection_status_ = s.status();
+  else selection_ = std::make_unique<encode_internal::Selection>(std::move(*s));
+  return selection_status_;
+}
+
+MeasuredSurface ModelRun::MeasureFile(MeasuredSurface row, const Bytes& file) {
+  row.bytes = file.size();
+  auto q = MeasureCsrbf(file, {model_.positions, model_.normals, model_.triangles}, metric_);
+  if (!q.ok()) {
+    row.error = "metric: " + q.status().ToString();
+    return row;
+  }
+  row.quality = std::move(*q);
+  row.ok = true;
+  return row;
+}
+
+MeasuredSurface ModelRun::EncodeSubset(MeasuredSurface row, const std::vector<uint32_t>& kept,
+                                       const EncodeOptions& o, double selection_cpu_s) {
+  const double t0 = ProcessCpuSeconds();
+  EncodeReport rep;
+  auto file = encode_internal::EncodeKept(model_.positions, model_.normals, kept, o, &rep,
+                                          selection_.get());
+  row.encode_cpu_s = selection_cpu_s + ProcessCpuSeconds() - t0;
+  if (!file.ok()) {
+    row.error = file.status().ToString();
+    return row;
+  }
+  row.points = rep.points;
+  row.sigma = rep.sigma;
+  return MeasureFile(std::move(row), *file);
+}
+
+const MeasuredSurface& ModelRun::Ours(const CorpusSize& size, const CodingSetting& setting) {
+  const std::string key = "ours/" + setting.name + "/" + std::to_string(size.points);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  std::fprintf(stderr, "csrbf-bench: %s: ours %s at %u points\n", model_.entry.name.c_str(),
+               setting.name.c_str(), size.points);
+  MeasuredSurface row = NewRow("ours", setting.name, size.label, size.points);
+  const EncodeOptions o = OptionsFor(setting);
+  if (Status s = EnsureSelection(); !s.ok()) {
+    row.error = s.ToString();
+    return cache_[key] = row;
+  }
+  const double t0 = ProcessCpuSeconds();
+  EncodeReport rep;
+  auto kept = encode_internal::SelectPoints(*selection_, o, size.points, &rep);
+  if (!kept.ok()) {
+    row.error = kept.status().ToString();
+    return cache_[key] = row;
+  }
+  return cache_[key] = EncodeSubset(std::move(row), *kept, o, selection_cpu_s_ + ProcessCpuSeconds() - t0);
+}
+
+const MeasuredSurface& ModelRun::Random(const CorpusSize& size) {
+  const std::string key = "random/" + std::to_string(size.points);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  std::fprintf(stderr, "csrbf-bench: %s: uniform random at %u points\n", model_.entry.name.c_str(),
+               size.points);
+  MeasuredSurface row = NewRow("uniform random", "defaults", size.label, size.points);
+  if (Status s = EnsureSelection(); !s.ok()) {
+    row.error = s.ToString();
+    return cache_[key] = row;
+  }
+  const double t0 = ProcessCpuSeconds();
+  const std::vector<uint32_t> kept = RandomSubset(uint32_t(model_.positions.size()), size.points, 1);
+  return cache_[key] = EncodeSubset(std::move(row), kept, EncodeOptions(),
+                                    selection_cpu_s_ + ProcessCpuSeconds() - t0);
+}
+
+const MeasuredSurface& ModelRun::Decimated(const CorpusSize& size) {
+  const std::string key = "decimated/" + std::to_string(size.points);
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second;
+  MeasuredSurface row = NewRow("quadric decimation", "defaults", size.label, size.points);
+  if (!DecimatorsAvailable()) {
+    row.error = "csrbf-bench was built without VTK";
+    return cache_[key] = row;
+  }
+  if (model_.triangles.empty()) {
+    row.error = "the input has no faces";
+    return cache_[key] = row;
+  }
+  std::fprintf(stderr, "csrbf-bench: %s: quadric decimation to %u vertices\n",
+               model_.entry.name.c_str(), size.points);
+  const double t0 = ProcessCpuSeconds();
+  auto dec = Decimate(Decimator::kQuadricDecimation, model_.positions, model_.triangles,
+                      model_.normals, size.points);
+  if (!dec.ok()) {
+    row.error = dec.status().ToString();
+    return cache_[key] = row;
+  }
+  std::vector<uint32_t> all(dec->positions.size());
+  std::iota(all.begin(), all.end(), 0u);
+  EncodeOptions o;
+  o.measure_quality = false;  // MeasureFile measures against the input instead
+  EncodeReport rep;
+  auto file = encode_internal::EncodeKept(dec->positions, dec->normals, all, o, &rep);
+  row.encode_cpu_s = ProcessCpuSeconds() - t0;
+  if (!file.ok()) {
+    row.error = file.status().ToString();
+    return cache_[key] = row;
+  }
+  row.points = rep.points;
+  row.sigma = rep.sigma;
+  return cache_[key] = MeasureFile(std::move(row), *file);
+}
+
+std::vector<MeasuredSurface> ModelRun::DracoMeshes(std::string* note) {
+  std::vector<MeasuredSurface> out;
+  if (model_.triangles.empty()) {
+    *note = "The input has no faces: no Draco-mesh frontier.";
+    return out;
+  }
+  struct Job {
+    std::string size;
+    uint32_t target;  // 0: the full mesh
+    int qp;
+  };
+  std::vector<Job> jobs;
+  const std::vector<int> qps = config_.quick ? std::vector<int>{10, 12} : std::vector<int>{10, 12, 14};
+  const std::vector<int> full_qps = config_.quick ? std::vector<int>{10} : std::vector<int>{8, 10, 12};
+  if (DecimatorsAvailable()) {
+    for (uint32_t t : FrontierTargets(model_.positions.size(), config_))
+      for (int qp : qps) jobs.push_back({std::to_string(t), t, qp});
+  } else {
+    *note = "csrbf-bench was built without VTK: the frontier has the full mesh only.";
+  }
+  for (int qp : full_qps) jobs.push_back({"full", 0, qp});
+  uint32_t decimated_for = ~0u;
+  DecimatedMesh dm;
+  for (const Job& j : jobs) {
+    MeasuredSurface row = NewRow("Draco mesh", "qp " + std::to_string(j.qp), j.size, j.target);
+    std::span<const Vec3> v = model_.positions;
+    std::span<const std::array<uint32_t, 3>> t = model_.triangles;
+    double decimate_s = 0;
+    if (j.target > 0) {
+      if (decimated_for != j.target) {
+        // One pass, as a user runs the filter (a target reduction of
+        // 1 - target / vertices).
+        auto d = DecimateToMesh(Decimator::kQuadricDecimation, model_.positions, model_.triangles,
+                                j.target, 1);
+        if (!d.ok()) {
+          row.error = d.status().ToString();
+          out.push_back(row);
+          continue;
+        }
+        dm = std::move(*d);
+        decimated_for = j.target;
+      }
+      v = dm.vertices;
+      t = dm.triangles;
+      decimate_s = dm.seconds;
+    }
+    std::fprintf(stderr, "csrbf-bench: %s: Draco mesh, %zu vertices, qp %d\n",
+                 model_.entry.name.c_str(), v.size(), j.qp);
+    auto drc = DracoMeshRoundTrip(work_dir_, "rd_" + model_.entry.name, v, t, j.qp);
+    if (!drc.ok()) {
+      if (drc.status().code() == ErrorCode::kUnsupportedFeature) {
+        *note = "Draco-mesh frontier not measured: " + drc.status().ToString();
+        return {};
+      }
+      row.error = drc.status().ToString();
+      out.push_back(row);
+      continue;
+    }
+    row.bytes = drc->bytes;
+    row.points = uint32_t(drc->vertices.size());
+    row.encode_cpu_s = decimate_s + drc->encode_seconds;
+    TriangleMesh mesh;
+    mesh.vertices = std::move(drc->vertices);
+    mesh.triangles = std::move(drc->triangles);
+    auto q = MeasureMesh(mesh, {model_.positions, model_.normals, model_.triangles}, metric_);
+    if (!q.ok()) {
+      row.error = "metric: " + q.status().ToString();
+    } else {
+      row.quality = std::move(*q);
+      row.quality.decode_cpu_s = drc->decode_seconds;
+      row.ok = true;
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+}  // namespace csrbf::bench

@@ -1,0 +1,90 @@
+#include "tools/bench/corpus_results.h"
+
+#include "tools/bench/sections.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace csrbf::bench {
+
+std::vector<CodingSetting> RateSettings(bool quick) {
+  if (quick) return {{"N6", 12, 6, 16}};
+  return {{"N6", 12, 6, 16},  {"N4", 12, 4, 16},  {"C12", 12, 8, 12},
+          {"C10", 12, 8, 10}, {"V11", 11, 8, 16}, {"V10", 10, 8, 16}};
+}
+
+CodingSetting CombinedCheapSetting() { return {"V11 N6 C12", 11, 6, 12}; }
+
+ModelResults MeasureCorpusModel(const CorpusEntry& entry, const CorpusConfig& config,
+                                const std::string& work_dir, bool corpus, bool rd) {
+  ModelResults res;
+  res.entry = entry;
+  std::fprintf(stderr, "csrbf-bench: corpus: loading %s\n", entry.source.c_str());
+  auto model = LoadCorpusModel(entry, config);
+  if (!model.ok()) {
+    res.error = model.status().ToString();
+    return res;
+  }
+  res.points = model->positions.size();
+  res.triangles = model->triangles.size();
+  res.peak = model->peak;
+  ModelRun run(*model, config, work_dir);
+  res.mesh_resolution = run.metric().mesh_resolution;
+  res.reverse_samples = run.metric().reverse_samples;
+  res.sizes = CorpusSizes(res.points, config);
+  if (corpus) {
+    for (const CorpusSize& s : res.sizes) {
+      res.corpus.push_back(run.Ours(s));
+      res.corpus.push_back(run.Random(s));
+      res.corpus.push_back(run.Decimated(s));
+    }
+  }
+  if (rd) {
+    const std::vector<CorpusSize> curve = CurveSizes(res.points, config);
+    for (const CorpusSize& s : curve) res.ours.push_back(run.Ours(s));
+    if (!res.sizes.empty()) {
+      const CorpusSize& mid = res.sizes[res.sizes.size() / 2];
+      for (const CodingSetting& c : RateSettings(config.quick)) res.settings.push_back(run.Ours(mid, c));
+    }
+    for (const CorpusSize& s : curve) res.cheap.push_back(run.Ours(s, CombinedCheapSetting()));
+    res.draco = run.DracoMeshes(&res.draco_note);
+  }
+  return res;
+}
+
+Status RunCorpusSections(const BenchConfig& c, const CorpusConfig& cc, bool corpus, bool rd,
+                         Report* r, std::string* inputs) {
+  std::vector<std::string> missing;
+  const std::vector<CorpusEntry> entries = ListCorpus(cc, &missing);
+  std::vector<ModelResults> results;
+  for (const CorpusEntry& e : entries) {
+    results.push_back(MeasureCorpusModel(e, cc, c.work_dir, corpus, rd));
+    const ModelResults& m = results.back();
+    *inputs += "- corpus `" + e.source + "`: " +
+               (m.error.empty() ? std::to_string(m.points) + " points, " +
+                                      std::to_string(m.triangles) + " triangles"
+                                : "failed: " + m.error) +
+               "\n";
+  }
+  for (const std::string& s : missing) *inputs += "- corpus: " + s + "\n";
+  if (corpus) {
+    CSRBF_RETURN_IF_ERROR(WriteCorpusSection(results, r));
+    CSRBF_RETURN_IF_ERROR(r->FlushSection());
+  }
+  if (rd) {
+    CSRBF_RETURN_IF_ERROR(WriteRateSection(results, r));
+    CSRBF_RETURN_IF_ERROR(r->FlushSection());
+  }
+  return Status::Ok();
+}
+
+std::string Db(double v) { return std::isfinite(v) ? FormatNumber(v, 2) : ""; }
+
+std::string Percent(double v) {
+  if (!std::isfinite(v)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+}  // namespace csrbf::bench
