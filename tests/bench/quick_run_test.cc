@@ -60,7 +60,8 @@ TEST(QuickRun, WritesEveryArtefact) {
     SCOPED_TRACE("ExitsCleanlyAndWritesTheReport");
     const std::string md = Slurp(dir + "/BENCHMARKS.md");
     for (const char* h : {"Figure 1", "Figure 3", "Figure 4", "Figure 6", "Timings",
-                          "Coefficient coders", "Reconstructions", "Scaling", "csrbf-bench --quick"})
+                          "Coefficient coders", "Reconstructions", "Scaling", "csrbf-bench --quick",
+                          "Corpus: our defaults", "Rate-distortion against the Draco-mesh frontier"})
       EXPECT_NE(md.find(h), std::string::npos) << h;
     EXPECT_FALSE(std::filesystem::exists(dir + "/scratch"));
   }
@@ -102,6 +103,44 @@ TEST(QuickRun, WritesEveryArtefact) {
     const auto rows = Rows(Slurp(dir + "/fig3_cost_summary_torus-3000.csv"));
     ASSERT_EQ(rows.size(), 4u);
     for (size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i].back(), "yes") << rows[i][0];
+  }
+  {
+    // Two generated shapes at two sizes; every method measured with every
+    // metric (quadric decimation only where VTK is built in).
+    SCOPED_TRACE("CorpusHasEveryMethodWithFiniteExactFigures");
+    EXPECT_EQ(Rows(Slurp(dir + "/corpus_summary.csv")).size(), 1u + 2 * 2);
+    for (const char* shape : {"adaptive", "cad"}) {
+      const auto rows = Rows(Slurp(dir + "/corpus_" + std::string(shape) + ".csv"));
+      ASSERT_EQ(rows.size(), 1u + 3 * 2) << shape;
+      ASSERT_EQ(rows[0][5], "paper_psnr_db");
+      ASSERT_EQ(rows[0][6], "fwd_rms_psnr_db");
+      ASSERT_EQ(rows[0][8], "rev_rms_psnr_db");
+      for (size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i][0] == "quadric decimation" && rows[i][3].rfind("failed", 0) == 0) continue;
+        for (int col : {5, 6, 8}) {
+          const double db = std::atof(rows[i][col].c_str());
+          EXPECT_TRUE(db > 20 && db < 200) << shape << " " << rows[i][0] << " col " << col << ": "
+                                           << rows[i][col];
+        }
+        EXPECT_GE(std::atoi(rows[i][12].c_str()), 1) << "components";
+      }
+    }
+  }
+  {
+    SCOPED_TRACE("RateSectionHasTheRatioTableAndAPlotPerModel");
+    const auto ratio = Rows(Slurp(dir + "/rd_ratio.csv"));
+    ASSERT_EQ(ratio.size(), 1u + 2 * 2);
+    EXPECT_EQ(ratio[0][6], "ours_over_draco");
+    const bool have_draco = std::system("command -v draco_encoder >/dev/null 2>&1") == 0;
+    for (const char* shape : {"adaptive", "cad"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir + "/rd_" + std::string(shape) + ".svg")) << shape;
+      const auto rows = Rows(Slurp(dir + "/rd_" + std::string(shape) + ".csv"));
+      int draco = 0;
+      for (const auto& r : rows) draco += r[0] == "Draco mesh";
+      if (have_draco) {
+        EXPECT_GE(draco, 1) << shape;  // at least the full mesh
+      }
+    }
   }
   {
     SCOPED_TRACE("RendersArePngs");
