@@ -54,6 +54,11 @@ void Help() {
       "                      model (default 2000,5000,10000; 0.1,0.25,0.5 for a model\n"
       "                      under 20,000 points); the rd curve adds 3 more sizes\n"
       "                      only with the default\n"
+      "  --cache DIR         save each corpus model's results in DIR and reuse them\n"
+      "                      when present (resume a run; share one DIR between\n"
+      "                      processes run on --models subsets, then run once more\n"
+      "                      over all models to write the sections)\n"
+      "  --metric-threads N  threads of the exact metric (default 2)\n"
       "  --repeats N         runs per timing (median reported; default 3, quick 2)\n"
       "  --scaling-sizes L   comma-separated input sizes for the scaling section\n"
       "                      (default 10000,100000,1000000,10000000; quick 2000,10000)\n"
@@ -125,6 +130,10 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--data") {
       corpus.data_dir = args.Value();
+    } else if (a == "--cache") {
+      corpus.cache_dir = args.Value();
+    } else if (a == "--metric-threads") {
+      corpus.threads = int(args.Integer(1, 64));
     } else if (a == "--models") {
       for (const std::string& s : Split(args.Value())) corpus.models.insert(s);
     } else if (a == "--sizes") {
@@ -156,6 +165,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out_dir, ec);
   cfg.work_dir = out_dir + "/scratch";
   std::filesystem::create_directories(cfg.work_dir, ec);
+  if (!corpus.cache_dir.empty()) std::filesystem::create_directories(corpus.cache_dir, ec);
   if (ec) {
     std::fprintf(stderr, "%s: cannot create %s: %s\n", kTool, cfg.work_dir.c_str(), ec.message().c_str());
     return tools::kExitError;

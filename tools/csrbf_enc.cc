@@ -21,7 +21,10 @@ CSRBF fit on the quantized geometry the decoder will see, and entropy coding.
 
 INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
 faces, else estimated), - for standard input, or a built-in shape
-(builtin:torus, builtin:sphere). OUTPUT may be - for standard output.
+(builtin:torus, builtin:sphere, and meshes with known traits:
+builtin:adaptive (density varying 100:1), builtin:thin (a 0.02 sheet),
+builtin:cad (sharp edges), builtin:noisy, builtin:open, builtin:far (at
+1e6)). OUTPUT may be - for standard output.
 
 How many points to keep (default: all of them):
   --points N          keep N points

@@ -22,6 +22,17 @@ MeasuredSurface NewRow(std::string method, std::string setting, std::string size
   return row;
 }
 
+// One line per measured surface, so a long run shows its figures as it goes.
+void Progress(const MeasuredSurface& m) {
+  std::fprintf(stderr, "csrbf-bench:   %s %s %s: %u points, %llu B, exact fwd %.2f dB (RMS), "
+               "paper %.2f dB, rev %.2f dB, %llu components, %llu boundary edges\n",
+               m.method.c_str(), m.setting.c_str(), m.size.c_str(), m.points,
+               (unsigned long long)m.bytes, m.quality.exact.forward.rms_psnr_db,
+               m.quality.paper_psnr_db, m.quality.exact.reverse.rms_psnr_db,
+               (unsigned long long)m.quality.topology.components,
+               (unsigned long long)m.quality.topology.boundary_edges);
+}
+
 }  // namespace
 
 EncodeOptions OptionsFor(const CodingSetting& s) {
@@ -35,8 +46,8 @@ EncodeOptions OptionsFor(const CodingSetting& s) {
 
 ModelRun::ModelRun(const CorpusModel& model, const CorpusConfig& config, std::string work_dir)
     : model_(model), config_(config), work_dir_(std::move(work_dir)) {
-  metric_.mesh_resolution = config.quick ? 64 : 256;
-  metric_.reverse_samples = config.quick ? 10000 : 100000;
+  metric_.mesh_resolution = config.quick ? 48 : 256;
+  metric_.reverse_samples = config.quick ? 5000 : 100000;
   metric_.max_forward_points = 0;  // every input point
   metric_.peak = model.peak;
   metric_.threads = config.threads;
@@ -64,6 +75,7 @@ MeasuredSurface ModelRun::MeasureFile(MeasuredSurface row, const Bytes& file) {
   }
   row.quality = std::move(*q);
   row.ok = true;
+  Progress(row);
   return row;
 }
 
@@ -231,6 +243,7 @@ std::vector<MeasuredSurface> ModelRun::DracoMeshes(std::string* note) {
       row.quality = std::move(*q);
       row.quality.decode_cpu_s = drc->decode_seconds;
       row.ok = true;
+      Progress(row);
     }
     out.push_back(row);
   }

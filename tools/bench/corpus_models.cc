@@ -39,7 +39,7 @@ const std::map<std::string, std::string>& GeneratedTraits() {
 
 const char* const kGenerated[] = {"adaptive", "thin", "cad", "noisy", "open", "far"};
 const char* const kQuickGenerated[] = {"adaptive", "cad"};
-constexpr size_t kQuickPoints = 2500;
+constexpr size_t kQuickPoints = 2000;
 
 std::vector<CorpusSize> FromFractions(size_t n, std::initializer_list<double> fractions) {
   std::vector<CorpusSize> out;

@@ -23,6 +23,7 @@ struct CorpusConfig {
   std::vector<double> sizes;
   bool quick = false;            // two small generated shapes, coarse metric
   int threads = 2;               // for the exact metric
+  std::string cache_dir;         // per-model results saved and reused (corpus_cache.h)
 };
 
 struct CorpusEntry {
@@ -53,7 +54,7 @@ struct CorpusSize {
 // 50% of a model of fewer than 20,000 points (quick: 10% / 25%).
 std::vector<CorpusSize> CorpusSizes(size_t model_points, const CorpusConfig& config);
 // Our rate-distortion curve's point counts: the corpus sizes plus 1,000 /
-// 3,500 / 7,000 (5% / 17.5% / 35% of a small model).
+// 3,500 / 7,000 (5% / 17.5% / 35% of a small model); quick: the corpus sizes.
 std::vector<CorpusSize> CurveSizes(size_t model_points, const CorpusConfig& config);
 // The vertex counts the Draco-mesh frontier decimates to: 1,000 to 10,000
 // (3% to 50% of a small model), never the whole model.

@@ -1,5 +1,6 @@
 #include "tools/bench/corpus_results.h"
 
+#include "tools/bench/corpus_cache.h"
 #include "tools/bench/sections.h"
 
 #include <cmath>
@@ -9,8 +10,7 @@ namespace csrbf::bench {
 
 std::vector<CodingSetting> RateSettings(bool quick) {
   if (quick) return {{"N6", 12, 6, 16}};
-  return {{"N6", 12, 6, 16},  {"N4", 12, 4, 16},  {"C12", 12, 8, 12},
-          {"C10", 12, 8, 10}, {"V11", 11, 8, 16}, {"V10", 10, 8, 16}};
+  return {{"N6", 12, 6, 16}, {"N4", 12, 4, 16}, {"C12", 12, 8, 12}, {"V11", 11, 8, 16}};
 }
 
 CodingSetting CombinedCheapSetting() { return {"V11 N6 C12", 11, 6, 12}; }
@@ -46,7 +46,11 @@ ModelResults MeasureCorpusModel(const CorpusEntry& entry, const CorpusConfig& co
       const CorpusSize& mid = res.sizes[res.sizes.size() / 2];
       for (const CodingSetting& c : RateSettings(config.quick)) res.settings.push_back(run.Ours(mid, c));
     }
-    for (const CorpusSize& s : curve) res.cheap.push_back(run.Ours(s, CombinedCheapSetting()));
+    // The combined setting at the corpus sizes (quick: the first).
+    for (const CorpusSize& s : res.sizes) {
+      res.cheap.push_back(run.Ours(s, CombinedCheapSetting()));
+      if (config.quick) break;
+    }
     res.draco = run.DracoMeshes(&res.draco_note);
   }
   return res;
@@ -57,8 +61,18 @@ Status RunCorpusSections(const BenchConfig& c, const CorpusConfig& cc, bool corp
   std::vector<std::string> missing;
   const std::vector<CorpusEntry> entries = ListCorpus(cc, &missing);
   std::vector<ModelResults> results;
+  const std::string key = CacheKey(cc, corpus, rd);
   for (const CorpusEntry& e : entries) {
-    results.push_back(MeasureCorpusModel(e, cc, c.work_dir, corpus, rd));
+    const std::string saved = cc.cache_dir.empty() ? "" : cc.cache_dir + "/" + e.name + ".tsv";
+    Result<ModelResults> cached = Status(ErrorCode::kIoError, "no cache");
+    if (!saved.empty()) cached = LoadModelResults(saved, key);
+    if (cached.ok()) {
+      std::fprintf(stderr, "csrbf-bench: corpus: %s from %s\n", e.name.c_str(), saved.c_str());
+      results.push_back(std::move(*cached));
+    } else {
+      results.push_back(MeasureCorpusModel(e, cc, c.work_dir, corpus, rd));
+      if (!saved.empty()) CSRBF_RETURN_IF_ERROR(SaveModelResults(saved, key, results.back()));
+    }
     const ModelResults& m = results.back();
     *inputs += "- corpus `" + e.source + "`: " +
                (m.error.empty() ? std::to_string(m.points) + " points, " +

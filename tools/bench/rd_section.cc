@@ -80,7 +80,7 @@ Status WriteRateSection(const std::vector<ModelResults>& results, Report* r) {
       "frontier's lowest point the frontier's bytes there are at most that point's, so the "
       "ratio is a lower bound (>=). Ours: the defaults at several point counts, the cheaper "
       "settings the options reach today at the middle size (N: --normal-bits, C: lossy-adaptive "
-      "coefficient bits, V: --pos-bits), and V11 N6 C12 at every count. Draco's point-cloud "
+      "coefficient bits, V: --pos-bits), and V11 N6 C12 at the corpus sizes. Draco's point-cloud "
       "coder is in Figure 6 (the same subsets plus the coefficients); the issue quotes no "
       "G-PCC figure, and G-PCC (TMC13) is not packaged for Debian 12. General-purpose "
       "compressors are not shown: a .csrbf through xz or zstd does not shrink (its streams are "
