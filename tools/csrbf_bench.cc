@@ -52,8 +52,8 @@ void Help() {
       "  --models LIST       comma-separated corpus model names (default: all)\n"
       "  --sizes LIST        corpus sizes: point counts, or fractions (< 1) of each\n"
       "                      model (default 2000,5000,10000; 0.1,0.25,0.5 for a model\n"
-      "                      under 20,000 points); the rd curve adds 3 more sizes\n"
-      "                      only with the default\n"
+      "                      under 20,000 points); the rd curve adds 1,000 points\n"
+      "                      (5%%) only with the default\n"
       "  --cache DIR         save each corpus model's results in DIR and reuse them\n"
       "                      when present (resume a run; share one DIR between\n"
       "                      processes run on --models subsets, then run once more\n"
@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(cfg.work_dir, ec);
   if (!corpus.cache_dir.empty()) std::filesystem::create_directories(corpus.cache_dir, ec);
   if (ec) {
-    std::fprintf(stderr, "%s: cannot create %s: %s\n", kTool, cfg.work_dir.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "%s: cannot create %s%s%s: %s\n", kTool, cfg.work_dir.c_str(),
+                 corpus.cache_dir.empty() ? "" : " or ", corpus.cache_dir.c_str(), ec.message().c_str());
     return tools::kExitError;
   }
   auto want = [&](const char* s) { return only.empty() || only.count(s) > 0; };

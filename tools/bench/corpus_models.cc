@@ -133,7 +133,7 @@ std::vector<CorpusSize> CorpusSizes(size_t n, const CorpusConfig& config) {
 std::vector<CorpusSize> CurveSizes(size_t n, const CorpusConfig& config) {
   std::vector<CorpusSize> out = CorpusSizes(n, config);
   if (config.sizes.empty() && !config.quick) {
-    auto more = Small(n) ? FromFractions(n, {0.05, 0.175, 0.35}) : FromCounts(n, {1000, 3500, 7000});
+    auto more = Small(n) ? FromFractions(n, {0.05}) : FromCounts(n, {1000});
     out.insert(out.end(), more.begin(), more.end());
   }
   std::sort(out.begin(), out.end(), [](const CorpusSize& a, const CorpusSize& b) { return a.points < b.points; });
@@ -146,8 +146,8 @@ std::vector<CorpusSize> CurveSizes(size_t n, const CorpusConfig& config) {
 std::vector<uint32_t> FrontierTargets(size_t n, const CorpusConfig& config) {
   std::vector<CorpusSize> s;
   if (config.quick) s = FromFractions(n, {0.1, 0.3});
-  else if (Small(n)) s = FromFractions(n, {0.03, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5});
-  else s = FromCounts(n, {1000, 1500, 2000, 3000, 4000, 5000, 6500, 8000, 10000});
+  else if (Small(n)) s = FromFractions(n, {0.05, 0.1, 0.175, 0.25, 0.5});
+  else s = FromCounts(n, {1000, 2000, 3500, 5000, 10000});
   std::vector<uint32_t> out;
   for (const CorpusSize& c : s) out.push_back(c.points);
   return out;

@@ -53,11 +53,12 @@ struct CorpusSize {
 // The corpus table's sizes: 2,000 / 5,000 / 10,000 points, or 10% / 25% /
 // 50% of a model of fewer than 20,000 points (quick: 10% / 25%).
 std::vector<CorpusSize> CorpusSizes(size_t model_points, const CorpusConfig& config);
-// Our rate-distortion curve's point counts: the corpus sizes plus 1,000 /
-// 3,500 / 7,000 (5% / 17.5% / 35% of a small model); quick: the corpus sizes.
+// Our rate-distortion curve's point counts: the corpus sizes plus 1,000
+// (5% of a small model); quick: the corpus sizes.
 std::vector<CorpusSize> CurveSizes(size_t model_points, const CorpusConfig& config);
-// The vertex counts the Draco-mesh frontier decimates to: 1,000 to 10,000
-// (3% to 50% of a small model), never the whole model.
+// The vertex counts the Draco-mesh frontier decimates to: 1,000 / 2,000 /
+// 3,500 / 5,000 / 10,000 (5% / 10% / 17.5% / 25% / 50% of a small model),
+// never the whole model.
 std::vector<uint32_t> FrontierTargets(size_t model_points, const CorpusConfig& config);
 
 }  // namespace csrbf::bench

@@ -10,7 +10,7 @@ namespace csrbf::bench {
 
 std::vector<CodingSetting> RateSettings(bool quick) {
   if (quick) return {{"N6", 12, 6, 16}};
-  return {{"N6", 12, 6, 16}, {"N4", 12, 4, 16}, {"C12", 12, 8, 12}, {"V11", 11, 8, 16}};
+  return {{"N6", 12, 6, 16}, {"C12", 12, 8, 12}};
 }
 
 CodingSetting CombinedCheapSetting() { return {"V11 N6 C12", 11, 6, 12}; }
@@ -46,11 +46,8 @@ ModelResults MeasureCorpusModel(const CorpusEntry& entry, const CorpusConfig& co
       const CorpusSize& mid = res.sizes[res.sizes.size() / 2];
       for (const CodingSetting& c : RateSettings(config.quick)) res.settings.push_back(run.Ours(mid, c));
     }
-    // The combined setting at the corpus sizes (quick: the first).
-    for (const CorpusSize& s : res.sizes) {
-      res.cheap.push_back(run.Ours(s, CombinedCheapSetting()));
-      if (config.quick) break;
-    }
+    // The combined setting at the middle size.
+    if (!res.sizes.empty()) res.cheap.push_back(run.Ours(res.sizes[res.sizes.size() / 2], CombinedCheapSetting()));
     res.draco = run.DracoMeshes(&res.draco_note);
   }
   return res;

@@ -25,7 +25,7 @@ struct ModelResults {
   std::vector<MeasuredSurface> corpus;    // per size: ours, uniform random, quadric decimation
   std::vector<MeasuredSurface> ours;      // rd: defaults at every curve size
   std::vector<MeasuredSurface> settings;  // rd: cheaper coding settings at the middle size
-  std::vector<MeasuredSurface> cheap;     // rd: the combined cheaper setting at every curve size
+  std::vector<MeasuredSurface> cheap;     // rd: the combined cheaper setting at the middle size
   std::vector<MeasuredSurface> draco;     // rd: the Draco-mesh points
   std::string draco_note;
 };

@@ -68,12 +68,6 @@ Result<DecimatedMesh> DecimateToMesh(Decimator, std::span<const Vec3>,
   return Status(ErrorCode::kUnsupportedFeature, "csrbf-bench was built without VTK");
 }
 
-Result<DecimatedPoints> Decimate(Decimator, std::span<const Vec3>,
-                                 std::span<const std::array<uint32_t, 3>>,
-                                 std::span<const Vec3>, uint32_t) {
-  return Status(ErrorCode::kUnsupportedFeature, "csrbf-bench was built without VTK");
-}
-
 #else
 
 bool DecimatorsAvailable() { return true; }
@@ -197,6 +191,8 @@ Result<DecimatedMesh> DecimateToMesh(Decimator d, std::span<const Vec3> vertices
   return r;
 }
 
+#endif  // CSRBF_HAVE_VTK
+
 Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
                                  std::span<const std::array<uint32_t, 3>> triangles,
                                  std::span<const Vec3> reference_normals,
@@ -208,7 +204,5 @@ Result<DecimatedPoints> Decimate(Decimator d, std::span<const Vec3> vertices,
   r.positions = std::move(mesh.vertices);
   return r;
 }
-
-#endif  // CSRBF_HAVE_VTK
 
 }  // namespace csrbf::bench

@@ -52,12 +52,13 @@ InputCloud Sphere(int n) {
   return c;
 }
 
-// A mesh shape's cloud: the builder's vertices and triangles with
-// area-weighted face normals.
-InputCloud FromMesh(const ShapeMeshBuilder& b, const std::string& description) {
+// A mesh shape's cloud: its vertices and triangles with area-weighted face
+// normals.
+InputCloud FromMesh(std::vector<Vec3> positions, std::vector<std::array<uint32_t, 3>> triangles,
+                    const std::string& description) {
   InputCloud c;
-  c.positions = b.vertices();
-  c.triangles = b.triangles();
+  c.positions = std::move(positions);
+  c.triangles = std::move(triangles);
   std::vector<uint8_t> missing;
   auto n = FaceNormals(c.positions, c.triangles, &missing);
   c.normals = n.ok() ? std::move(*n) : std::vector<Vec3>(c.positions.size(), Vec3{0, 0, 1});
@@ -67,6 +68,10 @@ InputCloud FromMesh(const ShapeMeshBuilder& b, const std::string& description) {
   c.description = description + " (" + std::to_string(c.positions.size()) + " vertices, " +
                   std::to_string(c.triangles.size()) + " triangles)";
   return c;
+}
+
+InputCloud FromMesh(const ShapeMeshBuilder& b, const std::string& description) {
+  return FromMesh(b.vertices(), b.triangles(), description);
 }
 
 // The base spacing h0 that gives about `points` vertices to the surface of
@@ -240,16 +245,8 @@ InputCloud TorusMesh(size_t points, double noise_sigma, const Vec3& offset, cons
     const Vec3 n = (1.0 / Norm(d)) * d;
     if (noise_sigma > 0) p = p + (noise_sigma * Gaussian(rng)) * n;
   }
-  InputCloud c;
-  c.positions = std::move(v);
-  c.triangles = b.triangles();
-  std::vector<uint8_t> missing;
-  auto n = FaceNormals(c.positions, c.triangles, &missing);
-  c.normals = n.ok() ? std::move(*n) : std::vector<Vec3>(c.positions.size(), Vec3{0, 0, 1});
+  InputCloud c = FromMesh(std::move(v), b.triangles(), what);
   for (Vec3& p : c.positions) p = p + offset;  // after the normals: they stay exact
-  c.normal_source = "faces";
-  c.description = what + " (" + std::to_string(c.positions.size()) + " vertices, " +
-                  std::to_string(c.triangles.size()) + " triangles)";
   return c;
 }
 
