@@ -3,7 +3,9 @@
 // property, end_header.
 #include "fit/io/ply_header.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <string_view>
 
 namespace csrbf {
@@ -34,6 +36,16 @@ bool ParseType(std::string_view s, PlyScalarType* t) {
 }
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// Saturating arithmetic for the size bounds of MaxFileBytes.
+uint64_t AddSat(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+uint64_t MulSat(uint64_t a, uint64_t b) { return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b; }
+
+bool AllBlank(std::string_view s) {
+  for (char c : s)
+    if (!IsSpace(c)) return false;
+  return true;
+}
 
 std::vector<std::string_view> Split(std::string_view line) {
   std::vector<std::string_view> words;
@@ -71,12 +83,43 @@ size_t PlyScalarSize(PlyScalarType t) {
   return 1;
 }
 
+void PlyIntRange(PlyScalarType t, double* lo, double* hi) {
+  switch (t) {
+    case PlyScalarType::kInt8: *lo = -128; *hi = 127; return;
+    case PlyScalarType::kUint8: *lo = 0; *hi = 255; return;
+    case PlyScalarType::kInt16: *lo = -32768; *hi = 32767; return;
+    case PlyScalarType::kUint16: *lo = 0; *hi = 65535; return;
+    case PlyScalarType::kInt32: *lo = -2147483648.0; *hi = 2147483647.0; return;
+    case PlyScalarType::kUint32: *lo = 0; *hi = 4294967295.0; return;
+    default: *lo = -INFINITY; *hi = INFINITY; return;
+  }
+}
+
 uint64_t PlyElementDecl::MinInstanceBytes(bool ascii) const {
   uint64_t n = 0;
   for (const PlyPropertyDecl& p : properties) {
     // A list costs at least its count (an empty list).
     n += ascii ? 2 : PlyScalarSize(p.is_list ? p.count_type : p.type);
   }
+  return n;
+}
+
+uint64_t PlyElementDecl::MaxBinaryInstanceBytes() const {
+  uint64_t n = 0;
+  for (const PlyPropertyDecl& p : properties) {
+    double lo = 0, most_items = 0;  // count types are integer types (ParsePlyHeader)
+    if (p.is_list) PlyIntRange(p.count_type, &lo, &most_items);
+    n = AddSat(n, p.is_list ? AddSat(PlyScalarSize(p.count_type),
+                                     MulSat(static_cast<uint64_t>(most_items), PlyScalarSize(p.type)))
+                            : PlyScalarSize(p.type));
+  }
+  return n;
+}
+
+uint64_t PlyHeader::MaxFileBytes() const {
+  if (format == PlyFormat::kAscii) return UINT64_MAX;
+  uint64_t n = body_offset;
+  for (const PlyElementDecl& e : elements) n = AddSat(n, MulSat(e.count, e.MaxBinaryInstanceBytes()));
   return n;
 }
 
@@ -101,6 +144,18 @@ Result<PlyHeader> ParsePlyHeader(ByteView data, uint64_t max_header_bytes) {
     const size_t nl = text.find('\n', pos);
     if (nl == std::string_view::npos) {
       ++line_no;
+      // Say "not a PLY" from the first bytes, before a whole line arrives
+      // (a stream of zeros has no newline at all).
+      const std::string_view start = text.substr(pos);
+      const size_t n = std::min<size_t>(start.size(), 3);
+      if (line_no == 1 && (start.substr(0, n) != std::string_view("ply").substr(0, n) ||
+                           !AllBlank(start.substr(n)))) {
+        return Status(ErrorCode::kBadMagic, "not a PLY file: first line is not \"ply\"", 0);
+      }
+      if (text.size() > max_header_bytes) {
+        return error(ErrorCode::kLimitExceeded,
+                     "no end_header within " + std::to_string(max_header_bytes) + " bytes");
+      }
       return error(ErrorCode::kTruncated, "header line not terminated by a newline");
     }
     const std::string_view line = text.substr(pos, nl - pos);

@@ -2,13 +2,18 @@
 //
 // One value source per encoding: BinarySource reads fixed-size scalars of
 // either byte order through bounds checks; AsciiSource reads whitespace-
-// separated tokens and tracks the line number. Both keep the first error and
-// then return false forever, so loops stop at once (every successful read
-// consumes at least one byte, so no loop can spin without consuming input).
+// separated tokens line by line: each element instance is one line (blank
+// lines between instances are tolerated), so a value missing from a line, a
+// value too many, or text after the last element is an error naming the
+// line, never a silently shifted vertex. Both keep the first error and then
+// return false forever, so loops stop at once (every successful read consumes
+// at least one byte, so no loop can spin without consuming input).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -51,22 +56,15 @@ bool IsInteger(PlyScalarType t) {
   return t != PlyScalarType::kFloat32 && t != PlyScalarType::kFloat64;
 }
 
-// Range of an integer type, for ASCII values.
-void IntRange(PlyScalarType t, double* lo, double* hi) {
-  switch (t) {
-    case PlyScalarType::kInt8: *lo = -128; *hi = 127; return;
-    case PlyScalarType::kUint8: *lo = 0; *hi = 255; return;
-    case PlyScalarType::kInt16: *lo = -32768; *hi = 32767; return;
-    case PlyScalarType::kUint16: *lo = 0; *hi = 65535; return;
-    case PlyScalarType::kInt32: *lo = -2147483648.0; *hi = 2147483647.0; return;
-    case PlyScalarType::kUint32: *lo = 0; *hi = 4294967295.0; return;
-    default: *lo = -INFINITY; *hi = INFINITY; return;
-  }
-}
-
 class Source {
  public:
   virtual ~Source() = default;
+  // Brackets the values of instance `index` of `element` (which outlives
+  // the instance); EndInstance fails when the instance's line holds more.
+  virtual bool BeginInstance(const std::string& element, uint64_t index) = 0;
+  virtual bool EndInstance() = 0;
+  // After the last element: fails when anything but padding follows.
+  virtual bool Finish() = 0;
   virtual bool Read(PlyScalarType t, double* v) = 0;
   virtual uint64_t remaining() const = 0;
   // "line 12" or "byte 3456" for messages; offset for Status.
@@ -86,6 +84,11 @@ class BinarySource final : public Source {
  public:
   BinarySource(ByteView data, size_t pos, bool big_endian)
       : data_(data), pos_(pos), big_(big_endian) {}
+  // Binary instances have no delimiters, and trailing bytes are tolerated
+  // (some writers pad).
+  bool BeginInstance(const std::string&, uint64_t) override { return !error_; }
+  bool EndInstance() override { return !error_; }
+  bool Finish() override { return !error_; }
   bool Read(PlyScalarType t, double* v) override {
     if (error_) return false;
     const size_t n = PlyScalarSize(t);
@@ -136,15 +139,47 @@ class AsciiSource final : public Source {
         pos_(pos),
         line_(line),
         token_start_(pos) {}
+  bool BeginInstance(const std::string& element, uint64_t index) override {
+    if (error_) return false;
+    SkipBlankLines();
+    element_ = &element;
+    index_ = index;
+    values_ = 0;
+    return true;
+  }
+  bool EndInstance() override {
+    if (error_) return false;
+    SkipBlanks();
+    if (pos_ < text_.size() && text_[pos_] != '\n') {
+      token_start_ = pos_;
+      return Fail(ErrorCode::kCorrupt, Quote(text_.data() + pos_, text_.data() + TokenEnd()) +
+                                           " after the " + std::to_string(values_) + " values of " +
+                                           What() + " (one element per line)");
+    }
+    if (pos_ < text_.size()) {
+      ++pos_;
+      ++line_;
+    }
+    return true;
+  }
+  bool Finish() override {
+    if (error_) return false;
+    SkipBlankLines();
+    if (pos_ >= text_.size()) return true;
+    token_start_ = pos_;
+    return Fail(ErrorCode::kCorrupt, Quote(text_.data() + pos_, text_.data() + TokenEnd()) +
+                                         " after the last element the header declares");
+  }
   bool Read(PlyScalarType t, double* v) override {
     if (error_) return false;
-    while (pos_ < text_.size() && IsSpace(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
+    SkipBlanks();
     if (pos_ >= text_.size()) return Fail(ErrorCode::kTruncated, "input ends before all values");
-    size_t end = pos_;
-    while (end < text_.size() && !IsSpace(text_[end])) ++end;
+    if (text_[pos_] == '\n') {
+      token_start_ = pos_;
+      return Fail(ErrorCode::kCorrupt, "the line ends after " + std::to_string(values_) +
+                                           " values of " + What() + " (one element per line)");
+    }
+    size_t end = TokenEnd();
     const char* b = text_.data() + pos_;
     const char* e = text_.data() + end;
     token_start_ = pos_;
@@ -158,7 +193,7 @@ class AsciiSource final : public Source {
     }
     if (IsInteger(t)) {
       double lo, hi;
-      IntRange(t, &lo, &hi);
+      PlyIntRange(t, &lo, &hi);
       if (!(d == std::floor(d) && d >= lo && d <= hi)) {
         std::string msg = Quote(b, e);
         msg += " is not a valid ";
@@ -169,6 +204,7 @@ class AsciiSource final : public Source {
       d = static_cast<float>(d);  // what a float32 property holds
     }
     pos_ = end;
+    ++values_;
     *v = d;
     return true;
   }
@@ -178,6 +214,24 @@ class AsciiSource final : public Source {
 
  private:
   static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+  // Blanks within a line ('\r' included, for CRLF files).
+  void SkipBlanks() {
+    while (pos_ < text_.size() && IsSpace(text_[pos_]) && text_[pos_] != '\n') ++pos_;
+  }
+  void SkipBlankLines() {
+    while (pos_ < text_.size() && IsSpace(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+  }
+  std::string What() const {
+    return (element_ ? *element_ : std::string("element")) + " " + std::to_string(index_);
+  }
+  size_t TokenEnd() const {
+    size_t end = pos_;
+    while (end < text_.size() && !IsSpace(text_[end])) ++end;
+    return end;
+  }
   // The token, at most 40 characters, in quotes (built by appending: GCC 12
   // warns falsely on operator+ chains here).
   static std::string Quote(const char* b, const char* e) {
@@ -190,6 +244,10 @@ class AsciiSource final : public Source {
   size_t pos_;
   size_t line_;
   size_t token_start_;
+  // The instance being read, for messages, and how many of its values were read.
+  const std::string* element_ = nullptr;
+  uint64_t index_ = 0;
+  size_t values_ = 0;
 };
 
 struct VertexLayout {
@@ -290,6 +348,7 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
     }
     row.assign(e.properties.size(), 0.0);
     for (uint64_t i = 0; i < e.count; ++i) {
+      if (!src->BeginInstance(e.name, i)) return *src->error();
       for (size_t p = 0; p < e.properties.size(); ++p) {
         const PlyPropertyDecl& prop = e.properties[p];
         if (!prop.is_list) {
@@ -347,6 +406,7 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
           }
         }
       }
+      if (!src->EndInstance()) return *src->error();
       if (is_vertex) {
         const Vec3 p{row[lay.x], row[lay.y], row[lay.z]};
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -364,7 +424,7 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
       }
     }
   }
-  // Trailing bytes after the last element are tolerated (some writers pad).
+  if (!src->Finish()) return *src->error();
 
   if (file_normals) {
     cloud.normal_source = NormalSource::kFromFile;
@@ -402,20 +462,124 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
   return cloud;
 }
 
-Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(ErrorCode::kIoError, "cannot open " + path);
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) return Status(ErrorCode::kIoError, "cannot size " + path);
-  in.seekg(0, std::ios::beg);
-  Bytes bytes(static_cast<size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) {
-    return Status(ErrorCode::kIoError, "cannot read " + path);
+namespace {
+
+// Where a streamed PLY body must end, known from its header: a binary body
+// at PlyHeader::MaxFileBytes(); an ASCII body once a line begins past the
+// last element instance (one instance per line), so an endless stream of
+// lines stops there and ReadPly names that line.
+class BodyEnd {
+ public:
+  explicit BodyEnd(const PlyHeader& h) : ascii_(h.format == PlyFormat::kAscii), scanned_(h.body_offset) {
+    max_bytes_ = h.MaxFileBytes();
+    for (const PlyElementDecl& e : h.elements)
+      instances_ = e.count > UINT64_MAX - instances_ ? UINT64_MAX : instances_ + e.count;
   }
+  // The largest size the input may have in bytes.
+  uint64_t max_bytes() const { return max_bytes_; }
+  // Scans what arrived since the last call; true once the body is over.
+  bool Over(ByteView data) {
+    if (!ascii_) return data.size() >= max_bytes_;
+    for (; scanned_ < data.size(); ++scanned_) {
+      const uint8_t c = data[scanned_];
+      if (c == '\n') {
+        in_line_ = false;
+      } else if (!in_line_ && c != ' ' && c != '\t' && c != '\r') {
+        in_line_ = true;
+        if (++lines_ > instances_) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  bool ascii_;
+  uint64_t max_bytes_ = UINT64_MAX;
+  uint64_t instances_ = 0;  // lines the body may hold (blank lines aside)
+  size_t scanned_;
+  uint64_t lines_ = 0;
+  bool in_line_ = false;
+};
+
+// The bytes of a PLY from `in`, read in pieces so that pipes, FIFOs and
+// process substitutions work as files do. The header is parsed as soon as it
+// has arrived, so input that is not a PLY stops the read at once; the body is
+// not read past where its header says it ends (BodyEnd; trailing binary
+// padding is ignored unread); and nothing is read past
+// options.max_input_bytes.
+Result<Bytes> ReadPlyBytes(std::istream& in, const std::string& name,
+                           const PlyReadOptions& options, uint64_t size_hint) {
+  constexpr size_t kPiece = size_t{1} << 16;
+  // One byte past the limit proves the input exceeds it.
+  uint64_t stop = options.max_input_bytes == UINT64_MAX ? UINT64_MAX : options.max_input_bytes + 1;
+  Bytes data;
+  if (size_hint > 0) data.reserve(static_cast<size_t>(std::min(size_hint, stop)));
+  std::optional<BodyEnd> body;
+  while (data.size() < stop) {
+    const size_t old = data.size();
+    const size_t n = static_cast<size_t>(std::min<uint64_t>(kPiece, stop - old));
+    data.resize(old + n);
+    in.read(reinterpret_cast<char*>(data.data() + old), static_cast<std::streamsize>(n));
+    const size_t got = static_cast<size_t>(in.gcount());
+    data.resize(old + got);
+    if (!body) {
+      Result<PlyHeader> h = ParsePlyHeader(data, options.max_header_bytes);
+      if (h.ok()) {
+        body.emplace(*h);
+        stop = std::min(stop, body->max_bytes());
+      } else if (h.status().code() != ErrorCode::kTruncated) {
+        return h.status().WithContext(name);  // not a PLY, or a bad header: stop reading now
+      }
+    }
+    if (body && body->Over(data)) break;
+    if (got < n) {
+      if (in.bad()) return Status(ErrorCode::kIoError, "cannot read " + name);
+      break;  // end of input
+    }
+  }
+  if (data.size() > options.max_input_bytes) {
+    return Status(ErrorCode::kLimitExceeded,
+                  name + ": more than " + std::to_string(options.max_input_bytes) +
+                      " bytes of PLY input (PlyReadOptions::max_input_bytes)");
+  }
+  return data;
+}
+
+Result<PointCloud> ReadPlyFrom(std::istream& in, const std::string& name,
+                               const PlyReadOptions& options, uint64_t size_hint) {
+  CSRBF_ASSIGN_OR_RETURN(Bytes bytes, ReadPlyBytes(in, name, options, size_hint));
   auto r = ReadPly(bytes, options);
-  if (!r.ok()) return r.status().WithContext(path);
+  if (!r.ok()) return r.status().WithContext(name);
   return r;
+}
+
+}  // namespace
+
+Result<PointCloud> ReadPlyStream(std::istream& in, const std::string& name,
+                                 const PlyReadOptions& options) {
+  return ReadPlyFrom(in, name, options, 0);
+}
+
+Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) {
+    return Status(ErrorCode::kIoError, path + ": is a directory, not a PLY file");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Status(ErrorCode::kIoError,
+                  "cannot open " + path + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  }
+  // A regular file's size avoids regrowing the buffer; pipes and devices
+  // (no size) are read the same way, in pieces.
+  uint64_t hint = 0;
+  if (std::filesystem::is_regular_file(st)) {
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec) hint = size;
+  }
+  return ReadPlyFrom(in, path, options, hint);
 }
 
 }  // namespace csrbf

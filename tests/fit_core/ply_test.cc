@@ -216,6 +216,16 @@ struct Bad {
   const char* needle;  // must appear in the message
 };
 
+void ExpectRejected(const std::vector<Bad>& cases) {
+  for (const Bad& b : cases) {
+    auto r = Read(b.text);
+    ASSERT_FALSE(r.ok()) << b.what;
+    EXPECT_EQ(r.status().code(), b.code) << b.what << ": " << r.status().ToString();
+    EXPECT_NE(r.status().message().find(b.needle), std::string::npos)
+        << b.what << ": " << r.status().ToString();
+  }
+}
+
 TEST(PlyTest, MalformedInputsAreRejectedWithAPosition) {
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
                            "property float y\nproperty float z\n";
@@ -269,13 +279,7 @@ TEST(PlyTest, MalformedInputsAreRejectedWithAPosition) {
        "0 0 0 0 0 0\n",
        ErrorCode::kCorrupt, "normal"},
   };
-  for (const Bad& b : cases) {
-    auto r = Read(b.text);
-    ASSERT_FALSE(r.ok()) << b.what;
-    EXPECT_EQ(r.status().code(), b.code) << b.what << ": " << r.status().ToString();
-    EXPECT_NE(r.status().message().find(b.needle), std::string::npos)
-        << b.what << ": " << r.status().ToString();
-  }
+  ExpectRejected(cases);
 }
 
 TEST(PlyTest, BinaryErrorsCarryTheByteOffset) {
@@ -329,6 +333,46 @@ TEST(PlyTest, IntegerTypedCoordinatesReadBackAsFloatingPoint) {
   ASSERT_TRUE(back.ok()) << back.status().ToString();
   EXPECT_EQ(back->positions, r->positions);
   EXPECT_NEAR(back->normals[0].x, std::sqrt(0.5), 1e-7);
+}
+
+// Issue 14 item 9: an ASCII element instance is one line, so a value too many
+// or too few, or text after the last element, is an error naming the line
+// instead of a silently shifted (garbled) vertex.
+TEST(PlyTest, AsciiBodyIsCheckedLineByLine) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                           "property float y\nproperty float z\nend_header\n";  // body: line 8
+  const std::string faces =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";  // the face is line 13
+  const std::vector<Bad> cases = {
+      {"extra value", head + "1 2 3 4\n5 6 7\n", ErrorCode::kCorrupt,
+       "line 8: \"4\" after the 3 values of vertex 0"},
+      {"extra values on the last line", head + "1 2 3\n5 6 7 8 9\n", ErrorCode::kCorrupt,
+       "line 9: \"8\" after the 3 values of vertex 1"},
+      {"vertex split across two lines", head + "1 2\n3 5 6 7\n", ErrorCode::kCorrupt,
+       "line 8: the line ends after 2 values of vertex 0"},
+      {"two vertices on one line", head + "1 2 3 5 6 7\n", ErrorCode::kCorrupt,
+       "line 8: \"5\" after the 3 values of vertex 0"},
+      {"garbage after the last vertex", head + "1 2 3\n5 6 7\n8 9 10\n", ErrorCode::kCorrupt,
+       "line 10: \"8\" after the last element"},
+      {"text after the last vertex", head + "1 2 3\n5 6 7\n\n  end\n", ErrorCode::kCorrupt,
+       "line 11: \"end\" after the last element"},
+      {"face list longer than its count", faces + "3 0 1 2 0\n", ErrorCode::kCorrupt,
+       "line 13: \"0\" after the 4 values of face 0"},
+      {"face list shorter than its count", faces + "3 0 1\n", ErrorCode::kCorrupt,
+       "line 13: the line ends after 3 values of face 0"},
+  };
+  ExpectRejected(cases);
+  // What stays accepted: CRLF line ends, blank lines between instances,
+  // blanks around values, a last line without its newline, trailing blanks.
+  for (const std::string& ok :
+       {head + "1 2 3\r\n5 6 7\r\n", head + "\n1 2 3\n\n \t\n5 6 7\n", head + "  1\t2 3  \n5 6 7",
+        head + "1 2 3\n5 6 7\n\n   \n"}) {
+    auto r = Read(ok);
+    ASSERT_TRUE(r.ok()) << ok << ": " << r.status().ToString();
+    EXPECT_EQ(r->positions, (std::vector<Vec3>{{1, 2, 3}, {5, 6, 7}}));
+  }
 }
 
 TEST(PlyTest, WriterRejectsBadInput) {

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -86,11 +87,25 @@ struct PlyReadOptions {
   int estimate_neighbors = 12;  // k for PCA normals
   uint64_t max_vertices = uint64_t{1} << 28;
   uint64_t max_header_bytes = uint64_t{1} << 20;
+  // ReadPlyFile / ReadPlyStream: input longer than this is kLimitExceeded,
+  // so an endless stream fails instead of exhausting memory.
+  uint64_t max_input_bytes = uint64_t{1} << 33;  // 8 GiB
 };
 
+// ASCII bodies are read line by line: each element instance (vertex, face,
+// ...) is one line; blank lines between instances and trailing whitespace are
+// tolerated, anything else after the last element is kCorrupt. Binary bodies
+// may be followed by padding, which is ignored.
 Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options = {});
-// Reads the whole file (kIoError when it cannot be opened or read).
+// Reads a file in pieces, so FIFOs, devices and process substitutions
+// (/dev/fd/N) work like regular files. It stops reading as soon as the header
+// shows the input is not a PLY or is malformed, never reads past the largest
+// body a binary header allows, and never past max_input_bytes. kIoError (with
+// the reason) when it cannot be opened or read, or is a directory.
 Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options = {});
+// The same from an open stream (e.g. std::cin); `name` is used in messages.
+Result<PointCloud> ReadPlyStream(std::istream& in, const std::string& name,
+                                 const PlyReadOptions& options = {});
 
 struct PlyWriteOptions {
   PlyFormat format = PlyFormat::kBinaryLittleEndian;
