@@ -1,4 +1,5 @@
 // csrbf-dec: .csrbf -> points, centers, function values.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
+#include "tools/common/output_precision.h"
 #include "tools/common/render.h"
 #include "tools/common/version.h"
 
@@ -23,8 +25,10 @@ Decodes a .csrbf file. INPUT may be - for standard input.
 
 Outputs (at least one):
   -o OUT.ply          the decoded surface points with their normals
-                      (x y z nx ny nz, model units); with --eval, the query
-                      points with f, fx, fy, fz instead
+                      (x y z nx ny nz, model units; x y z as float, or as
+                      double where float cannot hold a quarter of the
+                      position step, as far from the origin); with --eval,
+                      the query points with f, fx, fy, fz instead (double)
   --centers FILE.ply  all 2N RBF centers in model units (binary64) with their
                       coefficient as a float 'lambda' property (bit-exact as
                       decoded) and 'comment kernel c2' / 'comment sigma <v>'
@@ -38,7 +42,10 @@ Outputs (at least one):
                       a closed, consistently oriented triangle mesh of the
                       surface f = 0 (marching tetrahedra over the cells near
                       the decoded points), with normals from grad f; the
-                      format follows the extension (.obj or .ply)
+                      format follows the extension (.obj or .ply);
+                      coordinates as float (OBJ: 9 digits), or double (OBJ:
+                      17 digits) where float cannot hold a quarter of a
+                      grid cell
   --resolution R      mesh grid cells along the longest side of the model
                       (default 128, 8..2048; memory and time grow as R^2)
   --render OUT.png    a shaded 800x800 picture of the surface (of the --mesh
@@ -132,6 +139,8 @@ int Run(int argc, char** argv) {
     pc.positions = f.positions;
     pc.normals = f.normals;
     pc.normal_source = NormalSource::kFromFile;
+    pc.position_type = NeedsFloat64(f.positions, PositionStep(f.header)) ? PlyScalarType::kFloat64
+                                                                         : PlyScalarType::kFloat32;
     wo.comments = {"decoded by csrbf-dec " + std::string(kLibraryVersion)};
     auto b = WritePly(pc, wo);
     if (!b.ok()) return Fail("csrbf-dec", b.status());
@@ -194,7 +203,14 @@ int Run(int argc, char** argv) {
     if (!mesh_out.empty()) {
       const std::string comment = "zero set of the CSRBF surface in " + input + ", resolution " +
                                   std::to_string(resolution);
-      auto b = mesh_obj ? WriteMeshObj(*mesh) : WriteMeshPly(*mesh, ascii, {&comment, 1});
+      // The grid cell (MeshOptions::resolution cells along the longest side).
+      const Vec3& e = f.header.bbox_extent;
+      const MeshCoordinates coordinates =
+          NeedsFloat64(mesh->vertices, std::max({e.x, e.y, e.z}) / resolution)
+              ? MeshCoordinates::kFloat64
+              : MeshCoordinates::kFloat32;
+      auto b = mesh_obj ? WriteMeshObj(*mesh, coordinates)
+                        : WriteMeshPly(*mesh, ascii, {&comment, 1}, coordinates);
       if (!b.ok()) return Fail("csrbf-dec", b.status());
       mesh_bytes = std::move(b).value();
     }

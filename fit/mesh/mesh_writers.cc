@@ -36,15 +36,17 @@ void AppendLe(Bytes& out, T v) {
 
 }  // namespace
 
-Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
+Result<Bytes> WriteMeshObj(const TriangleMesh& mesh, MeshCoordinates coordinates) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   Bytes out;
   out.reserve(mesh.vertices.size() * 40 + mesh.triangles.size() * 24);
   Append(out, "# csrbf mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
                   std::to_string(mesh.triangles.size()) + " triangles\n");
   char line[128];
+  const char* vertex_format =
+      coordinates == MeshCoordinates::kFloat64 ? "v %.17g %.17g %.17g\n" : "v %.9g %.9g %.9g\n";
   for (const Vec3& v : mesh.vertices) {
-    int n = std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.x, v.y, v.z);
+    int n = std::snprintf(line, sizeof line, vertex_format, v.x, v.y, v.z);
     Append(out, std::string_view(line, size_t(n)));
   }
   for (const Vec3& v : mesh.normals) {
@@ -62,7 +64,7 @@ Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
 }
 
 Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
-                           std::span<const std::string> comments) {
+                           std::span<const std::string> comments, MeshCoordinates coordinates) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   for (const std::string& c : comments)
     if (c.find_first_of("\r\n") != std::string::npos)
@@ -72,7 +74,9 @@ Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
   header += ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
   for (const std::string& c : comments) header += "comment " + c + "\n";
   header += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
-  header += "property float x\nproperty float y\nproperty float z\n";
+  const bool wide = coordinates == MeshCoordinates::kFloat64;
+  header += wide ? "property double x\nproperty double y\nproperty double z\n"
+                 : "property float x\nproperty float y\nproperty float z\n";
   if (normals) header += "property float nx\nproperty float ny\nproperty float nz\n";
   header += "element face " + std::to_string(mesh.triangles.size()) + "\n";
   header += "property list uchar int vertex_indices\nend_header\n";
@@ -81,21 +85,30 @@ Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
   char line[160];
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const Vec3& v = mesh.vertices[i];
-    float f[6] = {float(v.x), float(v.y), float(v.z), 0, 0, 0};
-    if (normals) {
-      f[3] = float(mesh.normals[i].x);
-      f[4] = float(mesh.normals[i].y);
-      f[5] = float(mesh.normals[i].z);
-    }
-    const int count = normals ? 6 : 3;
+    // Coordinates as written (rounded to binary32 unless wide).
+    const double x[3] = {wide ? v.x : double(float(v.x)), wide ? v.y : double(float(v.y)),
+                         wide ? v.z : double(float(v.z))};
     if (ascii) {
-      int n = normals ? std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g\n", f[0],
-                                      f[1], f[2], f[3], f[4], f[5])
-                      : std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", f[0], f[1], f[2]);
+      int n = wide ? std::snprintf(line, sizeof line, "%.17g %.17g %.17g", x[0], x[1], x[2])
+                   : std::snprintf(line, sizeof line, "%.9g %.9g %.9g", x[0], x[1], x[2]);
       Append(out, std::string_view(line, size_t(n)));
     } else {
-      for (int k = 0; k < count; ++k) AppendLe(out, f[k]);
+      for (double c : x) {
+        if (wide) AppendLe(out, c);
+        else AppendLe(out, float(c));
+      }
     }
+    if (normals) {
+      const float nv[3] = {float(mesh.normals[i].x), float(mesh.normals[i].y),
+                           float(mesh.normals[i].z)};
+      if (ascii) {
+        int n = std::snprintf(line, sizeof line, " %.9g %.9g %.9g", nv[0], nv[1], nv[2]);
+        Append(out, std::string_view(line, size_t(n)));
+      } else {
+        for (float c : nv) AppendLe(out, c);
+      }
+    }
+    if (ascii) Append(out, "\n");
   }
   for (const auto& t : mesh.triangles) {
     if (ascii) {

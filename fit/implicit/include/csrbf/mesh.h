@@ -116,16 +116,24 @@ struct MeshTopology {
 // kInvalidArgument when a triangle indexes past mesh.vertices.
 Result<MeshTopology> AnalyzeMesh(const TriangleMesh& mesh);
 
-// Wavefront OBJ text: "v x y z" (%.9g), "vn" lines when normals are present,
+// How the writers store vertex coordinates: binary32 (OBJ: 9 significant
+// digits) keeps files small; binary64 (OBJ: 17 digits, exact) is for meshes
+// whose coordinates binary32 cannot resolve (far from the origin). Normals
+// are binary32 either way.
+enum class MeshCoordinates : uint8_t { kFloat32, kFloat64 };
+
+// Wavefront OBJ text: "v x y z", "vn" lines when normals are present,
 // "f a b c" (1-based; "f a//a b//b c//c" with normals). kInvalidArgument when
 // normals has the wrong size or a triangle indexes past the vertices.
-Result<Bytes> WriteMeshObj(const TriangleMesh& mesh);
+Result<Bytes> WriteMeshObj(const TriangleMesh& mesh,
+                           MeshCoordinates coordinates = MeshCoordinates::kFloat32);
 
-// PLY with a vertex element (float x y z [nx ny nz]) and a face element
-// (list uchar int vertex_indices), binary little-endian or ASCII. `comments`
-// must not contain newlines. Errors as WriteMeshObj.
+// PLY with a vertex element (float or double x y z, float [nx ny nz]) and a
+// face element (list uchar int vertex_indices), binary little-endian or
+// ASCII. `comments` must not contain newlines. Errors as WriteMeshObj.
 Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
-                           std::span<const std::string> comments = {});
+                           std::span<const std::string> comments = {},
+                           MeshCoordinates coordinates = MeshCoordinates::kFloat32);
 
 }  // namespace csrbf
 
