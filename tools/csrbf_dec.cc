@@ -1,5 +1,6 @@
 // csrbf-dec: .csrbf -> points, centers, function values.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -48,8 +49,9 @@ Outputs (at least one):
                       grid cell
   --resolution R      mesh grid cells along the longest side of the model
                       (default 128, 8..2048; memory and time grow as R^2)
-  --render OUT.png    a shaded 800x800 picture of the surface (of the --mesh
-                      mesh, else of one extracted at --resolution)
+  --render OUT.png    a shaded 800x800 PNG picture of the surface (of the
+                      --mesh mesh, else of one extracted at --resolution);
+                      a name with another extension (.jpg) is refused
 
 Options:
   --ascii             write ASCII PLY (default binary_little_endian)
@@ -61,7 +63,8 @@ Options:
   --version           print the version
 
 Exit status: 0 on success, 1 if the input is damaged (no output is written),
-2 on a usage error.
+2 on a usage error (a repeated option, a --mesh or --render name of the wrong
+kind).
 
 Examples:
   csrbf-dec bunny.csrbf -o bunny-points.ply
@@ -70,8 +73,19 @@ Examples:
   cat bunny.csrbf | csrbf-dec - --eval grid.ply -o values.ply
 )";
 
+// True when the file name's extension is `ext` (any case), or it has none
+// (like "-" or /dev/stdout).
+bool HasExtensionOrNone(const std::string& path, const std::string& ext) {
+  const size_t slash = path.rfind('/');
+  const size_t dot = path.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return true;
+  std::string have = path.substr(dot);
+  for (char& c : have) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return have == ext;
+}
+
 int Run(int argc, char** argv) {
-  Args args(argc, argv, "csrbf-dec");
+  Args args(argc, argv, "csrbf-dec", {{"-o", "--output"}});
   std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
   int resolution = 128;
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
@@ -115,6 +129,8 @@ int Run(int argc, char** argv) {
   if (!mesh_out.empty() && !mesh_obj &&
       !(mesh_out.size() >= 4 && mesh_out.compare(mesh_out.size() - 4, 4, ".ply") == 0))
     args.Usage("--mesh needs a file name ending in .obj or .ply");
+  if (!render_out.empty() && !HasExtensionOrNone(render_out, ".png"))
+    args.Usage("--render writes PNG: '" + render_out + "' needs the extension .png");
   if (!eval_in.empty() && output.empty()) args.Usage("--eval needs -o for the values");
   if ((output == "-") + (centers_out == "-") + (dump_out == "-") + (render_out == "-") > 1)
     args.Usage("only one output can go to stdout");

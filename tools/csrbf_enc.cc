@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "csrbf/encoder.h"
 #include "tools/common/args.h"
@@ -23,7 +24,7 @@ INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
 faces, else estimated), - for standard input, or a built-in shape
 (builtin:torus, builtin:sphere). OUTPUT may be - for standard output.
 
-How many points to keep (default: all of them):
+How many points to keep (default: all of them; give at most one of these):
   --points N          keep N points
   --ratio R           keep the fraction R (0 < R <= 1) of the input
   --min-density       subsample until every support holds only its own point
@@ -73,7 +74,7 @@ Output:
   --version           print the version
 
 Exit status: 0 on success, 1 on an error (nothing is written), 2 on a usage
-error.
+error (a repeated option, two ways of choosing the point count).
 
 Examples:
   csrbf-enc bunny.ply -o bunny.csrbf --points 5000
@@ -110,13 +111,15 @@ CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
 }
 
 int Run(int argc, char** argv) {
-  Args args(argc, argv, "csrbf-enc");
+  Args args(argc, argv, "csrbf-enc", {{"-o", "--output"}});
   std::string input, output;
   bool force = false, quiet = false, verbose = false, json = false;
   double target_psnr = 0;
   uint64_t target_size = 0;
   int ppm_order = -1;
   std::string coef_spec;
+  // The options that choose the point count, as given: at most one may be.
+  std::vector<std::string> count_options;
   EncodeOptions opt;
   while (!args.Done()) {
     std::string a = args.Next();
@@ -134,15 +137,20 @@ int Run(int argc, char** argv) {
       json = true;
     } else if (a == "--points") {
       opt.target_points = uint32_t(args.Integer(1, kSpecMaxPoints));
+      count_options.push_back(a);
     } else if (a == "--ratio") {
       opt.target_ratio = args.Number(1e-9, 1);
+      count_options.push_back(a);
     } else if (a == "--min-density") {
       args.NoValue();
+      if (!opt.min_density) count_options.push_back(a);
       opt.min_density = true;
     } else if (a == "--target-psnr") {
       target_psnr = args.Number(1, 300);
+      count_options.push_back(a);
     } else if (a == "--target-size") {
       target_size = uint64_t(args.Integer(64, 1L << 40));
+      count_options.push_back(a);
     } else if (a == "--alpha") {
       opt.alpha = args.Number(0.05, 100);
     } else if (a == "--beta") {
@@ -181,9 +189,9 @@ int Run(int argc, char** argv) {
   }
   if (input.empty()) args.Usage("no input (a .ply file, -, or builtin:torus)");
   if (output.empty()) args.Usage("no output file (-o OUTPUT.csrbf, or -o - for stdout)");
-  if (target_psnr > 0 && target_size > 0) args.Usage("--target-psnr and --target-size exclude each other");
-  if ((target_psnr > 0 || target_size > 0) && (opt.target_points || opt.target_ratio > 0 || opt.min_density))
-    args.Usage("--target-psnr/--target-size choose the point count; drop --points/--ratio/--min-density");
+  if (count_options.size() > 1)
+    args.Usage(count_options[0] + " and " + count_options[1] +
+               " both choose how many points to keep: give one");
   if (!coef_spec.empty()) {
     opt.coefficients = ParseCoef(args, coef_spec, ppm_order);
   } else if (ppm_order >= 0) {

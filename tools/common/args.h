@@ -5,8 +5,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace csrbf::tools {
@@ -15,10 +17,15 @@ inline constexpr int kExitError = 1;
 inline constexpr int kExitUsage = 2;
 
 // Walks argv. Options take their value as the next argument or after '='
-// ("--points 5000" or "--points=5000").
+// ("--points 5000" or "--points=5000"). An option that takes values may be
+// given once: given twice (also as its short alias, e.g. -o and --output) it
+// is a usage error naming both, never a silent "the last one wins".
 class Args {
  public:
-  Args(int argc, char** argv, const char* tool) : tool_(tool) {
+  // `aliases`: pairs of spellings of one option, e.g. {"-o", "--output"}.
+  Args(int argc, char** argv, const char* tool,
+       std::initializer_list<std::pair<const char*, const char*>> aliases = {})
+      : tool_(tool), aliases_(aliases) {
     for (int i = 1; i < argc; ++i) args_.emplace_back(argv[i]);
   }
   bool Done() const { return i_ >= args_.size(); }
@@ -36,16 +43,27 @@ class Args {
       }
     }
     current_ = a;
+    ++occurrence_;
     return a;
   }
   // The value of the option just returned by Next().
   std::string Value() {
+    std::string v;
     if (has_pending_) {
       has_pending_ = false;
-      return pending_value_;
+      v = pending_value_;
+    } else {
+      if (Done()) Usage("option " + current_ + " needs a value");
+      v = args_[i_++];
     }
-    if (Done()) Usage("option " + current_ + " needs a value");
-    return args_[i_++];
+    // A second value of the same occurrence is fine (an option of two values).
+    const std::string key = Canonical(current_);
+    for (const Given& g : given_)
+      if (g.key == key && g.occurrence != occurrence_)
+        Usage(g.spelled + " '" + g.value + "' and " + current_ + " '" + v +
+              "': the option takes one value");
+    given_.push_back({key, current_, v, occurrence_});
+    return v;
   }
   double Number(double lo, double hi) {
     std::string v = Value();
@@ -86,7 +104,19 @@ class Args {
     std::snprintf(b, sizeof b, "%g", d);
     return b;
   }
+  std::string Canonical(const std::string& option) const {
+    for (const auto& [a, b] : aliases_)
+      if (option == a) return b;
+    return option;
+  }
+  struct Given {
+    std::string key, spelled, value;
+    size_t occurrence;
+  };
   const char* tool_;
+  std::vector<std::pair<const char*, const char*>> aliases_;
+  std::vector<Given> given_;  // the options given a value so far
+  size_t occurrence_ = 0;     // counts the arguments Next() returned
   std::vector<std::string> args_;
   size_t i_ = 0;
   std::string current_, pending_value_;

@@ -1,0 +1,80 @@
+// Options that used to be resolved silently (issue 14, item 12): conflicting
+// point counts, a repeated single-valued option, --render under a non-PNG
+// name. Each is a usage error: exit 2, one line naming both sides, and
+// nothing written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/tools/cli_harness.h"
+
+namespace csrbf {
+namespace {
+
+void ExpectUsage(const CmdResult& r, const std::string& cmd, const std::vector<std::string>& named) {
+  EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\n" << r.err;
+  for (const std::string& n : named) EXPECT_NE(r.err.find(n), std::string::npos) << cmd << "\n" << r.err;
+}
+
+using CliOptions = Cli;
+
+TEST_F(CliOptions, AnyTwoWaysOfChoosingThePointCountConflict) {
+  const std::vector<std::string> counts = {"--points 100", "--ratio 0.5", "--min-density",
+                                           "--target-psnr 60", "--target-size 4000"};
+  for (size_t i = 0; i < counts.size(); ++i)
+    for (size_t j = 0; j < counts.size(); ++j) {
+      if (i == j) continue;
+      const std::string cmd =
+          Enc() + " builtin:sphere -o " + P("o.csrbf") + " " + counts[i] + " " + counts[j];
+      const std::string a = counts[i].substr(0, counts[i].find(' '));
+      const std::string b = counts[j].substr(0, counts[j].find(' '));
+      ExpectUsage(Sh(cmd), cmd, {a + " and " + b});
+    }
+  EXPECT_FALSE(fs::exists(P("o.csrbf")));
+}
+
+TEST_F(CliOptions, ARepeatedOptionIsAUsageErrorNamingBothValues) {
+  for (const auto& [cmd, named] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {Enc() + " builtin:sphere -o " + P("a.csrbf") + " -o " + P("b.csrbf"),
+            {"-o '" + P("a.csrbf") + "' and -o '" + P("b.csrbf") + "'"}},
+           {Enc() + " builtin:sphere -o " + P("a.csrbf") + " --output=" + P("b.csrbf"),
+            {"-o '" + P("a.csrbf") + "' and --output '" + P("b.csrbf") + "'"}},
+           {Enc() + " builtin:sphere -o " + P("a.csrbf") + " --points 100 --points 200",
+            {"--points '100' and --points '200'"}},
+           {Enc() + " builtin:sphere -o " + P("a.csrbf") + " --coef lossless --coef lossy:12",
+            {"'lossless'", "'lossy:12'"}},
+           {Dec() + " x.csrbf -o " + P("a.ply") + " --output " + P("b.ply"), {"a.ply", "b.ply"}},
+           {Dec() + " x.csrbf --mesh " + P("a.obj") + " --resolution 64 --resolution=32",
+            {"'64'", "'32'"}},
+           {Info() + " x.csrbf --psnr a.ply --psnr b.ply", {"a.ply", "b.ply"}},
+       })
+    ExpectUsage(Sh(cmd), cmd, named);
+  EXPECT_FALSE(fs::exists(P("a.csrbf")));
+  EXPECT_FALSE(fs::exists(P("b.csrbf")));
+  // Flags may repeat harmlessly.
+  CmdResult flags = Sh(Enc() + " builtin:sphere -q -q --json --json -o " + P("f.csrbf") +
+                       " --points 100");
+  EXPECT_EQ(flags.exit_code, 0) << flags.err;
+}
+
+TEST_F(CliOptions, RenderRefusesNamesOfOtherImageFormats) {
+  for (const char* name : {"r.jpg", "r.JPEG", "r.png.gif", "dir.png/r.webp"}) {
+    const std::string cmd = Dec() + " x.csrbf --render " + P(name);
+    const std::string base = fs::path(name).filename().string();
+    ExpectUsage(Sh(cmd), cmd, {"PNG", base});
+  }
+  // .png in any case, and names without an extension, are accepted (the
+  // error is then about the missing input).
+  for (const char* name : {"r.png", "r.PNG", "render"}) {
+    CmdResult r = Sh(Dec() + " " + P("missing.csrbf") + " --render " + P(name));
+    EXPECT_EQ(r.exit_code, 1) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find("missing.csrbf"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace csrbf
