@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "csrbf/decoder.h"
 #include "csrbf/dump.h"
@@ -11,6 +12,7 @@
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
+#include "tools/common/output_files.h"
 #include "tools/common/output_precision.h"
 #include "tools/common/render.h"
 #include "tools/common/version.h"
@@ -22,7 +24,9 @@ constexpr char kHelp[] = R"(Usage: csrbf-dec INPUT.csrbf [-o OUT.ply] [--centers
                  [--eval QUERY.ply -o OUT.ply] [--mesh OUT.obj|OUT.ply]
                  [--render OUT.png] [options]
 
-Decodes a .csrbf file. INPUT may be - for standard input.
+Decodes a .csrbf file. INPUT may be - for standard input; any input is read
+as a stream and checked as it arrives (a file that is not a .csrbf stops at
+its first byte).
 
 Outputs (at least one):
   -o OUT.ply          the decoded surface points with their normals
@@ -55,16 +59,23 @@ Outputs (at least one):
 
 Options:
   --ascii             write ASCII PLY (default binary_little_endian)
-  -f, --force         overwrite existing outputs
+  -f, --force         replace outputs that are existing files
   -q, --quiet         print nothing but errors
   -v, --verbose       print what was decoded
   --json              print a JSON summary (points, centers, sigma, bytes)
   -h, --help          this help
   --version           print the version
 
-Exit status: 0 on success, 1 if the input is damaged (no output is written),
-2 on a usage error (a repeated option, a --mesh or --render name of the wrong
-kind).
+Outputs are all or nothing: each file is written to an unnamed temporary
+beside it and named only when every output is complete, never replacing a
+file that appeared meanwhile; if one fails (or on Ctrl-C, SIGTERM, SIGHUP),
+none is left. A symbolic link is followed and its target written; devices,
+FIFOs and /dev/stdout are written directly; a directory, a block device or a
+file with several hard links is refused.
+
+Exit status: 0 on success, 1 if the input is damaged or an output cannot be
+written (no output file is left; also a closed pipe, e.g. | head), 2 on a
+usage error (a repeated option, a --mesh or --render name of the wrong kind).
 
 Examples:
   csrbf-dec bunny.csrbf -o bunny-points.ply
@@ -134,15 +145,15 @@ int Run(int argc, char** argv) {
   if (!eval_in.empty() && output.empty()) args.Usage("--eval needs -o for the values");
   if ((output == "-") + (centers_out == "-") + (dump_out == "-") + (render_out == "-") > 1)
     args.Usage("only one output can go to stdout");
-  for (const std::string* p : {&output, &centers_out, &dump_out, &mesh_out, &render_out})
+  // Checked before the long work; written together at the end.
+  OutputSet outputs(force);
+  const std::string* const targets[] = {&output, &centers_out, &dump_out, &mesh_out, &render_out};
+  for (const std::string* p : targets)
     if (!p->empty())
-      if (Status s = CheckWritable(*p, force); !s.ok()) return Fail("csrbf-dec", s);
-  InstallInterruptCleanup();
+      if (Status s = outputs.Add(*p); !s.ok()) return Fail("csrbf-dec", s);
 
-  auto bytes = ReadInput(input);
-  if (!bytes.ok()) return Fail("csrbf-dec", bytes.status());
-  auto decoded = DecodeFile(*bytes);
-  if (!decoded.ok()) return Fail("csrbf-dec", decoded.status().WithContext(input));
+  auto decoded = DecodeInput(input);
+  if (!decoded.ok()) return Fail("csrbf-dec", decoded.status());
   const DecodedFile& f = *decoded;
   PlyWriteOptions wo;
   wo.format = ascii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian;
@@ -239,20 +250,19 @@ int Run(int argc, char** argv) {
       std::fprintf(stderr, "%s: mesh of %zu vertices, %zu triangles at resolution %d\n",
                    input.c_str(), mesh->vertices.size(), mesh->triangles.size(), resolution);
   }
-  if (!dump_out.empty())
-    if (Status s = WriteOutput(dump_out, AsBytes(CanonicalDump(f)), force); !s.ok())
-      return Fail("csrbf-dec", s);
-  if (!output.empty())
-    if (Status s = WriteOutput(output, main_ply, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!centers_out.empty())
-    if (Status s = WriteOutput(centers_out, centers_ply, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!mesh_out.empty())
-    if (Status s = WriteOutput(mesh_out, mesh_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!render_out.empty())
-    if (Status s = WriteOutput(render_out, render_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
+  const std::string dump = dump_out.empty() ? std::string() : CanonicalDump(f);
+  std::vector<ByteView> contents;  // in the order of `targets`
+  for (const std::string* p : targets) {
+    if (p->empty()) continue;
+    contents.push_back(p == &dump_out      ? AsBytes(dump)
+                       : p == &output      ? ByteView(main_ply)
+                       : p == &centers_out ? ByteView(centers_ply)
+                       : p == &mesh_out    ? ByteView(mesh_bytes)
+                                           : ByteView(render_bytes));
+  }
+  if (Status s = outputs.Commit(contents); !s.ok()) return Fail("csrbf-dec", s);
 
-  FILE* info =
-      (output == "-" || centers_out == "-" || dump_out == "-" || render_out == "-") ? stderr : stdout;
+  FILE* info = outputs.WritesStdout() ? stderr : stdout;
   if (json) {
     JsonWriter j;
     j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
@@ -261,7 +271,7 @@ int Run(int argc, char** argv) {
     j.Field("centers", f.header.center_count);
     j.Field("sigma", f.header.sigma);
     j.Field("delta", f.header.delta);
-    j.Field("file_bytes", uint64_t(bytes->size()));
+    j.Field("file_bytes", f.file_bytes);
     std::fputs(j.Finish().c_str(), info);
   } else if (verbose && !quiet) {
     std::fprintf(info, "%s: %u points, %u centers, kernel %s, sigma %.9g\n", input.c_str(),
@@ -274,4 +284,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-dec", csrbf::tools::Run, argc, argv);
+}

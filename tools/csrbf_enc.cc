@@ -8,6 +8,7 @@
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/encode_report.h"
+#include "tools/common/output_files.h"
 #include "tools/common/ply_input.h"
 #include "tools/common/version.h"
 
@@ -22,7 +23,10 @@ CSRBF fit on the quantized geometry the decoder will see, and entropy coding.
 
 INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
 faces, else estimated), - for standard input, or a built-in shape
-(builtin:torus, builtin:sphere). OUTPUT may be - for standard output.
+(builtin:torus, builtin:sphere). Pipes, FIFOs and <(process substitution)
+are read as streams. Vertex properties other than x y z nx ny nz (colours,
+intensity, ...) are not stored; a note on stderr names them. OUTPUT may be -
+for standard output; see "Output" for how files are written.
 
 How many points to keep (default: all of them; give at most one of these):
   --points N          keep N points
@@ -65,16 +69,23 @@ Coding:
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:
-  -f, --force         overwrite OUTPUT if it exists
-  -q, --quiet         print nothing but errors
+  -f, --force         replace OUTPUT if it is an existing file
+  -q, --quiet         print nothing but errors (and no notes)
   -v, --verbose       print the stages and their timings
   --json              print the run's figures as one JSON object on stdout
                       (with -o -, the JSON goes to stderr)
   -h, --help          this help
   --version           print the version
 
-Exit status: 0 on success, 1 on an error (nothing is written), 2 on a usage
-error (a repeated option, two ways of choosing the point count).
+OUTPUT is written atomically: to an unnamed temporary file beside it, named
+only once complete, never replacing a file that appeared meanwhile (nothing is
+left on an error, Ctrl-C, SIGTERM or SIGHUP). A symbolic link is followed and
+its target written; devices, FIFOs and /dev/stdout are written directly; a
+directory, a block device or a file with several hard links is refused.
+
+Exit status: 0 on success, 1 on an error (nothing is written; also when
+standard output cannot be written, e.g. a closed pipe), 2 on a usage error
+(a repeated option, two ways of choosing the point count).
 
 Examples:
   csrbf-enc bunny.ply -o bunny.csrbf --points 5000
@@ -201,15 +212,21 @@ int Run(int argc, char** argv) {
     args.Usage("--ppm-order applies to lossless PPM coefficients only");
 
   // Refuse before the long work, not after it.
-  if (Status s = CheckWritable(output, force); !s.ok()) return Fail("csrbf-enc", s);
-  InstallInterruptCleanup();
-  FILE* info = output == "-" ? stderr : stdout;
+  OutputSet outputs(force);
+  if (Status s = outputs.Add(output); !s.ok()) return Fail("csrbf-enc", s);
+  FILE* info = outputs.WritesStdout() ? stderr : stdout;
   Progress progress(!quiet && StderrIsTerminal());
   opt.progress = progress.Callback();
 
   auto cloud = LoadPointCloud(input);
   if (!cloud.ok()) return Fail("csrbf-enc", cloud.status());
   if (verbose) std::fprintf(stderr, "csrbf-enc: input %s\n", cloud->description.c_str());
+  if (!quiet && !cloud->ignored_properties.empty()) {
+    std::string names;
+    for (const std::string& n : cloud->ignored_properties) names += " " + n;
+    std::fprintf(stderr, "csrbf-enc: note: ignoring vertex properties%s (not stored in .csrbf)\n",
+                 names.c_str());
+  }
 
   EncodeReport rep;
   Result<Bytes> file = Status(ErrorCode::kInvalidArgument, "unreachable");
@@ -222,7 +239,8 @@ int Run(int argc, char** argv) {
   }
   progress.Clear();
   if (!file.ok()) return Fail("csrbf-enc", file.status().WithContext(input));
-  if (Status s = WriteOutput(output, *file, force); !s.ok()) return Fail("csrbf-enc", s);
+  const ByteView contents[] = {*file};
+  if (Status s = outputs.Commit(contents); !s.ok()) return Fail("csrbf-enc", s);
 
   if (json) {
     std::fputs(EncodeReportJson(rep, opt).c_str(), info);
@@ -236,4 +254,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-enc", csrbf::tools::Run, argc, argv);
+}

@@ -21,7 +21,9 @@ constexpr char kHelp[] = R"(Usage: csrbf-info FILE.csrbf [options]
 
 Prints what a .csrbf file holds: format version, kernel, counts, sigma, delta,
 bounding box, quantization, every chunk with its size and checksum status, and
-bits per point per stream. FILE may be - for standard input.
+bits per point per stream. FILE may be - for standard input; any input is
+read as a stream and checked as it arrives (a file that is not a .csrbf stops
+at its first byte).
 
 Options:
   --psnr ORIGINAL.ply  also measure the decoded surface against the original
@@ -38,8 +40,8 @@ Options:
   -h, --help           this help
   --version            print the version
 
-Exit status: 0 on success, 1 if the file is damaged or unreadable, 2 on a
-usage error.
+Exit status: 0 on success, 1 if the file is damaged or unreadable or standard
+output cannot be written (a full disk, a closed pipe), 2 on a usage error.
 
 Examples:
   csrbf-info bunny.csrbf
@@ -96,10 +98,9 @@ int Run(int argc, char** argv) {
   }
   if (input.empty()) args.Usage("no input file");
 
-  auto bytes = ReadInput(input);
-  if (!bytes.ok()) return Fail("csrbf-info", bytes.status());
-  ContainerSummary listing = ListChunks(*bytes);
-  auto decoded = DecodeFile(*bytes);
+  Bytes bytes;  // as far as it was read: up to the first error
+  auto decoded = DecodeInput(input, &bytes);
+  ContainerSummary listing = ListChunks(bytes);
   if (!decoded.ok()) {
     // Still show the chunk listing: it says where the damage is.
     if (!json) {
@@ -107,7 +108,7 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "  chunk %s at %llu: %u bytes, crc %s\n", TagName(c.tag).c_str(),
                      (unsigned long long)c.offset, c.payload_bytes, c.crc_ok ? "ok" : "BAD");
     }
-    return Fail("csrbf-info", decoded.status().WithContext(input));
+    return Fail("csrbf-info", decoded.status());
   }
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
@@ -153,8 +154,8 @@ int Run(int argc, char** argv) {
     j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
     j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
     j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
-    j.Field("file_bytes", uint64_t(bytes->size()));
-    j.Field("bits_per_point", 8.0 * bytes->size() / n);
+    j.Field("file_bytes", uint64_t(bytes.size()));
+    j.Field("bits_per_point", 8.0 * bytes.size() / n);
     j.BeginObject("streams");
     for (const ChunkInfo& c : listing.chunks) {
       const char* key = StreamKey(c.tag);
@@ -179,7 +180,7 @@ int Run(int argc, char** argv) {
   }
 
   std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
-              (unsigned long long)bytes->size());
+              (unsigned long long)bytes.size());
   std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
               KernelName(h.kernel).data(), h.sigma, h.delta,
               h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
@@ -197,7 +198,7 @@ int Run(int argc, char** argv) {
   std::printf("  coefficients    %s", CoefficientModeName(h.coefficient_mode).data());
   if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
   if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);
-  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes->size() / n);
+  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes.size() / n);
   std::printf("  chunks:\n");
   for (const ChunkInfo& c : listing.chunks)
     std::printf("    %-4s at %8llu  %9u bytes  %7.2f bits/point  crc %s\n", TagName(c.tag).c_str(),
@@ -218,4 +219,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-info", csrbf::tools::Run, argc, argv);
+}

@@ -18,6 +18,21 @@ namespace csrbf {
 
 namespace fs = std::filesystem;
 
+// Shell prefix that caps a command's address space at 2 GiB, far less than
+// an unbounded read would take; empty under AddressSanitizer, whose shadow
+// memory needs more address space than that.
+#if defined(__SANITIZE_ADDRESS__)
+inline const std::string kMemoryLimit = "";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline const std::string kMemoryLimit = "";
+#else
+inline const std::string kMemoryLimit = "ulimit -v 2097152; ";
+#endif
+#else
+inline const std::string kMemoryLimit = "ulimit -v 2097152; ";
+#endif
+
 struct CmdResult {
   int exit_code = -1;
   std::string out, err;
@@ -40,6 +55,15 @@ inline CmdResult Sh(const std::string& cmd) {
   r.err.assign(std::istreambuf_iterator<char>(e), {});
   fs::remove(err_file);
   return r;
+}
+
+// Runs `script` with bash (for pipes, <(...), ulimit and PIPESTATUS) under a
+// 120 s timeout.
+inline CmdResult Bash(const std::string& script) {
+  std::string quoted = "'";
+  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  quoted += "'";
+  return Sh("timeout 120 bash -c " + quoted);
 }
 
 class Cli : public ::testing::Test {

@@ -6,106 +6,96 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <new>
 #include <string>
+
+#include "tools/common/output_files.h"
 
 namespace csrbf::tools {
 namespace {
-
-// The temporary file being written, for the signal handler. A fixed buffer:
-// the handler may only call async-signal-safe functions.
-char g_pending_tmp[4096] = {0};
-
-void OnSignal(int sig) {
-  if (g_pending_tmp[0]) unlink(g_pending_tmp);
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
 
 Status IoError(const std::string& path, const std::string& what) {
   return Status(ErrorCode::kIoError, path + ": " + what + ": " + std::strerror(errno));
 }
 
+// Reads `path` ("-": standard input) in pieces and hands each to `sink`,
+// stopping at the end of the input or at the first error, the sink's
+// included. Never seeks, so any readable file works.
+Status ReadInPieces(const std::string& path, const std::function<Status(ByteView)>& sink) {
+  const bool is_stdin = path == "-";
+  const std::string name = is_stdin ? "standard input" : path;
+  const int fd = is_stdin ? STDIN_FILENO : open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return IoError(name, "cannot open");
+  struct stat st;
+  Status s;
+  if (fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) s = Status(ErrorCode::kIoError, name + ": is a directory");
+  uint8_t buf[1 << 16];
+  while (s.ok()) {
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      s = IoError(name, "read failed");
+    } else if (n == 0) {
+      break;
+    } else {
+      s = sink(ByteView(buf, size_t(n)));
+    }
+  }
+  if (!is_stdin) close(fd);
+  return s;
+}
+
 }  // namespace
 
-void InstallInterruptCleanup() {
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
+Result<DecodedFile> DecodeInput(const std::string& path, Bytes* copy) {
+  StreamDecoder decoder;
+  uint64_t total = 0;
+  Status decoding;  // the decoder's error, which is about the contents
+  Status read = ReadInPieces(path, [&](ByteView piece) {
+    total += piece.size();
+    if (total > kMaxCsrbfInputBytes)
+      return Status(ErrorCode::kLimitExceeded,
+                    "more than " + std::to_string(kMaxCsrbfInputBytes) +
+                        " bytes, more than a .csrbf file can hold (spec §3.1)",
+                    kMaxCsrbfInputBytes);
+    if (copy) copy->insert(copy->end(), piece.begin(), piece.end());
+    decoding = decoder.Push(piece);
+    return decoding;
+  });
+  if (read.ok()) decoding = decoder.Finish();
+  const std::string name = path == "-" ? "standard input" : path;
+  if (!decoding.ok()) return decoding.WithContext(name);
+  if (!read.ok()) return read.code() == ErrorCode::kIoError ? read : read.WithContext(name);
+  return decoder.TakeResult();
+}
+
+int RunTool(const char* tool, int (*run)(int, char**), int argc, char** argv) {
+  signal(SIGPIPE, SIG_IGN);
+  signal(SIGXFSZ, SIG_IGN);
+  InstallOutputCleanup();
+  // What the tools print to standard output (reports, JSON, --help) fits in
+  // this buffer, so a failure surfaces at the final flush with its reason.
+  static char stdout_buffer[1 << 20];
+  if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
+  int code;
+  try {
+    code = run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: out of memory\n", tool);
+    code = 1;
+  }
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0) {
+    std::fprintf(stderr, "%s: cannot write standard output%s%s\n", tool, errno ? ": " : "",
+                 errno ? std::strerror(errno) : "");
+    if (code == 0) code = 1;
+  }
+  return code;
 }
 
 bool StderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
-
-Result<Bytes> ReadInput(const std::string& path) {
-  const bool is_stdin = path == "-";
-  int fd = is_stdin ? STDIN_FILENO : open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return IoError(path, "cannot open");
-  struct stat st;
-  if (!is_stdin && fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-    close(fd);
-    return Status(ErrorCode::kIoError, path + ": is a directory");
-  }
-  Bytes out;
-  uint8_t buf[1 << 16];
-  for (;;) {
-    ssize_t n = read(fd, buf, sizeof buf);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      Status s = IoError(is_stdin ? "stdin" : path, "read failed");
-      if (!is_stdin) close(fd);
-      return s;
-    }
-    if (n == 0) break;
-    out.insert(out.end(), buf, buf + n);
-  }
-  if (!is_stdin) close(fd);
-  return out;
-}
-
-Status CheckWritable(const std::string& path, bool force) {
-  if (path == "-") return Status::Ok();
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) return Status(ErrorCode::kIoError, path + ": is a directory");
-    if (!force)
-      return Status(ErrorCode::kIoError, path + ": already exists (use -f to overwrite)");
-  }
-  return Status::Ok();
-}
-
-static Status WriteAll(int fd, ByteView data, const std::string& name) {
-  size_t done = 0;
-  while (done < data.size()) {
-    ssize_t n = write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return IoError(name, "write failed");
-    }
-    done += size_t(n);
-  }
-  return Status::Ok();
-}
-
-Status WriteOutput(const std::string& path, ByteView data, bool force) {
-  if (path == "-") return WriteAll(STDOUT_FILENO, data, "stdout");
-  CSRBF_RETURN_IF_ERROR(CheckWritable(path, force));
-  std::string tmp = path + ".tmp-" + std::to_string(getpid());
-  if (tmp.size() >= sizeof g_pending_tmp)
-    return Status(ErrorCode::kIoError, path + ": path too long");
-  std::memcpy(g_pending_tmp, tmp.c_str(), tmp.size() + 1);
-  int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    g_pending_tmp[0] = 0;
-    return IoError(path, "cannot create");
-  }
-  Status s = WriteAll(fd, data, path);
-  if (s.ok() && fsync(fd) != 0) s = IoError(path, "fsync failed");
-  if (close(fd) != 0 && s.ok()) s = IoError(path, "close failed");
-  if (s.ok() && std::rename(tmp.c_str(), path.c_str()) != 0) s = IoError(path, "rename failed");
-  if (!s.ok()) unlink(tmp.c_str());
-  g_pending_tmp[0] = 0;
-  return s;
-}
 
 }  // namespace csrbf::tools

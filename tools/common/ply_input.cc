@@ -1,11 +1,11 @@
 #include "tools/common/ply_input.h"
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "csrbf/ply.h"
 #include "fit/io/kd_tree.h"
-#include "tools/common/cli_io.h"
 
 namespace csrbf::tools {
 namespace {
@@ -86,21 +86,17 @@ Result<InputCloud> LoadPointCloud(const std::string& spec) {
     return Status(ErrorCode::kInvalidArgument,
                   "unknown built-in shape '" + name + "' (known: " + BuiltinShapeNames() + ")");
   }
-  Result<PointCloud> cloud = Status(ErrorCode::kIoError, "unreachable");
-  if (spec == "-") {
-    CSRBF_ASSIGN_OR_RETURN(Bytes bytes, ReadInput(spec));
-    cloud = ReadPly(bytes);
-    if (!cloud.ok()) return cloud.status().WithContext("standard input");
-  } else {
-    cloud = ReadPlyFile(spec);  // its errors already name the file
-    if (!cloud.ok()) return cloud.status();
-  }
+  // Errors already name the file.
+  Result<PointCloud> cloud =
+      spec == "-" ? ReadPlyStream(std::cin, "standard input") : ReadPlyFile(spec);
+  if (!cloud.ok()) return cloud.status();
   if (cloud->normals.size() != cloud->positions.size())
     return Status(ErrorCode::kInvalidArgument, spec + ": no normals could be found or estimated");
   InputCloud c;
   c.positions = std::move(cloud->positions);
   c.normals = std::move(cloud->normals);
   c.normal_source = std::string(NormalSourceName(cloud->normal_source));
+  for (const PlyProperty& p : cloud->extra) c.ignored_properties.push_back(p.name);
   c.description = spec + " (" + std::to_string(c.positions.size()) + " points, normals from " +
                   c.normal_source + ")";
   return c;

@@ -17,9 +17,13 @@ struct InputCloud {
   std::vector<Vec3> normals;
   std::string normal_source;  // "file", "faces", "estimated", "analytic"
   std::string description;
+  // Vertex properties of the file besides x y z nx ny nz (colours,
+  // intensity, ...), which a .csrbf does not store.
+  std::vector<std::string> ignored_properties;
 };
 
-// `spec` is a path or builtin:NAME. kInvalidArgument for an unknown builtin.
+// `spec` is a path (read as a stream: FIFOs and /dev/fd/N work), "-" for
+// standard input, or builtin:NAME. kInvalidArgument for an unknown builtin.
 Result<InputCloud> LoadPointCloud(const std::string& spec);
 
 // The shapes `builtin:` knows, for --help.
