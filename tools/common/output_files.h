@@ -26,7 +26,9 @@
 // get their old contents back, so none of the set is left behind (a direct
 // output already written cannot be taken back). Named temporaries are
 // removed on SIGINT, SIGTERM and SIGHUP; an unnamed one vanishes by itself,
-// even on SIGKILL.
+// even on SIGKILL (which can still leave a replaced file's old contents
+// under its hidden name, ".NAME.<random>.tmp", in the instant between the
+// exchange and their removal).
 #ifndef CSRBF_TOOLS_OUTPUT_FILES_H_
 #define CSRBF_TOOLS_OUTPUT_FILES_H_
 
