@@ -1,6 +1,9 @@
 // csrbf-dec: .csrbf -> points, centers, function values.
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "csrbf/decoder.h"
 #include "csrbf/dump.h"
@@ -9,6 +12,8 @@
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/json_writer.h"
+#include "tools/common/output_files.h"
+#include "tools/common/output_precision.h"
 #include "tools/common/render.h"
 #include "tools/common/version.h"
 
@@ -19,12 +24,16 @@ constexpr char kHelp[] = R"(Usage: csrbf-dec INPUT.csrbf [-o OUT.ply] [--centers
                  [--eval QUERY.ply -o OUT.ply] [--mesh OUT.obj|OUT.ply]
                  [--render OUT.png] [options]
 
-Decodes a .csrbf file. INPUT may be - for standard input.
+Decodes a .csrbf file. INPUT may be - for standard input; any input is read
+as a stream and checked as it arrives (a file that is not a .csrbf stops at
+its first byte).
 
 Outputs (at least one):
   -o OUT.ply          the decoded surface points with their normals
-                      (x y z nx ny nz, model units); with --eval, the query
-                      points with f, fx, fy, fz instead
+                      (x y z nx ny nz, model units; x y z as float, or as
+                      double where float cannot hold a quarter of the
+                      position step, as far from the origin); with --eval,
+                      the query points with f, fx, fy, fz instead (double)
   --centers FILE.ply  all 2N RBF centers in model units (binary64) with their
                       coefficient as a float 'lambda' property (bit-exact as
                       decoded) and 'comment kernel c2' / 'comment sigma <v>'
@@ -38,23 +47,35 @@ Outputs (at least one):
                       a closed, consistently oriented triangle mesh of the
                       surface f = 0 (marching tetrahedra over the cells near
                       the decoded points), with normals from grad f; the
-                      format follows the extension (.obj or .ply)
+                      format follows the extension (.obj or .ply);
+                      coordinates as float (OBJ: 9 digits), or double (OBJ:
+                      17 digits) where float cannot hold a quarter of a
+                      grid cell
   --resolution R      mesh grid cells along the longest side of the model
                       (default 128, 8..2048; memory and time grow as R^2)
-  --render OUT.png    a shaded 800x800 picture of the surface (of the --mesh
-                      mesh, else of one extracted at --resolution)
+  --render OUT.png    a shaded 800x800 PNG picture of the surface (of the
+                      --mesh mesh, else of one extracted at --resolution);
+                      a name with another extension (.jpg) is refused
 
 Options:
   --ascii             write ASCII PLY (default binary_little_endian)
-  -f, --force         overwrite existing outputs
+  -f, --force         replace outputs that are existing files
   -q, --quiet         print nothing but errors
   -v, --verbose       print what was decoded
   --json              print a JSON summary (points, centers, sigma, bytes)
   -h, --help          this help
   --version           print the version
 
-Exit status: 0 on success, 1 if the input is damaged (no output is written),
-2 on a usage error.
+Outputs are all or nothing: each file is written to an unnamed temporary
+beside it and named only when every output is complete, never replacing a
+file that appeared meanwhile; if one fails (or on Ctrl-C, SIGTERM, SIGHUP),
+none is left. A symbolic link is followed and its target written; devices,
+FIFOs and /dev/stdout are written directly; a directory, a block device or a
+file with several hard links is refused.
+
+Exit status: 0 on success, 1 if the input is damaged or an output cannot be
+written (no output file is left; also a closed pipe, e.g. | head), 2 on a
+usage error (a repeated option, a --mesh or --render name of the wrong kind).
 
 Examples:
   csrbf-dec bunny.csrbf -o bunny-points.ply
@@ -63,8 +84,19 @@ Examples:
   cat bunny.csrbf | csrbf-dec - --eval grid.ply -o values.ply
 )";
 
+// True when the file name's extension is `ext` (any case), or it has none
+// (like "-" or /dev/stdout).
+bool HasExtensionOrNone(const std::string& path, const std::string& ext) {
+  const size_t slash = path.rfind('/');
+  const size_t dot = path.rfind('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return true;
+  std::string have = path.substr(dot);
+  for (char& c : have) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return have == ext;
+}
+
 int Run(int argc, char** argv) {
-  Args args(argc, argv, "csrbf-dec");
+  Args args(argc, argv, "csrbf-dec", {{"-o", "--output"}});
   std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
   int resolution = 128;
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
@@ -108,18 +140,20 @@ int Run(int argc, char** argv) {
   if (!mesh_out.empty() && !mesh_obj &&
       !(mesh_out.size() >= 4 && mesh_out.compare(mesh_out.size() - 4, 4, ".ply") == 0))
     args.Usage("--mesh needs a file name ending in .obj or .ply");
+  if (!render_out.empty() && !HasExtensionOrNone(render_out, ".png"))
+    args.Usage("--render writes PNG: '" + render_out + "' needs the extension .png");
   if (!eval_in.empty() && output.empty()) args.Usage("--eval needs -o for the values");
   if ((output == "-") + (centers_out == "-") + (dump_out == "-") + (render_out == "-") > 1)
     args.Usage("only one output can go to stdout");
-  for (const std::string* p : {&output, &centers_out, &dump_out, &mesh_out, &render_out})
+  // Checked before the long work; written together at the end.
+  OutputSet outputs(force);
+  const std::string* const targets[] = {&output, &centers_out, &dump_out, &mesh_out, &render_out};
+  for (const std::string* p : targets)
     if (!p->empty())
-      if (Status s = CheckWritable(*p, force); !s.ok()) return Fail("csrbf-dec", s);
-  InstallInterruptCleanup();
+      if (Status s = outputs.Add(*p); !s.ok()) return Fail("csrbf-dec", s);
 
-  auto bytes = ReadInput(input);
-  if (!bytes.ok()) return Fail("csrbf-dec", bytes.status());
-  auto decoded = DecodeFile(*bytes);
-  if (!decoded.ok()) return Fail("csrbf-dec", decoded.status().WithContext(input));
+  auto decoded = DecodeInput(input);
+  if (!decoded.ok()) return Fail("csrbf-dec", decoded.status());
   const DecodedFile& f = *decoded;
   PlyWriteOptions wo;
   wo.format = ascii ? PlyFormat::kAscii : PlyFormat::kBinaryLittleEndian;
@@ -132,6 +166,8 @@ int Run(int argc, char** argv) {
     pc.positions = f.positions;
     pc.normals = f.normals;
     pc.normal_source = NormalSource::kFromFile;
+    pc.position_type = NeedsFloat64(f.positions, PositionStep(f.header)) ? PlyScalarType::kFloat64
+                                                                         : PlyScalarType::kFloat32;
     wo.comments = {"decoded by csrbf-dec " + std::string(kLibraryVersion)};
     auto b = WritePly(pc, wo);
     if (!b.ok()) return Fail("csrbf-dec", b.status());
@@ -194,7 +230,14 @@ int Run(int argc, char** argv) {
     if (!mesh_out.empty()) {
       const std::string comment = "zero set of the CSRBF surface in " + input + ", resolution " +
                                   std::to_string(resolution);
-      auto b = mesh_obj ? WriteMeshObj(*mesh) : WriteMeshPly(*mesh, ascii, {&comment, 1});
+      // The grid cell (MeshOptions::resolution cells along the longest side).
+      const Vec3& e = f.header.bbox_extent;
+      const MeshCoordinates coordinates =
+          NeedsFloat64(mesh->vertices, std::max({e.x, e.y, e.z}) / resolution)
+              ? MeshCoordinates::kFloat64
+              : MeshCoordinates::kFloat32;
+      auto b = mesh_obj ? WriteMeshObj(*mesh, coordinates)
+                        : WriteMeshPly(*mesh, ascii, {&comment, 1}, coordinates);
       if (!b.ok()) return Fail("csrbf-dec", b.status());
       mesh_bytes = std::move(b).value();
     }
@@ -207,20 +250,19 @@ int Run(int argc, char** argv) {
       std::fprintf(stderr, "%s: mesh of %zu vertices, %zu triangles at resolution %d\n",
                    input.c_str(), mesh->vertices.size(), mesh->triangles.size(), resolution);
   }
-  if (!dump_out.empty())
-    if (Status s = WriteOutput(dump_out, AsBytes(CanonicalDump(f)), force); !s.ok())
-      return Fail("csrbf-dec", s);
-  if (!output.empty())
-    if (Status s = WriteOutput(output, main_ply, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!centers_out.empty())
-    if (Status s = WriteOutput(centers_out, centers_ply, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!mesh_out.empty())
-    if (Status s = WriteOutput(mesh_out, mesh_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
-  if (!render_out.empty())
-    if (Status s = WriteOutput(render_out, render_bytes, force); !s.ok()) return Fail("csrbf-dec", s);
+  const std::string dump = dump_out.empty() ? std::string() : CanonicalDump(f);
+  std::vector<ByteView> contents;  // in the order of `targets`
+  for (const std::string* p : targets) {
+    if (p->empty()) continue;
+    contents.push_back(p == &dump_out      ? AsBytes(dump)
+                       : p == &output      ? ByteView(main_ply)
+                       : p == &centers_out ? ByteView(centers_ply)
+                       : p == &mesh_out    ? ByteView(mesh_bytes)
+                                           : ByteView(render_bytes));
+  }
+  if (Status s = outputs.Commit(contents); !s.ok()) return Fail("csrbf-dec", s);
 
-  FILE* info =
-      (output == "-" || centers_out == "-" || dump_out == "-" || render_out == "-") ? stderr : stdout;
+  FILE* info = outputs.WritesStdout() ? stderr : stdout;
   if (json) {
     JsonWriter j;
     j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
@@ -229,7 +271,7 @@ int Run(int argc, char** argv) {
     j.Field("centers", f.header.center_count);
     j.Field("sigma", f.header.sigma);
     j.Field("delta", f.header.delta);
-    j.Field("file_bytes", uint64_t(bytes->size()));
+    j.Field("file_bytes", f.file_bytes);
     std::fputs(j.Finish().c_str(), info);
   } else if (verbose && !quiet) {
     std::fprintf(info, "%s: %u points, %u centers, kernel %s, sigma %.9g\n", input.c_str(),
@@ -242,4 +284,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-dec", csrbf::tools::Run, argc, argv);
+}
