@@ -6,10 +6,10 @@
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
 #include "csrbf/psnr.h"
-#include "csrbf/support_size.h"
 #include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
+#include "tools/common/file_info.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
 #include "tools/common/version.h"
@@ -45,16 +45,6 @@ Examples:
   csrbf-info bunny.csrbf
   csrbf-info bunny.csrbf --psnr bunny.ply --json
 )";
-
-const char* StreamKey(ChunkTag t) {
-  if (t == kTagPositions) return "positions";
-  if (t == kTagNormals) return "normals";
-  if (t == kTagHalvings) return "halvings";
-  if (t == kTagCoefficients) return "coefficients";
-  if (t == kTagHead) return "header";
-  if (t == kTagMeta) return "meta";
-  return nullptr;
-}
 
 // Which original points became centers: those within half a quantization
 // cell of a decoded surface point (the file does not say which input points
@@ -112,10 +102,6 @@ int Run(int argc, char** argv) {
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
   const double n = h.point_count;
-  // The density rule sigma is scaled from (fit/include/csrbf/support_size.h),
-  // on the decoded points: sigma / sigma_rec is the encoder's beta.
-  auto sigma_rec = RecommendedSupportSize(f.positions);
-  const double rec = sigma_rec.ok() ? *sigma_rec : 0.0;
 
   QualityReport q;
   PointToSurfaceReport pq;
@@ -133,39 +119,7 @@ int Run(int argc, char** argv) {
 
   if (json) {
     JsonWriter j;
-    j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
-    j.Field("kernel", KernelName(h.kernel));
-    j.Field("points", h.point_count);
-    j.Field("centers", h.center_count);
-    j.Field("sigma", h.sigma);
-    j.Field("delta", h.delta);
-    j.Field("recommended_support", rec);
-    j.Field("beta", rec > 0 ? h.sigma / rec : 0.0);
-    j.Field("position_bits", int(h.position_bits));
-    j.Field("normal_bits", int(h.normal_bits));
-    j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-    j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
-                             : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
-                                                                            : "predicted");
-    j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
-    j.Field("coefficient_bits", int(h.coefficient_bits));
-    j.Field("ppm_order", int(h.ppm_order));
-    j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
-    j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
-    j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
-    j.Field("file_bytes", uint64_t(bytes->size()));
-    j.Field("bits_per_point", 8.0 * bytes->size() / n);
-    j.BeginObject("streams");
-    for (const ChunkInfo& c : listing.chunks) {
-      const char* key = StreamKey(c.tag);
-      if (!key) continue;
-      j.BeginObject(key);
-      j.Field("bytes", uint64_t(c.payload_bytes));
-      j.Field("bits_per_point", 8.0 * c.payload_bytes / n);
-      j.Field("crc_ok", c.crc_ok);
-      j.EndObject();
-    }
-    j.EndObject();
+    WriteFileInfoFields(j, f, listing);
     if (have_quality) {
       j.Field("psnr_db", q.psnr_db);
       j.Field("psnr_between_centers_db", q.psnr_between_centers_db);
@@ -178,6 +132,8 @@ int Run(int argc, char** argv) {
     return 0;
   }
 
+  // sigma / the decoded points' recommended support is the encoder's beta.
+  const double rec = DecodedRecommendedSupport(f);
   std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
               (unsigned long long)bytes->size());
   std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
@@ -190,10 +146,8 @@ int Run(int argc, char** argv) {
   std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
               h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
   std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",
-              h.position_bits, h.position_scheme == PositionScheme::kSet ? "set" : "paper",
-              h.normal_bits,
-              h.normal_scheme == NormalScheme::kPaper ? "paper"
-              : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral" : "predicted");
+              h.position_bits, PositionSchemeName(h.position_scheme).data(), h.normal_bits,
+              NormalSchemeName(h.normal_scheme).data());
   std::printf("  coefficients    %s", CoefficientModeName(h.coefficient_mode).data());
   if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
   if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);

@@ -14,7 +14,9 @@ namespace csrbf::tools {
 
 class JsonWriter {
  public:
-  JsonWriter() { out_ = "{"; }
+  // Constructed, not assigned: GCC 12 warns falsely (-Wrestrict) on the
+  // assignment once a caller passes the writer to another function.
+  JsonWriter() : out_("{") {}
   void Key(std::string_view k) {
     Comma();
     Quote(k);
