@@ -17,6 +17,7 @@ option(CSRBF_BUILD_TOOLS "Build csrbf-enc, csrbf-dec, csrbf-info, csrbf-bench" O
 option(CSRBF_BUILD_BENCHMARKS "Build Google Benchmark throughput benchmarks" ON)
 option(CSRBF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(CSRBF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CSRBF_PYTHON "Build the Python module csrbf (python/; needs pybind11-dev)" OFF)
 
 # Determinism (spec §5.1): the decoder must rebuild the encoder's floats bit for
 # bit, so no contraction of a*b+c into FMA and no fast-math anywhere.
@@ -116,6 +117,9 @@ endif()
 if(CSRBF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CSRBF_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(fuzz)
 

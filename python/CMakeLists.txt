@@ -1,0 +1,35 @@
+# The Python extension module csrbf._csrbf (pybind11) and, in the build tree,
+# an importable package: build/<dir>/python/csrbf/ holds the module next to
+# links to python/csrbf/*.py and the type stubs, so tests run without
+# installing. `pip install --no-build-isolation .` (setup.py) drives this
+# same target.
+if(NOT TARGET csrbf_tool_common)
+  message(FATAL_ERROR "CSRBF_PYTHON needs CSRBF_BUILD_TOOLS=ON: the binding shares the "
+                      "renderer and the csrbf-info fields of tools/common")
+endif()
+
+# Debian's interpreter (python3-numpy and python3-pytest are packaged for
+# it) unless the caller names one; pip passes the interpreter it runs under.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+file(GLOB csrbf_python_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+pybind11_add_module(csrbf_python MODULE ${csrbf_python_srcs})
+set(CSRBF_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/csrbf)
+set_target_properties(csrbf_python PROPERTIES OUTPUT_NAME _csrbf
+  LIBRARY_OUTPUT_DIRECTORY ${CSRBF_PYTHON_PACKAGE_DIR})
+target_include_directories(csrbf_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(csrbf_python PRIVATE csrbf_tool_common)
+
+file(MAKE_DIRECTORY ${CSRBF_PYTHON_PACKAGE_DIR})
+file(GLOB csrbf_python_package_files CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/csrbf/*.py ${CMAKE_CURRENT_SOURCE_DIR}/csrbf/*.pyi
+  ${CMAKE_CURRENT_SOURCE_DIR}/csrbf/py.typed)
+foreach(f IN LISTS csrbf_python_package_files)
+  get_filename_component(name ${f} NAME)
+  file(CREATE_LINK ${f} ${CSRBF_PYTHON_PACKAGE_DIR}/${name} SYMBOLIC)
+endforeach()
