@@ -33,3 +33,12 @@ foreach(f IN LISTS csrbf_python_package_files)
   get_filename_component(name ${f} NAME)
   file(CREATE_LINK ${f} ${CSRBF_PYTHON_PACKAGE_DIR}/${name} SYMBOLIC)
 endforeach()
+
+if(CSRBF_BUILD_TESTS)
+  # The pytest suite against the build-tree package, with the CLIs it
+  # compares against.
+  add_test(NAME python_tests
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CSRBF_ENC=$<TARGET_FILE:csrbf-enc>;CSRBF_DEC=$<TARGET_FILE:csrbf-dec>;CSRBF_INFO=$<TARGET_FILE:csrbf-info>;CSRBF_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;CSRBF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
