@@ -19,6 +19,11 @@ packages=(
   xz-utils p7zip-full fpzip-utils # general-purpose and float baselines for the coefficient benchmark
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
+  # The Python module (python/, scripts/install-python.sh): pybind11, and pip
+  # building it offline into a venv that sees Debian's numpy; pytest and mypy
+  # for its tests.
+  pybind11-dev python3-dev python3-venv python3-pip python3-setuptools python3-wheel
+  python3-numpy python3-pytest python3-mypy
 )
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 

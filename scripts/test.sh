@@ -2,8 +2,10 @@
 # Fresh Debian 12 -> every test. .ci/run runs exactly this.
 #
 #  1. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
-#     conformance vectors, end-to-end and CLI tests, the install check and the
-#     replay of every fuzz regression and corpus file.
+#     conformance vectors, end-to-end and CLI tests, the install check, the
+#     replay of every fuzz regression and corpus file, and the Python module's
+#     pytest suite; then the module installed with pip into .venv
+#     (scripts/install-python.sh) and checked there.
 #  2. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the unit tests again under it.
 #  3. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
@@ -16,10 +18,14 @@ stage() { printf '\n== %s (%s)\n' "$1" "$(date +%T)"; }
 
 stage "release build"
 build=${CSRBF_BUILD_DIR:-build/release}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON >/dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON -DCSRBF_PYTHON=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
 stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
+stage "python module installed with pip"
+bash scripts/install-python.sh "$build"
+CSRBF_TEST_INSTALLED=1 PYTHONDONTWRITEBYTECODE=1 "${CSRBF_VENV:-.venv}/bin/python" -m pytest -q \
+  -p no:cacheprovider python/tests/test_installed.py python/tests/test_example.py
 
 if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
 
