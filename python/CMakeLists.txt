@@ -42,3 +42,7 @@ if(CSRBF_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CSRBF_ENC=$<TARGET_FILE:csrbf-enc>;CSRBF_DEC=$<TARGET_FILE:csrbf-dec>;CSRBF_INFO=$<TARGET_FILE:csrbf-info>;CSRBF_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;CSRBF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The C++ side of the binding's overhead benchmark (python/bench/overhead.py).
+add_executable(csrbf_python_overhead_ref bench/overhead_ref.cc)
+target_link_libraries(csrbf_python_overhead_ref PRIVATE csrbfcodec)
