@@ -24,6 +24,12 @@ set_target_properties(csrbf_python PROPERTIES OUTPUT_NAME _csrbf
   LIBRARY_OUTPUT_DIRECTORY ${CSRBF_PYTHON_PACKAGE_DIR})
 target_include_directories(csrbf_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(csrbf_python PRIVATE csrbf_tool_common)
+# The library's symbols stay local to the module, so calls between them are
+# direct, as in an executable that links the library, rather than through the
+# PLT (objdump found hot calls such as Implicit::AxisRange and
+# RangeEncoder::ShiftLow going through it); the module exports PyInit__csrbf
+# and no library symbol.
+target_link_options(csrbf_python PRIVATE -Wl,--exclude-libs,ALL)
 
 file(MAKE_DIRECTORY ${CSRBF_PYTHON_PACKAGE_DIR})
 file(GLOB csrbf_python_package_files CONFIGURE_DEPENDS

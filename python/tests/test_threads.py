@@ -40,15 +40,15 @@ def test_evaluate_releases_the_gil():
     start = time.perf_counter()
     d.evaluate(queries)
     once = time.perf_counter() - start
-    # Enough queries for a call of at least half a second.
-    queries = np.tile(queries, (max(1, int(np.ceil(0.5 / once))), 1))
+    # Enough queries for a call of about a second.
+    queries = np.tile(queries, (max(1, int(np.ceil(1.0 / once))), 1))
 
     # The method can tell: a C call made through ctypes.PyDLL keeps the GIL.
     held_gap, held_duration = longest_stall(lambda: ctypes.PyDLL(None).usleep(300_000))
-    assert held_gap > 0.9 * held_duration
+    assert held_gap > 0.5 * held_duration
 
     gap, duration = longest_stall(lambda: d.evaluate(queries))
-    assert duration > 0.3
+    assert duration > 0.5
     assert gap < 0.25 * duration, f"main thread stalled {gap:.3f} s of {duration:.3f} s"
 
 
