@@ -93,7 +93,10 @@ def main() -> None:
         mesh3d = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(vertices),
                                            o3d.utility.Vector3iVector(faces.astype(np.int32)))
         mesh3d.compute_vertex_normals()
-        print(f"Open3D: {len(mesh3d.triangles)} triangles, watertight {mesh3d.is_watertight()}")
+        # is_edge_manifold, not is_watertight: the latter tests self-intersection
+        # pairwise, minutes on a mesh this size.
+        print(f"Open3D: {len(mesh3d.triangles)} triangles, area {mesh3d.get_surface_area():.4g}, "
+              f"closed 2-manifold {mesh3d.is_edge_manifold(allow_boundary_edges=False)}")
     else:
         print("Open3D is not installed: skipping the Open3D step")
 

@@ -5,6 +5,8 @@
 #
 # Optional: CSRBF_WITH_VTK=1 also installs libvtk9-dev (large) for the decimation
 # baselines of csrbf-bench; the build enables that part only when VTK is found.
+# CSRBF_WITH_OPEN3D=1 installs python3-open3d (large), which
+# examples/python_quickstart.py then hands its mesh to.
 set -euo pipefail
 
 packages=(
@@ -26,6 +28,7 @@ packages=(
   python3-numpy python3-pytest python3-mypy
 )
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
+if [ "${CSRBF_WITH_OPEN3D:-0}" = 1 ]; then packages+=(python3-open3d); fi
 
 missing=()
 for p in "${packages[@]}"; do
