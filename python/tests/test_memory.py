@@ -1,6 +1,6 @@
 """Reference counts and memory: views keep their owner alive, nothing the
 binding is given or returns keeps an extra reference, and 1,000
-encode/decode cycles leak nothing."""
+encode/decode cycles (errors included) leak nothing."""
 
 import gc
 import os
@@ -70,6 +70,14 @@ def test_no_leak_over_1000_encode_decode_cycles():
         d.evaluate(queries)
         d.mesh(8)
         _ = d.points, d.normals, d.centers, d.coefficients, d.halvings, d.info
+        try:  # the error paths too: a library error and a binding ValueError
+            csrbf.decode(data[:-1])
+        except csrbf.TruncatedError:
+            pass
+        try:
+            d.evaluate(queries[:, :2])
+        except ValueError:
+            pass
 
     for _ in range(100):  # warm up allocators and caches
         cycle()
