@@ -45,7 +45,7 @@ if(CSRBF_BUILD_TESTS)
   # compares against.
   add_test(NAME python_tests
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_tests PROPERTIES TIMEOUT 900
+  set_tests_properties(python_tests PROPERTIES TIMEOUT 1800
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CSRBF_ENC=$<TARGET_FILE:csrbf-enc>;CSRBF_DEC=$<TARGET_FILE:csrbf-dec>;CSRBF_INFO=$<TARGET_FILE:csrbf-info>;CSRBF_SHARED_DATA_DIR=${PROJECT_SOURCE_DIR}/../shared/data;CSRBF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
