@@ -25,6 +25,16 @@ inline const char* StreamKey(ChunkTag t) {
   return nullptr;
 }
 
+// "set" | "paper" and "predicted" | "octahedral" | "paper".
+inline const char* PositionSchemeName(PositionScheme s) {
+  return s == PositionScheme::kSet ? "set" : "paper";
+}
+inline const char* NormalSchemeName(NormalScheme s) {
+  return s == NormalScheme::kPaper        ? "paper"
+         : s == NormalScheme::kOctahedral ? "octahedral"
+                                          : "predicted";
+}
+
 // format_version, kernel, points, centers, sigma, delta.
 inline void WriteHeaderSummary(JsonWriter& j, const Header& h, uint16_t format_minor) {
   j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(format_minor));
@@ -41,10 +51,8 @@ inline void WriteHeaderSummary(JsonWriter& j, const Header& h, uint16_t format_m
 inline void WriteHeaderCoding(JsonWriter& j, const Header& h) {
   j.Field("position_bits", int(h.position_bits));
   j.Field("normal_bits", int(h.normal_bits));
-  j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-  j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
-                           : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
-                                                                          : "predicted");
+  j.Field("position_scheme", PositionSchemeName(h.position_scheme));
+  j.Field("normal_scheme", NormalSchemeName(h.normal_scheme));
   j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
   j.Field("coefficient_bits", int(h.coefficient_bits));
   j.Field("ppm_order", int(h.ppm_order));
