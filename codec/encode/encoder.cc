@@ -130,18 +130,11 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
   // removing them opens holes. The run may then stop above the target, and
   // the report says so.
   so.min_density = true;
-  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
   // The automatic alpha aims the minimal density just below the target but
-  // can land a little above it; then widen the support (the minimal-density
-  // count falls as 1 / alpha^2) so that the count asked for is met.
-  const uint64_t want = so.target_points ? so.target_points
-                        : uint64_t(std::ceil(so.target_ratio * double(s.normalized.size())));
-  for (int retry = 0; retry < 4 && opt.alpha == 0 && want > 0 && sr.kept.size() > want &&
-                      sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity;
-       ++retry) {
-    so.alpha = sr.alpha * std::sqrt(double(sr.kept.size()) / double(want)) * 1.05;
-    CSRBF_ASSIGN_OR_RETURN(sr, Subsample(s.normalized, s.max_curvature, so));
-  }
+  // can land a little above it; then the subsampler widens the support so
+  // that the count asked for is met.
+  so.meet_target = true;
+  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
   rep->t_subsample = Since(t0);
   rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
                          ? "minimal-density" : "target";

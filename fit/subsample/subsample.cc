@@ -244,8 +244,52 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
 // alpha = sqrt(M_1 / (0.9 T)), M_1 the minimal-density count at alpha = 1.
 constexpr double kAutoAlphaMargin = 0.9;
 constexpr double kAutoAlphaMin = 0.5, kAutoAlphaMax = 4.0;
-// Two levels above this alpha (subsample.h, SubsampleOptions::two_level).
+// Several levels above this alpha (subsample.h, SubsampleOptions::two_level).
 constexpr double kTwoLevelAlpha = 2.0;
+// Successive levels' alphas differ by at most this factor: the survivors of
+// a level are at its minimal density (no two closer than its sigma), so the
+// next level's supports hold at most a constant number of them (about
+// (2 * 4)^2 on a surface) and each level costs O(its points). A single jump
+// from alpha 1 to alpha A holds about A^2 survivors per support instead: the
+// encoder's widened alpha for 10 of 2M points (A ~ 160) made that 40,000
+// neighbours per point. 4 = kAutoAlphaMax, so every automatic alpha runs on
+// two levels exactly as before.
+constexpr double kLevelRatio = 4.0;
+// SubsampleOptions::meet_target: how much wider than the minimal-density
+// estimate each retry goes, and how many retries.
+constexpr double kWidenMargin = 1.05;
+constexpr int kMaxWidenings = 4;
+
+// One level of a multi-level run: the run at one alpha to its minimal
+// density over the previous level's survivors (all points for the first).
+struct Level {
+  std::vector<uint32_t> kept;           // input indices, ascending
+  std::vector<uint32_t> removal_order;  // input indices
+  std::vector<double> removal_cost;
+  uint32_t median_initial_count = 0;
+};
+
+// The alphas of a multi-level run to `alpha` (> 1): 1, kLevelRatio,
+// kLevelRatio^2, ... while below alpha (the levels run to their minimal
+// density), then alpha itself (the level that runs to the target).
+std::vector<double> LevelAlphas(double alpha) {
+  std::vector<double> a = {1.0};
+  for (double x = kLevelRatio; x < alpha; x *= kLevelRatio) a.push_back(x);
+  a.push_back(alpha);
+  return a;
+}
+
+// The points (and curvatures) of `subset`, input indices.
+void Gather(std::span<const Vec3> points, std::span<const double> curvature,
+            std::span<const uint32_t> subset, std::vector<Vec3>* sub_points,
+            std::vector<double>* sub_curvature) {
+  sub_points->resize(subset.size());
+  sub_curvature->resize(subset.size());
+  for (size_t t = 0; t < subset.size(); ++t) {
+    (*sub_points)[t] = points[subset[t]];
+    (*sub_curvature)[t] = curvature[subset[t]];
+  }
+}
 
 }  // namespace
 
@@ -259,88 +303,130 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
   if (options.target_ratio != 0) {
     target = static_cast<uint64_t>(std::ceil(options.target_ratio * static_cast<double>(n)));
   }
-  SubsampleResult result;
   double rec = 0;
-  if (options.sigma > 0) {
-    result.sigma = options.sigma;
-  } else {
+  if (!(options.sigma > 0)) {
     CSRBF_ASSIGN_OR_RETURN(rec, RecommendedSupportSize(points));
   }
+  double epsilon = 0;
   if (options.epsilon_absolute > 0) {
-    result.epsilon = options.epsilon_absolute;
+    epsilon = options.epsilon_absolute;
   } else {
     // Relative to the model's own curvature scale, so that epsilon means the
     // same on every model and in every unit (issue "fit").
     const double median = Median({max_abs_curvature.begin(), max_abs_curvature.end()});
-    result.epsilon = options.epsilon_relative * median;
+    epsilon = options.epsilon_relative * median;
     // A flat input (median 0): any positive constant gives the same order.
-    if (!(result.epsilon > 0)) result.epsilon = 1.0;
+    if (!(epsilon > 0)) epsilon = 1.0;
   }
-  // The alpha = 1 run to minimal density: the probe of automatic alpha, and
-  // the first level of the two-level schedule (subsample.h).
-  std::optional<SubsampleResult> base;
-  auto run_base = [&] {
-    base.emplace();
-    base->sigma = rec;
-    base->epsilon = result.epsilon;
-    RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
-            options.max_neighbour_list_bytes, &*base);
+  // levels[k]: the run at LevelAlphas()[k] to minimal density over
+  // levels[k - 1]'s survivors. Level 0 (alpha = 1 over every point) is also
+  // the probe of automatic alpha. Levels depend on their alpha only, so the
+  // retries of meet_target reuse them.
+  std::vector<Level> levels;
+  auto level = [&](size_t k, double alpha) -> const Level& {
+    if (k < levels.size()) return levels[k];
+    SubsampleResult run;
+    run.sigma = alpha * rec;
+    run.epsilon = epsilon;
+    if (k == 0) {
+      RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
+              options.max_neighbour_list_bytes, &run);
+    } else {
+      const std::vector<uint32_t>& survivors = levels[k - 1].kept;
+      std::vector<Vec3> sub_points;
+      std::vector<double> sub_curvature;
+      Gather(points, max_abs_curvature, survivors, &sub_points, &sub_curvature);
+      RunCore(sub_points, sub_curvature, 0, true, options.max_neighbour_list_bytes, &run);
+      for (uint32_t& i : run.kept) i = survivors[i];
+      for (uint32_t& i : run.removal_order) i = survivors[i];
+    }
+    levels.push_back(Level{std::move(run.kept), std::move(run.removal_order),
+                           std::move(run.removal_cost), run.median_initial_count});
+    return levels.back();
   };
-  if (options.sigma > 0) {
-    result.alpha = rec > 0 ? options.sigma / rec : 0;
-  } else if (options.alpha > 0) {
-    result.alpha = options.alpha;
-  } else if (target == 0 || target >= n) {
-    result.alpha = 1.0;
-  } else {
-    run_base();
-    const double m1 = static_cast<double>(base->kept.size());
-    result.alpha = std::clamp(std::sqrt(m1 / (kAutoAlphaMargin * static_cast<double>(target))),
-                              kAutoAlphaMin, kAutoAlphaMax);
-  }
-  if (!(options.sigma > 0)) result.sigma = result.alpha * rec;
-  // SubsampleOptions::two_level: above kTwoLevelAlpha, or when the lists at
-  // sigma would not fit the budget, first remove at alpha = 1 down to its
-  // minimal density, then continue at sigma over the survivors with costs
-  // computed afresh there.
-  bool two_level = false;
-  if (options.two_level && !(options.sigma > 0) && result.alpha > 1.0 &&
-      (result.alpha > kTwoLevelAlpha || [&] {
-        const subsample_internal::NeighbourGrid g(points, result.sigma);
-        return ListBytes(g, subsample_internal::EstimateMeanNeighbours(g));
-      }() > static_cast<double>(options.max_neighbour_list_bytes))) {
-    if (!base) run_base();
-    two_level = base->kept.size() > target;
-  }
-  if (!two_level) {
-    RunCore(points, max_abs_curvature, target, options.min_density,
-            options.max_neighbour_list_bytes, &result);
+
+  // One run at `alpha` (or options.sigma) to the target.
+  auto run_at = [&](double alpha) {
+    SubsampleResult result;
+    result.epsilon = epsilon;
+    if (options.sigma > 0) {
+      result.sigma = options.sigma;
+      result.alpha = 0;
+    } else {
+      result.alpha = alpha;
+      result.sigma = alpha * rec;
+    }
+    // SubsampleOptions::two_level: above kTwoLevelAlpha, or when the lists
+    // at sigma would not fit the budget, first the levels below alpha to
+    // their minimal densities, then eq. 9 at sigma over the last level's
+    // survivors with costs computed afresh there.
+    size_t below = 0;  // levels run before the one at sigma
+    if (options.two_level && !(options.sigma > 0) && result.alpha > 1.0 &&
+        (result.alpha > kTwoLevelAlpha || [&] {
+          const subsample_internal::NeighbourGrid g(points, result.sigma);
+          return ListBytes(g, subsample_internal::EstimateMeanNeighbours(g));
+        }() > static_cast<double>(options.max_neighbour_list_bytes))) {
+      const std::vector<double> alphas = LevelAlphas(result.alpha);
+      // A level whose minimal density is already at or under the target is
+      // not used: the level at sigma starts from the one before it.
+      while (below + 1 < alphas.size() && level(below, alphas[below]).kept.size() > target) ++below;
+    }
+    if (below == 0) {
+      RunCore(points, max_abs_curvature, target, options.min_density,
+              options.max_neighbour_list_bytes, &result);
+      result.second_level_begin = result.removal_order.size();
+      return result;
+    }
+    const std::vector<uint32_t>& survivors = levels[below - 1].kept;
+    std::vector<Vec3> sub_points;
+    std::vector<double> sub_curvature;
+    Gather(points, max_abs_curvature, survivors, &sub_points, &sub_curvature);
+    SubsampleResult last;
+    last.sigma = result.sigma;
+    last.epsilon = result.epsilon;
+    RunCore(sub_points, sub_curvature, target, options.min_density,
+            options.max_neighbour_list_bytes, &last);
+    for (size_t k = 0; k < below; ++k) {
+      result.removal_order.insert(result.removal_order.end(), levels[k].removal_order.begin(),
+                                  levels[k].removal_order.end());
+      result.removal_cost.insert(result.removal_cost.end(), levels[k].removal_cost.begin(),
+                                 levels[k].removal_cost.end());
+    }
     result.second_level_begin = result.removal_order.size();
+    for (size_t t = 0; t < last.removal_order.size(); ++t) {
+      result.removal_order.push_back(survivors[last.removal_order[t]]);
+      result.removal_cost.push_back(last.removal_cost[t]);
+    }
+    result.kept.reserve(last.kept.size());
+    for (uint32_t t : last.kept) result.kept.push_back(survivors[t]);
+    result.stop_reason = last.stop_reason;
+    result.median_initial_count = levels[0].median_initial_count;
     return result;
+  };
+
+  const bool automatic = !(options.sigma > 0) && !(options.alpha > 0);
+  double alpha = options.alpha;
+  if (automatic) {
+    if (target == 0 || target >= n) {
+      alpha = 1.0;
+    } else {
+      const double m1 = static_cast<double>(level(0, 1.0).kept.size());
+      alpha = std::clamp(std::sqrt(m1 / (kAutoAlphaMargin * static_cast<double>(target))),
+                         kAutoAlphaMin, kAutoAlphaMax);
+    }
   }
-  const std::vector<uint32_t>& survivors = base->kept;
-  std::vector<Vec3> sub_points(survivors.size());
-  std::vector<double> sub_curvature(survivors.size());
-  for (size_t t = 0; t < survivors.size(); ++t) {
-    sub_points[t] = points[survivors[t]];
-    sub_curvature[t] = max_abs_curvature[survivors[t]];
+  SubsampleResult result = run_at(alpha);
+  // SubsampleOptions::meet_target: the minimal-density count falls as
+  // 1 / alpha^2, so widen by the square root of the overshoot.
+  for (int retry = 0; retry < kMaxWidenings && automatic && options.meet_target && target > 0 &&
+                      result.kept.size() > target &&
+                      result.stop_reason == SubsampleResult::StopReason::kMinimalDensity;
+       ++retry) {
+    alpha = result.alpha *
+            std::sqrt(static_cast<double>(result.kept.size()) / static_cast<double>(target)) *
+            kWidenMargin;
+    result = run_at(alpha);
   }
-  SubsampleResult second;
-  second.sigma = result.sigma;
-  second.epsilon = result.epsilon;
-  RunCore(sub_points, sub_curvature, target, options.min_density,
-          options.max_neighbour_list_bytes, &second);
-  result.removal_order = std::move(base->removal_order);
-  result.removal_cost = std::move(base->removal_cost);
-  result.second_level_begin = result.removal_order.size();
-  for (size_t t = 0; t < second.removal_order.size(); ++t) {
-    result.removal_order.push_back(survivors[second.removal_order[t]]);
-    result.removal_cost.push_back(second.removal_cost[t]);
-  }
-  result.kept.reserve(second.kept.size());
-  for (uint32_t t : second.kept) result.kept.push_back(survivors[t]);
-  result.stop_reason = second.stop_reason;
-  result.median_initial_count = base->median_initial_count;
   return result;
 }
 

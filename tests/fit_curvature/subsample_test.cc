@@ -319,6 +319,78 @@ TEST(SubsampleTest, TwoLevelSmallerTargetsAreNestedSubsets) {
   }
 }
 
+// Above alpha 4 the levels are alpha = 1, 4, ... each to its minimal
+// density over the previous survivors, then eq. 9 at sigma (subsample.h,
+// SubsampleOptions::two_level): every level's supports hold few points.
+TEST(SubsampleTest, WideAlphaRunsALevelAtEveryFactorOfFour) {
+  const auto s = testing::Torus(3, 1, 12000, testing::TestSeed(23));
+  const auto k = MaxAbs(s);
+  SubsampleOptions o;
+  o.alpha = 10;
+  o.target_points = 20;
+  auto r = Subsample(s.points, k, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_EQ(r->kept.size(), 20u);
+  auto sub_run = [&](std::span<const uint32_t> subset, double sigma, uint32_t target) {
+    std::vector<Vec3> sub;
+    std::vector<double> sub_k;
+    for (uint32_t i : subset) {
+      sub.push_back(s.points[i]);
+      sub_k.push_back(k[i]);
+    }
+    SubsampleOptions os;
+    os.sigma = sigma;
+    os.epsilon_absolute = r->epsilon;
+    os.target_points = target;
+    auto run = Subsample(sub, sub_k, os);
+    EXPECT_TRUE(run.ok());
+    for (uint32_t& i : run->kept) i = subset[i];
+    for (uint32_t& i : run->removal_order) i = subset[i];
+    return std::move(run).value();
+  };
+  std::vector<uint32_t> all(s.points.size());
+  for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  const double rec = r->sigma / 10;
+  const SubsampleResult one = sub_run(all, 1.0 * rec, 0);
+  const SubsampleResult four = sub_run(one.kept, 4.0 * rec, 0);
+  ASSERT_GT(four.kept.size(), 20u) << "the alpha 4 level would be left out";
+  const SubsampleResult last = sub_run(four.kept, r->sigma, 20);
+  std::vector<uint32_t> order = one.removal_order;
+  order.insert(order.end(), four.removal_order.begin(), four.removal_order.end());
+  EXPECT_EQ(r->second_level_begin, order.size());
+  order.insert(order.end(), last.removal_order.begin(), last.removal_order.end());
+  EXPECT_EQ(r->removal_order, order);
+  EXPECT_EQ(r->kept, last.kept);
+}
+
+// meet_target widens automatic alpha past its range until the count is met;
+// without it the run stops at the minimal density above a tiny target.
+TEST(SubsampleTest, MeetTargetWidensAlphaUntilTheCountIsMet) {
+  const auto s = testing::Torus(3, 1, 12000, testing::TestSeed(24));
+  const auto k = MaxAbs(s);
+  SubsampleOptions o;
+  o.target_points = 10;
+  auto plain = Subsample(s.points, k, o);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->stop_reason, SubsampleResult::StopReason::kMinimalDensity);
+  EXPECT_GT(plain->kept.size(), 10u);
+  EXPECT_DOUBLE_EQ(plain->alpha, 4.0);
+  o.meet_target = true;
+  auto met = Subsample(s.points, k, o);
+  ASSERT_TRUE(met.ok());
+  EXPECT_EQ(met->kept.size(), 10u);
+  EXPECT_EQ(met->stop_reason, SubsampleResult::StopReason::kTargetReached);
+  EXPECT_GT(met->alpha, 4.0);
+  // The same as asking for the widened alpha directly.
+  SubsampleOptions direct;
+  direct.target_points = 10;
+  direct.alpha = met->alpha;
+  auto d = Subsample(s.points, k, direct);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->kept, met->kept);
+  EXPECT_EQ(d->removal_order, met->removal_order);
+}
+
 TEST(SubsampleTest, RejectsBadOptions) {
   const auto s = testing::Sphere(1, 100, 17);
   const auto k = MaxAbs(s);

@@ -101,21 +101,36 @@ struct SubsampleOptions {
   uint64_t max_neighbour_list_bytes = uint64_t{1} << 30;
   // Two levels, used when alpha > 2, or alpha > 1 and the lists at sigma
   // would exceed max_neighbour_list_bytes (never with an explicit sigma):
-  // first the run at
-  // alpha = 1 down to its minimal density M_1 (the automatic-alpha probe,
-  // reused), then eq. 9 at sigma over those M_1 survivors, costs computed
-  // afresh on them; the survivors are far fewer (M_1 ~ n / 8 on scans), so
-  // the second level's lists are ~8x smaller. Removal order and costs are
-  // level one's then level two's (second_level_begin); costs fall within
-  // each level, not across the boundary. When M_1 <= the target, one level
-  // at sigma. Nesting holds for fixed options as for one level. On the bunny
-  // at the encoder's settings (subsample_bench --two-level-table, forced by a
-  // 3 MB budget) PSNR differs from one level by +0.47, +0.28, -0.37, -0.49 dB
-  // at 360, 1000, 2000, 3000 points (alpha 3.73, 2.24, 1.58, 1.29), and it
-  // is 3-8x faster: hence above alpha 2, and wherever one level would not
-  // fit (at 10M points to 1%, ~9 GB of lists).
+  // first the run at alpha = 1 down to its minimal density M_1 (the
+  // automatic-alpha probe, reused), then eq. 9 at sigma over those M_1
+  // survivors, costs computed afresh on them; the survivors are far fewer
+  // (M_1 ~ n / 8 on scans), so the second level's lists are ~8x smaller.
+  // Above alpha = 4 there are more levels: alpha = 1, 4, 16, ... below
+  // alpha, each run to its minimal density over the previous level's
+  // survivors, then eq. 9 at sigma over the last survivors; a level's
+  // supports then hold a bounded number of the previous level's survivors
+  // whatever alpha is, so every level costs O(its points) (one jump from 1
+  // to alpha ~ 160 held ~40,000 per support on 2M points). A level whose
+  // minimal density is already at or under the target is left out. Removal
+  // order and costs are the levels' in order (second_level_begin: where the
+  // last level, the one at sigma, starts); costs fall within each level,
+  // not across a boundary. When M_1 <= the target, one level at sigma.
+  // Nesting holds for fixed options as for one level. On the bunny at the
+  // encoder's settings (subsample_bench --two-level-table, forced by a 3 MB
+  // budget) PSNR differs from one level by +0.47, +0.28, -0.37, -0.49 dB at
+  // 360, 1000, 2000, 3000 points (alpha 3.73, 2.24, 1.58, 1.29), and it is
+  // 3-8x faster: hence above alpha 2, and wherever one level would not fit
+  // (at 10M points to 1%, ~9 GB of lists).
   // false: one level (grid enumeration when over budget).
   bool two_level = true;
+  // With automatic alpha (alpha = 0, sigma = 0), min_density and a target:
+  // when the run stops at the minimal density above the target, widen alpha
+  // by 1.05 * sqrt(kept / target) (the minimal-density count falls as
+  // 1 / alpha^2, past the automatic range's 4 if need be) and run again, up
+  // to 4 times, reusing the levels already run; the result may still stop
+  // above the target (stop_reason says so). The encoder sets it, so that a
+  // count asked for is met. false: one run at the automatic alpha.
+  bool meet_target = false;
 };
 
 struct SubsampleResult {
@@ -127,9 +142,9 @@ struct SubsampleResult {
   std::vector<uint32_t> removal_order;  // removed indices, first removed first
   std::vector<double> removal_cost;     // c of each removal; non-increasing
                                         // within each level
-  // removal_order[second_level_begin..] were removed at sigma over level
-  // one's survivors (SubsampleOptions::two_level); removal_order.size() when
-  // the run had one level.
+  // removal_order[second_level_begin..] were removed at sigma over the
+  // previous level's survivors (SubsampleOptions::two_level);
+  // removal_order.size() when the run had one level.
   size_t second_level_begin = 0;
   StopReason stop_reason = StopReason::kTargetReached;
   double alpha = 0;    // sigma / RecommendedSupportSize (0 with an explicit sigma)
