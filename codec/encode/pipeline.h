@@ -8,6 +8,7 @@
 #ifndef CSRBF_CODEC_ENCODE_PIPELINE_H_
 #define CSRBF_CODEC_ENCODE_PIPELINE_H_
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -18,6 +19,12 @@
 #include "csrbf/normalize.h"
 
 namespace csrbf::encode_internal {
+
+using Clock = std::chrono::steady_clock;
+inline double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+inline Vec3 Unit(const Vec3& n) { return (1.0 / Norm(n)) * n; }
 
 Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3> normals,
                            const EncodeOptions& opt);
