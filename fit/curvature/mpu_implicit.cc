@@ -7,6 +7,7 @@
 // which lets evaluation skip whole subtrees.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -125,6 +126,15 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
   std::vector<double> knn_d2(static_cast<size_t>(options.min_points));
   std::vector<int32_t> stack = {0};
   const double sqrt3 = std::sqrt(3.0);
+  // MpuOptions::progress: a cell at depth d settles 8^-d of the root.
+  double settled = 0, reported = 0;
+  auto settle = [&](int depth) {
+    settled += std::ldexp(1.0, -3 * depth);
+    if (options.progress && settled >= reported + 0.01) {
+      reported = settled;
+      options.progress(std::min(1.0, settled));
+    }
+  };
   while (!stack.empty()) {
     const int32_t id = stack.back();
     stack.pop_back();
@@ -179,6 +189,8 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
         index.Knn({cc.x(), cc.y(), cc.z()}, 1, &nearest, &d2);
         if (d2 < child_r0 * child_r0) {
           children[count++] = Node{cc, child_half, 0, node.depth + 1, -1, 0, -1};
+        } else {
+          settle(node.depth + 1);
         }
       }
       if (count == 0) {
@@ -206,6 +218,7 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
       nodes[static_cast<size_t>(id)].leaf = static_cast<int32_t>(impl->leaves.size());
       nodes[static_cast<size_t>(id)].bound = radius;
       impl->leaves.push_back(Leaf{fit.quadric, radius});
+      settle(node.depth);
     }
   }
   // Children come after their parent, so one reverse pass finalizes bounds.
@@ -291,19 +304,25 @@ ImplicitJet MpuImplicit::Evaluate(const Vec3& x_in) const {
 }
 
 std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& mpu,
-                                              std::span<const Vec3> points, int threads_wanted) {
+                                              std::span<const Vec3> points, int threads_wanted,
+                                              const std::function<void(double)>& progress) {
   std::vector<PrincipalCurvatures> out(points.size());
-  auto work = [&](size_t begin, size_t end) {
+  // `report`: this range is the calling thread's; every range is the same
+  // size, so its fraction done stands for all.
+  auto work = [&](size_t begin, size_t end, bool report) {
+    const size_t step = std::max<size_t>(1, (end - begin) / 100);
     for (size_t i = begin; i < end; ++i) {
       const ImplicitJet jet = mpu.Evaluate(points[i]);
       Result<PrincipalCurvatures> k = CurvaturesFromJet(jet.gradient, jet.hessian);
       if (k.ok()) out[i] = *k;  // else (0, 0), as documented
+      if (report && progress && (i - begin + 1) % step == 0)
+        progress(double(i - begin + 1) / double(end - begin));
     }
   };
   const size_t threads = std::min<size_t>(static_cast<size_t>(std::clamp(threads_wanted, 1, 256)),
                                           std::max<size_t>(1, points.size() / 4096));
   if (threads <= 1) {
-    work(0, points.size());
+    work(0, points.size(), true);
     return out;
   }
   // Each point is independent and Evaluate is const: plain static split.
@@ -311,9 +330,9 @@ std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& mpu,
   const size_t chunk = (points.size() + threads - 1) / threads;
   for (size_t t = 1; t < threads; ++t) {
     pool.emplace_back(work, std::min(points.size(), t * chunk),
-                      std::min(points.size(), (t + 1) * chunk));
+                      std::min(points.size(), (t + 1) * chunk), false);
   }
-  work(0, std::min(points.size(), chunk));
+  work(0, std::min(points.size(), chunk), true);
   for (std::thread& th : pool) th.join();
   return out;
 }

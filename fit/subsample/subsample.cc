@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -90,9 +91,11 @@ double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neig
 // that a removal's neighbours, their positions, sums and lists lie close in
 // memory; the winner tree breaks ties by the input index and the sums are
 // exact integers, so the result is the same as in input order, bit for bit.
+// `tick` (may be empty) is called after every kTickRemovals removals.
+constexpr uint64_t kTickRemovals = uint64_t{1} << 14;
 void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, bool min_density, uint64_t max_list_bytes,
-             SubsampleResult* result) {
+             SubsampleResult* result, const std::function<void()>& tick) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   // Neighbours (self excluded): stored lists when they fit the budget (the
   // fast path), else enumerated from the grid at each use, so memory stays
@@ -196,6 +199,7 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     heap.Erase(m);
     state[m].count = 0;
     --live;
+    if (tick && (n - live) % kTickRemovals == 0) tick();
     const Vec3 pm = state[m].p;
     if (stored) {
       // Issue every neighbour's cache misses at once (record and tree key)
@@ -318,6 +322,18 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     // A flat input (median 0): any positive constant gives the same order.
     if (!(epsilon > 0)) epsilon = 1.0;
   }
+  // SubsampleOptions::progress: removals so far against the removals to the
+  // target (to about the alpha = 1 minimal density, n / 8, without one).
+  uint64_t removals = 0;
+  const double expected_removals =
+      std::max(1.0, static_cast<double>(n) - static_cast<double>(target > 0 ? target : n / 8));
+  std::function<void()> tick;
+  if (options.progress) {
+    tick = [&] {
+      removals += kTickRemovals;
+      options.progress(std::min(1.0, static_cast<double>(removals) / expected_removals));
+    };
+  }
   // levels[k]: the run at LevelAlphas()[k] to minimal density over
   // levels[k - 1]'s survivors. Level 0 (alpha = 1 over every point) is also
   // the probe of automatic alpha. Levels depend on their alpha only, so the
@@ -330,13 +346,13 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     run.epsilon = epsilon;
     if (k == 0) {
       RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
-              options.max_neighbour_list_bytes, &run);
+              options.max_neighbour_list_bytes, &run, tick);
     } else {
       const std::vector<uint32_t>& survivors = levels[k - 1].kept;
       std::vector<Vec3> sub_points;
       std::vector<double> sub_curvature;
       Gather(points, max_abs_curvature, survivors, &sub_points, &sub_curvature);
-      RunCore(sub_points, sub_curvature, 0, true, options.max_neighbour_list_bytes, &run);
+      RunCore(sub_points, sub_curvature, 0, true, options.max_neighbour_list_bytes, &run, tick);
       for (uint32_t& i : run.kept) i = survivors[i];
       for (uint32_t& i : run.removal_order) i = survivors[i];
     }
@@ -373,7 +389,7 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     }
     if (below == 0) {
       RunCore(points, max_abs_curvature, target, options.min_density,
-              options.max_neighbour_list_bytes, &result);
+              options.max_neighbour_list_bytes, &result, tick);
       result.second_level_begin = result.removal_order.size();
       return result;
     }
@@ -385,7 +401,7 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     last.sigma = result.sigma;
     last.epsilon = result.epsilon;
     RunCore(sub_points, sub_curvature, target, options.min_density,
-            options.max_neighbour_list_bytes, &last);
+            options.max_neighbour_list_bytes, &last, tick);
     for (size_t k = 0; k < below; ++k) {
       result.removal_order.insert(result.removal_order.end(), levels[k].removal_order.begin(),
                                   levels[k].removal_order.end());

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -62,6 +63,11 @@ struct MpuOptions {
   int threads = 1;
   // Upper bound on the number of octree cells, against pathological input.
   uint32_t max_cells = 1u << 24;
+  // Called during MpuImplicit::Build with the fraction of the octree's
+  // volume settled so far (accepted leaves and discarded empty cells), 0..1,
+  // non-decreasing, at most about 100 times; may be empty. Called from the
+  // building thread.
+  std::function<void(double)> progress;
 };
 
 // An MPU implicit f = sum_i w_i Q_i / sum_i w_i over accepted octree leaves,
@@ -108,8 +114,11 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
 // `threads` threads (1..256; the result does not depend on it): the second
 // half of EstimateCurvatures, for callers that keep the implicit (the encoder
 // smooths its kept points onto it). A vanishing gradient gives (0, 0).
-std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& implicit,
-                                              std::span<const Vec3> points, int threads = 1);
+// `progress` (may be empty) is called from the calling thread with the
+// fraction of points done, 0..1, non-decreasing, at most about 100 times.
+std::vector<PrincipalCurvatures> CurvaturesOf(
+    const MpuImplicit& implicit, std::span<const Vec3> points, int threads = 1,
+    const std::function<void(double)>& progress = nullptr);
 
 // max(|k1|, |k2|) of each element: what Subsample() takes.
 std::vector<double> MaxAbsCurvatures(std::span<const PrincipalCurvatures> curvatures);

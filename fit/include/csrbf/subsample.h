@@ -50,6 +50,7 @@
 #define CSRBF_SUBSAMPLE_H_
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -131,6 +132,10 @@ struct SubsampleOptions {
   // above the target (stop_reason says so). The encoder sets it, so that a
   // count asked for is met. false: one run at the automatic alpha.
   bool meet_target = false;
+  // Called during the run with an estimate of the fraction done (removals
+  // so far against the removals the target needs), 0..1, non-decreasing,
+  // every 16,384 removals; may be empty. Called from the calling thread.
+  std::function<void(double)> progress;
 };
 
 struct SubsampleResult {
