@@ -92,12 +92,13 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
 
 Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> normals,
                          std::span<const uint32_t> kept, const EncodeOptions& opt,
-                         EncodeReport* rep_out, const Selection* selection) {
+                         EncodeReport* rep_out, const Selection* selection,
+                         double psnr_peak) {
   EncodeReport& rep = *rep_out;
   rep.input_points = uint32_t(positions.size());
   rep.kept_points = uint32_t(kept.size());
   // 2. Quantize (spec §5.2, §8.1) and merge points that share a cell.
-  if (opt.progress) opt.progress("geometry", 0.5);
+  if (opt.progress) opt.progress("geometry", kProgressGeometry);
   auto t0 = Clock::now();
   std::vector<Vec3> kept_pos(kept.size()), kept_nrm(kept.size());
   const bool smooth = selection && selection->surface &&
@@ -147,7 +148,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                                                           p_hat, n_in, &n_hat));
   rep.t_geometry = Since(t0);
 
-  if (opt.progress) opt.progress("fit", 0.6);
+  if (opt.progress) opt.progress("fit", kProgressFit);
   // 4. Support, off-surface centers and the fit, all on the decoded geometry.
   t0 = Clock::now();
   auto sigma_rec = RecommendedSupportSize(p_hat);
@@ -174,7 +175,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   rep.solver = fr.solver;
   rep.t_fit = Since(t0);
 
-  if (opt.progress) opt.progress("coefficients", 0.85);
+  if (opt.progress) opt.progress("coefficients", kProgressCoefficients);
   // 5. Coefficients: float32 as stored (spec §10), coded.
   t0 = Clock::now();
   std::vector<float> lambda32(lambda.size());
@@ -224,14 +225,15 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
 
   // 7. Quality of exactly what the decoder will rebuild.
   if (opt.measure_quality) {
-    if (opt.progress) opt.progress("quality", 0.9);
+    if (opt.progress) opt.progress("quality", kProgressQuality);
     t0 = Clock::now();
     CSRBF_ASSIGN_OR_RETURN(Implicit f, Implicit::Create(h.kernel, h.sigma, centers, decoded_lambda));
     // Kept input points became centers (up to quantization): the second PSNR
     // figure leaves them out (fit/implicit/include/csrbf/psnr.h).
     std::vector<uint8_t> is_center(positions.size(), 0);
     for (uint32_t i : kept) is_center[i] = 1;
-    QualityReport q = MeasureQuality(f, positions, BoundingBoxDiagonal(positions), is_center);
+    const double peak = psnr_peak > 0 ? psnr_peak : BoundingBoxDiagonal(positions);
+    QualityReport q = MeasureQuality(f, positions, peak, is_center);
     rep.psnr_db = q.psnr_db;
     rep.psnr_between_centers_db = q.psnr_between_centers_db;
     rep.holes = q.holes;
@@ -248,20 +250,33 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   const auto t_start = Clock::now();
   EncodeReport rep;
   CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, opt));
-  const bool subsample = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  const ScreenedInput in = ScreenInput(positions, normals, opt, &rep);
+  const size_t n = in.positions.size();
+  const bool count_given = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  // EncodeOptions::default_points: the count when none is given.
+  const uint32_t default_count =
+      !count_given && opt.default_points > 0 && n > opt.default_points ? opt.default_points : 0;
   std::vector<uint32_t> kept;
   std::optional<Selection> s;  // its MPU surface also smooths the kept points
-  if (subsample && positions.size() > 1 && opt.target_points < positions.size()) {
-    CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(positions, normals, opt, &rep));
-    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, 0, &rep));
+  if ((count_given || default_count > 0) && n > 1 && opt.target_points < n) {
+    const uint64_t target =
+        default_count      ? default_count
+        : opt.target_points ? opt.target_points
+        : opt.target_ratio > 0 ? uint64_t(std::ceil(opt.target_ratio * double(n)))
+                               : 0;
+    CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(in.positions, in.normals, opt, &rep,
+                                               SelectionSize(opt, n, target)));
+    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, default_count, &rep));
+    if (default_count > 0 && rep.stop_reason == "target") rep.stop_reason = "default";
   } else {
     // Every point kept: nothing to gain from smoothing (the input is the data).
-    kept.resize(positions.size());
+    kept.resize(n);
     std::iota(kept.begin(), kept.end(), 0u);
     rep.stop_reason = "all-points";
   }
-  CSRBF_ASSIGN_OR_RETURN(Bytes out,
-                         EncodeKept(positions, normals, kept, opt, &rep, s ? &*s : nullptr));
+  CSRBF_ASSIGN_OR_RETURN(Bytes out, EncodeKept(in.positions, in.normals, kept, opt, &rep,
+                                               s ? &*s : nullptr, in.psnr_peak));
+  rep.input_points = uint32_t(positions.size());
   rep.t_total = Since(t_start);
   if (opt.progress) opt.progress("done", 1.0);
   if (report_out) *report_out = rep;

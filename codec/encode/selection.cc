@@ -1,7 +1,9 @@
 // The selection stages of the encoder (pipeline.h): MPU curvature of the
 // input, prioritized subsampling to a count, and the kept points moved onto
 // the MPU surface.
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <utility>
 
@@ -12,21 +14,81 @@
 
 namespace csrbf::encode_internal {
 
+std::vector<uint32_t> UniformSubset(size_t n, size_t count) {
+  std::vector<uint32_t> out;
+  if (count >= n) {
+    out.resize(n);
+    for (size_t i = 0; i < n; ++i) out[i] = static_cast<uint32_t>(i);
+    return out;
+  }
+  out.reserve(count);
+  // SplitMix64 (a fixed, portable generator; std:: distributions are not
+  // portable); each index is taken with probability needed / remaining.
+  uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto next = [&state] {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  for (size_t i = 0; i < n && out.size() < count; ++i) {
+    const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;  // [0, 1)
+    if (u * static_cast<double>(n - i) < static_cast<double>(count - out.size()))
+      out.push_back(static_cast<uint32_t>(i));
+  }
+  return out;
+}
+
+uint32_t SelectionSize(const EncodeOptions& opt, size_t input_points, uint64_t target) {
+  uint64_t size = input_points;
+  if (opt.selection_points > 0) {
+    size = opt.selection_points;
+  } else if (target > 0) {
+    size = std::max<uint64_t>(kSelectionMinPoints, kSelectionOversampling * target);
+  }
+  return static_cast<uint32_t>(std::min<uint64_t>(size, input_points));
+}
+
 Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                                   const EncodeOptions& opt, EncodeReport* rep) {
+                                   const EncodeOptions& opt, EncodeReport* rep,
+                                   uint32_t selection_points) {
   // Curvature and eq. 9 run in normalized coordinates (bbox diagonal 1), so
   // that alpha and epsilon mean the same on every model.
   Selection s;
   s.transform = ComputeNormalization(positions);
-  s.normalized = ApplyNormalization(s.transform, positions);
-  std::vector<Vec3> unit(positions.size());
-  for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
-  if (opt.progress) opt.progress("curvature", 0.0);
+  std::vector<Vec3> unit;
+  if (selection_points > 0 && selection_points < positions.size()) {
+    s.subset = UniformSubset(positions.size(), selection_points);
+    s.input_size = positions.size();
+    s.normalized.resize(s.subset.size());
+    unit.resize(s.subset.size());
+    for (size_t t = 0; t < s.subset.size(); ++t) {
+      s.normalized[t] = s.transform.Apply(positions[s.subset[t]]);
+      unit[t] = Unit(normals[s.subset[t]]);
+    }
+  } else {
+    s.normalized = ApplyNormalization(s.transform, positions);
+    unit.resize(positions.size());
+    for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
+  }
+  rep->selection_points = static_cast<uint32_t>(s.normalized.size());
+  // The MPU build and the curvature evaluation share the curvature stage's
+  // part of the bar about equally (measured: 30 s and 34 s on 2M points).
+  const double span = kProgressSubsampling - kProgressCurvature;
+  auto report = [&](double from, double part) -> std::function<void(double)> {
+    if (!opt.progress) return nullptr;
+    return [&opt, from, part, span](double f) {
+      opt.progress("curvature", kProgressCurvature + span * (from + part * f));
+    };
+  };
+  if (opt.progress) opt.progress("curvature", kProgressCurvature);
   auto t0 = Clock::now();
   // EstimateCurvatures in two steps, keeping the implicit for SmoothKept.
-  const MpuOptions mpu_options;
+  MpuOptions mpu_options;
+  mpu_options.progress = report(0.0, 0.5);
   CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(s.normalized, unit, mpu_options));
-  s.max_curvature = MaxAbsCurvatures(CurvaturesOf(mpu, s.normalized, mpu_options.threads));
+  s.max_curvature = MaxAbsCurvatures(
+      CurvaturesOf(mpu, s.normalized, mpu_options.threads, report(0.5, 0.5)));
   s.surface = std::make_shared<const MpuImplicit>(std::move(mpu));
   rep->t_curvature = Since(t0);
   return s;
@@ -34,7 +96,7 @@ Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<co
 
 Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptions& opt,
                                            uint32_t target_points, EncodeReport* rep) {
-  if (opt.progress) opt.progress("subsampling", 0.3);
+  if (opt.progress) opt.progress("subsampling", kProgressSubsampling);
   auto t0 = Clock::now();
   SubsampleOptions so;
   so.alpha = opt.alpha;  // 0: the subsampler picks alpha from the target
@@ -45,6 +107,12 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
     so.target_points = opt.target_points;
     so.target_ratio = opt.target_points ? 0 : opt.target_ratio;
   }
+  // A ratio is of the input, not of the subset the selection runs on.
+  if (!s.subset.empty() && so.target_ratio > 0 && so.target_points == 0) {
+    so.target_points = static_cast<uint32_t>(std::min<double>(
+        double(s.normalized.size()), std::ceil(so.target_ratio * double(s.input_size))));
+    so.target_ratio = 0;
+  }
   // Points alone in their support are kept (the paper's minimal density):
   // removing them opens holes. The run may then stop above the target, and
   // the report says so.
@@ -53,11 +121,20 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
   // can land a little above it; then the subsampler widens the support so
   // that the count asked for is met.
   so.meet_target = true;
+  if (opt.progress) {
+    so.progress = [&opt](double f) {
+      opt.progress("subsampling",
+                   kProgressSubsampling + (kProgressGeometry - kProgressSubsampling) * f);
+    };
+  }
   CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
   rep->t_subsample = Since(t0);
   rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
                          ? "minimal-density" : "target";
   rep->sigma_subsample = s.transform.InvertLength(sr.sigma);
+  if (!s.subset.empty()) {
+    for (uint32_t& i : sr.kept) i = s.subset[i];  // ascending stays ascending
+  }
   return std::move(sr.kept);
 }
 

@@ -31,7 +31,8 @@ struct Probe {
 
 // What one count search needs; shared by the searches at each bit depth.
 struct SearchContext {
-  std::span<const Vec3> positions, normals;
+  std::span<const Vec3> positions, normals;  // screened (ScreenInput)
+  double psnr_peak = 0;
   const Selection* selection = nullptr;  // null for a one-point input
   EncodeReport base;                     // curvature timings
   double target_psnr_db = 0;
@@ -59,7 +60,8 @@ Result<Probe> SearchCount(SearchContext& ctx, const EncodeOptions& opt) {
     } else {
       CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*ctx.selection, opt, uint32_t(n), &rep));
     }
-    CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep, ctx.selection));
+    CSRBF_ASSIGN_OR_RETURN(Bytes file, EncodeKept(positions, normals, kept, opt, &rep,
+                                                  ctx.selection, ctx.psnr_peak));
     rep.stop_reason = "target-search";
     return Probe{n, std::move(file), rep};
   };
@@ -138,15 +140,20 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   opt.progress = nullptr;  // per-probe stages would make the bar jump back
 
   SearchContext ctx;
-  ctx.positions = positions;
-  ctx.normals = normals;
+  const ScreenedInput in = ScreenInput(positions, normals, options, &ctx.base);
+  ctx.positions = in.positions;
+  ctx.normals = in.normals;
+  ctx.psnr_peak = in.psnr_peak;
   ctx.target_psnr_db = target_psnr_db;
   ctx.target_bytes = target_bytes;
   ctx.progress = options.progress;
-  if (ctx.progress) ctx.progress("curvature", 0.0);
+  if (ctx.progress) ctx.progress("curvature", kProgressCurvature);
   std::optional<Selection> selection;
-  if (positions.size() > 1) {
-    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(positions, normals, opt, &ctx.base));
+  if (in.positions.size() > 1) {
+    // Every count may be probed: the selection sees the whole input unless
+    // told otherwise.
+    CSRBF_ASSIGN_OR_RETURN(Selection s, PrepareSelection(in.positions, in.normals, opt, &ctx.base,
+                                                         opt.selection_points));
     selection = std::move(s);
     ctx.selection = &*selection;
   }
@@ -187,10 +194,11 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
     std::snprintf(m, sizeof m,
                   "target search: %zu of %zu points, %d-bit positions, %d-bit normals "
                   "(%d probes over %zu bit depths): %.2f dB, %zu bytes",
-                  best->n, positions.size(), best_depth.first, best_depth.second, ctx.probes,
+                  best->n, in.positions.size(), best_depth.first, best_depth.second, ctx.probes,
                   depths.size(), best->rep.psnr_db, best->file.size());
     *choice = m;
   }
+  best->rep.input_points = uint32_t(positions.size());
   if (report) *report = best->rep;
   if (ctx.progress) ctx.progress("done", 1.0);
   return std::move(best->file);

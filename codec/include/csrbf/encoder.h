@@ -38,7 +38,37 @@ struct EncodeOptions {
   uint32_t target_points = 0;  // keep this many (0 = not set)
   double target_ratio = 0;     // keep this fraction of the input (0 = not set)
   bool min_density = false;    // subsample until the paper's minimal density
-  // With none set, the encoder keeps every input point.
+  // With none set: keep min(n, default_points) points, so that the fit's
+  // time and memory stay bounded on any input (0 = keep every point, the
+  // former default: 1.5M points ran past 9 minutes at 5.8 GB). 50,000 by
+  // measurement (README "Default point count"): every shared model but igea
+  // keeps all its points; igea (134k) keeps 50k at 86.6 dB in 273 KB, 3.7 s
+  // CPU, 222 MB (all 134k: 89.8 dB, 681 KB, 4.4 s, 494 MB), and a 2M-point
+  // input takes 50k in bounded time and memory (BENCHMARKS.md, Scaling).
+  uint32_t default_points = 50000;
+
+  // --- Input screening (the report says what was found and done) ---
+  // Gross outliers (codec/encode/outliers.h: points outside robust fences
+  // and not connected to the data) are left out of everything: bounding
+  // box, grid, fit and PSNR. Kept (false), they are encoded as given and
+  // the report warns; the PSNR peak is the inliers' diagonal either way.
+  bool remove_outliers = true;
+  // Normals that clearly point inward (codec/encode/orientation.h: the
+  // extreme points' normals face the inside) are flipped before encoding,
+  // so that the function is positive outside. false: encoded as given (the
+  // report still says they look inverted).
+  bool fix_inverted_normals = true;
+
+  // --- Large inputs ---
+  // Curvature and subsampling see at most this many input points, a
+  // deterministic uniform random subset when the input is larger; the fit,
+  // quantization and PSNR still use every point. 0 = automatic:
+  // max(200,000, 16 x the count asked for), the whole input for
+  // min_density. The MPU fit is most of a large encode (64 s CPU of 75 on
+  // 2M points), and a count far below the input needs only a denser set to
+  // choose from, not every point (README "Large inputs", with the PSNR
+  // measured with and without it).
+  uint32_t selection_points = 0;
 
   // --- Subsampling (paper eq. 9); lengths are relative to the model ---
   double alpha = 0;               // subsampling support factor; 0 = chosen from the target
@@ -90,18 +120,33 @@ struct EncodeOptions {
   // --- Reporting ---
   bool measure_quality = true;    // PSNR of the decoded function against the input
   std::string meta;               // extra `meta` chunk text (key=value lines)
-  // Called at the start of each stage with its name and the fraction of the
-  // work done so far (0..1). May be empty. Called from the encoding thread.
+  // Called with a stage's name and the fraction of the whole encode done so
+  // far (0..1, non-decreasing): at the start of each stage, in the order
+  // "screening", "curvature", "subsampling", "geometry", "fit",
+  // "coefficients", "quality", "done" (the selection stages only when the
+  // encoder subsamples, quality only with measure_quality), and during the
+  // long ones (curvature, subsampling: about every 1% of their work) with
+  // the same name again. May be empty. Called from the encoding thread.
   std::function<void(const char* stage, double fraction)> progress;
 };
 
 // What Encode did, for --json and reports. Keys match spec'd JSON names.
 struct EncodeReport {
-  uint32_t input_points = 0;
+  uint32_t input_points = 0;       // as given, outliers included
+  // Input screening (EncodeOptions::remove_outliers, fix_inverted_normals).
+  uint32_t outliers = 0;           // gross outliers found
+  bool outliers_removed = false;   // true: left out of the encode; false with outliers > 0: kept
+  double outlier_distance = 0;     // the farthest one's distance beyond the data's fences, model units
+  double normal_orientation = 0;   // outward score in [-1, 1] (orientation.h); <= -0.4: inverted
+  bool normals_inverted = false;   // the score says inverted
+  bool normals_flipped = false;    // ... and the encoder flipped them
+  uint32_t selection_points = 0;   // points curvature and subsampling saw (0: none ran)
   uint32_t kept_points = 0;        // after subsampling
   uint32_t merged_points = 0;      // kept points merged because they quantized to one cell
   uint32_t points = 0;             // N written
-  std::string stop_reason;         // "target", "minimal-density", "all-points"
+  // "target", "default" (default_points reached), "minimal-density",
+  // "all-points"
+  std::string stop_reason;
   double sigma_subsample = 0;      // model units
   double sigma = 0;                // reconstruction support, model units
   double delta = 0;
@@ -109,15 +154,17 @@ struct EncodeReport {
   uint32_t smoothed_points = 0;    // kept points moved onto the MPU surface (smooth_centers)
   uint64_t file_bytes = 0;
   uint64_t position_bytes = 0, normal_bytes = 0, halving_bytes = 0, coefficient_bytes = 0;
-  // Quality of the decoded function against the input points (spec'd in fit/implicit/psnr.h).
+  // Quality of the decoded function against the input points (spec'd in
+  // fit/implicit/psnr.h), outliers left out when removed; the peak is the
+  // bounding-box diagonal of the points that are not outliers.
   double psnr_db = 0;
   double psnr_between_centers_db = 0;
   uint64_t holes = 0;
   double fit_relative_residual = 0;
   std::string solver;
   // Seconds per stage.
-  double t_curvature = 0, t_subsample = 0, t_geometry = 0, t_fit = 0, t_coefficients = 0,
-         t_quality = 0, t_total = 0;
+  double t_screening = 0, t_curvature = 0, t_subsample = 0, t_geometry = 0, t_fit = 0,
+         t_coefficients = 0, t_quality = 0, t_total = 0;
 };
 
 // Encodes positions with their unit normals (same length, N >= 1, all finite,
