@@ -23,7 +23,10 @@ INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
 faces, else estimated), - for standard input, or a built-in shape
 (builtin:torus, builtin:sphere). OUTPUT may be - for standard output.
 
-How many points to keep (default: all of them):
+How many points to keep (default: every point of an input of up to 50,000
+points, 50,000 of a larger one: the fit's time and memory grow with the
+points kept; 50,000 keep igea (134k points) at 86.6 dB in 273 KB, where all
+of them take 681 KB for 89.8 dB; README "Default point count"):
   --points N          keep N points
   --ratio R           keep the fraction R (0 < R <= 1) of the input
   --min-density       subsample until every support holds only its own point
@@ -49,6 +52,13 @@ Subsampling and reconstruction:
                       1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
 
+Input checks (what was found and done is printed, and in --json):
+  --keep-outliers     encode gross outliers (points far outside the rest of
+                      the data and not connected to it) instead of leaving
+                      them out; they then set the bounding box and the grid
+  --keep-normals      encode normals that point inward as given instead of
+                      flipping them (an inside-out surface)
+
 Coding:
   --pos-bits V        bits per axis for positions, 1..24 (default 12)
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
@@ -66,7 +76,8 @@ Coding:
 Output:
   -f, --force         overwrite OUTPUT if it exists
   -q, --quiet         print nothing but errors
-  -v, --verbose       print the stages and their timings
+  -v, --verbose       print each stage as it starts (one line, also when
+                      stderr is not a terminal) and the timings
   --json              print the run's figures as one JSON object on stdout
                       (with -o -, the JSON goes to stderr)
   -h, --help          this help
@@ -147,6 +158,12 @@ int Run(int argc, char** argv) {
       opt.alpha = args.Number(0.05, 100);
     } else if (a == "--beta") {
       opt.beta = args.Number(0.05, 100);
+    } else if (a == "--keep-outliers") {
+      args.NoValue();
+      opt.remove_outliers = false;
+    } else if (a == "--keep-normals") {
+      args.NoValue();
+      opt.fix_inverted_normals = false;
     } else if (a == "--no-smooth") {
       args.NoValue();
       opt.smooth_centers = opt.smooth_normals = false;
@@ -196,7 +213,7 @@ int Run(int argc, char** argv) {
   if (Status s = CheckWritable(output, force); !s.ok()) return Fail("csrbf-enc", s);
   InstallInterruptCleanup();
   FILE* info = output == "-" ? stderr : stdout;
-  Progress progress(!quiet && StderrIsTerminal());
+  Progress progress(Progress::ModeFor(quiet, verbose, StderrIsTerminal()), "csrbf-enc");
   opt.progress = progress.Callback();
 
   auto cloud = LoadPointCloud(input);
@@ -215,6 +232,9 @@ int Run(int argc, char** argv) {
   progress.Clear();
   if (!file.ok()) return Fail("csrbf-enc", file.status().WithContext(input));
   if (Status s = WriteOutput(output, *file, force); !s.ok()) return Fail("csrbf-enc", s);
+  if (!quiet)
+    for (const std::string& w : ScreeningWarnings(rep))
+      std::fprintf(stderr, "csrbf-enc: warning: %s\n", w.c_str());
 
   if (json) {
     std::fputs(EncodeReportJson(rep, opt).c_str(), info);

@@ -1,5 +1,7 @@
 #include "tools/common/encode_report.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "csrbf/container.h"
@@ -12,6 +14,13 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(kFormatMinor));
   j.Field("kernel", KernelName(opt.kernel));
   j.Field("input_points", r.input_points);
+  j.Field("outliers", r.outliers);
+  j.Field("outliers_removed", r.outliers_removed);
+  j.Field("outlier_distance", r.outlier_distance);
+  j.Field("normal_orientation", r.normal_orientation);
+  j.Field("normals_inverted", r.normals_inverted);
+  j.Field("normals_flipped", r.normals_flipped);
+  j.Field("selection_points", r.selection_points);
   j.Field("kept_points", r.kept_points);
   j.Field("merged_points", r.merged_points);
   j.Field("smoothed_points", r.smoothed_points);
@@ -48,6 +57,7 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("fit_relative_residual", r.fit_relative_residual);
   j.Field("solver", r.solver);
   j.BeginObject("seconds");
+  j.Field("screening", r.t_screening);
   j.Field("curvature", r.t_curvature);
   j.Field("subsample", r.t_subsample);
   j.Field("geometry", r.t_geometry);
@@ -79,16 +89,66 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
     std::fprintf(out, "  PSNR between centers %.2f dB; sigma %.6g, delta %.6g; solver %s, residual %.2g\n",
                  r.psnr_between_centers_db, r.sigma, r.delta, r.solver.c_str(), r.fit_relative_residual);
     std::fprintf(out,
-                 "  seconds: curvature %.3f, subsample %.3f, geometry %.3f, fit %.3f, "
-                 "coefficients %.3f, quality %.3f, total %.3f\n",
-                 r.t_curvature, r.t_subsample, r.t_geometry, r.t_fit, r.t_coefficients, r.t_quality,
+                 "  seconds: screening %.3f, curvature %.3f, subsample %.3f, geometry %.3f, "
+                 "fit %.3f, coefficients %.3f, quality %.3f, total %.3f\n",
+                 r.t_screening, r.t_curvature, r.t_subsample, r.t_geometry, r.t_fit, r.t_coefficients, r.t_quality,
                  r.t_total);
   }
 }
 
+std::vector<std::string> ScreeningWarnings(const EncodeReport& r) {
+  std::vector<std::string> w;
+  char m[320];
+  if (r.outliers > 0 && r.outliers_removed) {
+    std::snprintf(m, sizeof m,
+                  "removed %u gross outlier%s (far outside the rest of the data and not "
+                  "connected to it, the farthest %.3g beyond it); --keep-outliers keeps them",
+                  r.outliers, r.outliers == 1 ? "" : "s", r.outlier_distance);
+    w.push_back(m);
+  } else if (r.outliers > 0) {
+    std::snprintf(m, sizeof m,
+                  "kept %u gross outlier%s (--keep-outliers), the farthest %.3g beyond the data: "
+                  "they set the bounding box and the quantization grid, so the model loses "
+                  "its detail",
+                  r.outliers, r.outliers == 1 ? "" : "s", r.outlier_distance);
+    w.push_back(m);
+  }
+  if (r.normals_flipped) {
+    std::snprintf(m, sizeof m,
+                  "the normals point inward (orientation score %.2f); flipped them so that the "
+                  "surface faces out; --keep-normals encodes them as given",
+                  r.normal_orientation);
+    w.push_back(m);
+  } else if (r.normals_inverted) {
+    std::snprintf(m, sizeof m,
+                  "the normals point inward (orientation score %.2f) and were kept as given "
+                  "(--keep-normals): the surface is inside out",
+                  r.normal_orientation);
+    w.push_back(m);
+  }
+  return w;
+}
+
+Progress::Mode Progress::ModeFor(bool quiet, bool verbose, bool terminal) {
+  if (quiet) return Mode::kOff;
+  if (verbose) return Mode::kLines;
+  return terminal ? Mode::kBar : Mode::kOff;
+}
+
 std::function<void(const char*, double)> Progress::Callback() {
-  if (!enabled_) return nullptr;
+  if (mode_ == Mode::kOff) return nullptr;
+  start_ = std::chrono::steady_clock::now();
   return [this](const char* stage, double fraction) {
+    if (mode_ == Mode::kLines) {
+      // One line per stage, when it starts, whatever is behind stderr.
+      if (stage_ == stage) return;
+      stage_ = stage;
+      const double t =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::fprintf(stderr, "%s: [%6.1f s] %s\n", tool_, t, stage);
+      std::fflush(stderr);
+      return;
+    }
     const int width = 30;
     int filled = int(std::lround(std::clamp(fraction, 0.0, 1.0) * width));
     std::fprintf(stderr, "\r[%.*s%*s] %3d%% %-24s", filled, "==============================",
