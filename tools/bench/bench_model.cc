@@ -64,14 +64,18 @@ Result<Model> MakeModel(std::string name, std::string spec, std::vector<Vec3> po
   return m;
 }
 
-Result<Model> LoadModel(const std::string& spec) {
-  CSRBF_ASSIGN_OR_RETURN(tools::InputCloud c, tools::LoadPointCloud(spec));
+std::string ModelName(const std::string& spec) {
   std::string name = spec;
   const size_t slash = name.find_last_of("/:");
   if (slash != std::string::npos) name = name.substr(slash + 1);
   if (name.size() > 4 && name.compare(name.size() - 4, 4, ".ply") == 0)
     name = name.substr(0, name.size() - 4);
-  return MakeModel(name, spec, std::move(c.positions), std::move(c.normals));
+  return name;
+}
+
+Result<Model> LoadModel(const std::string& spec) {
+  CSRBF_ASSIGN_OR_RETURN(tools::InputCloud c, tools::LoadPointCloud(spec));
+  return MakeModel(ModelName(spec), spec, std::move(c.positions), std::move(c.normals));
 }
 
 Result<Ladder> MakeLadder(const Model& m, double alpha, uint32_t min_count) {

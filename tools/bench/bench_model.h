@@ -40,6 +40,9 @@ struct Model {
 // Builds a Model (computes the curvatures; `positions` and `normals` are moved in).
 Result<Model> MakeModel(std::string name, std::string spec, std::vector<Vec3> positions,
                         std::vector<Vec3> normals);
+// The short label of a model spec: the file name without folder and .ply,
+// or the part after "builtin:".
+std::string ModelName(const std::string& spec);
 // Loads a PLY path or builtin:NAME (tools/common/ply_input.h) and builds it.
 Result<Model> LoadModel(const std::string& spec);
 

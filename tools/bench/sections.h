@@ -43,11 +43,19 @@ Status RunTimings(const Model& m, const BenchConfig& c, Report* r);
 Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r);
 Status RunRenders(const Model& m, const std::string& mesh_path, const BenchConfig& c, Report* r);
 Status RunScaling(const BenchConfig& c, Report* r);
+// Not per model: every model spec in one table (encoder_defaults.cc).
+Status RunEncoderDefaults(const std::vector<std::string>& specs, const BenchConfig& c,
+                          Report* r);
 
-// The hidden child mode of the scaling section: encodes a generated torus of
-// n points to `percent` % and prints one line of figures on stdout. Returns
-// the exit code.
-int RunScalingChild(uint64_t n, int percent);
+// The hidden child mode of the scaling section: encodes a generated noisy
+// torus of n points to `count` ("1%", "10%", a point count, or "default")
+// and prints one line of figures on stdout. Returns the exit code.
+int RunScalingChild(uint64_t n, const std::string& count);
+// The hidden child mode of the defaults section: encodes the model `spec`
+// (a PLY path, builtin:NAME or generated:torus-N) with the default options,
+// as given, with inverted normals or with outliers added (`variant`:
+// as-given, inverted, outliers), and prints one line of figures.
+int RunDefaultsChild(const std::string& spec, const std::string& variant);
 
 }  // namespace csrbf::bench
 

@@ -15,6 +15,7 @@ struct ProcessResult {
   int exit_code = -1;       // -1 when killed by a signal
   double seconds = 0;       // wall clock, fork to reap
   long max_rss_kb = 0;      // the child's peak RSS
+  double cpu_seconds = 0;   // the child's user + system CPU time
   std::string output;       // stdout (when captured)
 };
 

@@ -16,9 +16,10 @@
 //                                    speed change means the same run
 //
 // One size of the scaling run alone (the encoder on N generated torus points
-// to PCT %; prints the scaling section's raw line of stage times, see
-// tools/bench/scaling.cc; peak RSS with /usr/bin/time -v):
-//   csrbf-bench --scaling-child N PCT
+// to COUNT: 1%, 10%, a point count or default; prints the scaling section's
+// raw line of stage times, see tools/bench/scaling.cc; peak RSS with
+// /usr/bin/time -v):
+//   csrbf-bench --scaling-child N COUNT
 //
 // The fit follows the reference figures: Wendland C2, sigma = 2 x mean
 // distance to the 10th nearest neighbour of the subset (beta = 1.5 with
