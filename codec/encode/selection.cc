@@ -31,10 +31,10 @@ std::vector<uint32_t> UniformSubset(size_t n, size_t count) {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   };
+  // Integer draws keep the count exact: once the indices left are as many
+  // as are needed, every one is taken. (The modulo's bias is below 2^-32.)
   for (size_t i = 0; i < n && out.size() < count; ++i) {
-    const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;  // [0, 1)
-    if (u * static_cast<double>(n - i) < static_cast<double>(count - out.size()))
-      out.push_back(static_cast<uint32_t>(i));
+    if (next() % (n - i) < count - out.size()) out.push_back(static_cast<uint32_t>(i));
   }
   return out;
 }

@@ -117,7 +117,9 @@ Status RunEncoderDefaults(const std::vector<std::string>& specs, const BenchConf
   r->Text("Variants: `as-given` is the model as csrbf-enc reads it; `inverted` has every "
           "normal negated; `outliers` has three points added at 10, 10^3 and 10^30 "
           "bounding-box diagonals from the model. Screening should find the inverted normals "
-          "and the outliers and give the as-given file again (same_file_as_given). "
+          "and the outliers and give the as-given file again (same_file_as_given); a flat model "
+          "scores 0 (a sheet has no inside) and keeps its normals as given, so its inverted "
+          "variant is a different file. "
           "normal_orientation is the outward score of codec/encode/orientation.h (flipped at "
           "<= -0.4). encode_s is the encoder's wall time (PSNR measurement included), cpu_s "
           "and peak_rss_MB the child's, PLY reading included. " + notes);

@@ -61,12 +61,13 @@ struct EncodeOptions {
 
   // --- Large inputs ---
   // Curvature and subsampling see at most this many input points, a
-  // deterministic uniform random subset when the input is larger; the fit,
-  // quantization and PSNR still use every point. 0 = automatic:
+  // deterministic uniform random subset when the input is larger: the kept
+  // points are chosen among them (and smoothed onto their MPU surface); the
+  // PSNR is still measured against every input point. 0 = automatic:
   // max(200,000, 16 x the count asked for), the whole input for
-  // min_density. The MPU fit is most of a large encode (64 s CPU of 75 on
-  // 2M points), and a count far below the input needs only a denser set to
-  // choose from, not every point (README "Large inputs", with the PSNR
+  // min_density. On every point of a 2M-point input the MPU fit took 64 s
+  // CPU and subsampling 11 s, while a count far below the input needs only
+  // a denser set to choose from (README "Large inputs", with the PSNR
   // measured with and without it).
   uint32_t selection_points = 0;
 
@@ -77,7 +78,8 @@ struct EncodeOptions {
 
   // --- Denoising the kept points (encoder only; the file is unchanged in kind) ---
   // smooth_centers: move each kept point onto the MPU implicit fitted to ALL
-  // input points (the curvature stage's; two Newton steps along its gradient,
+  // input points (those the selection saw: selection_points; the curvature
+  // stage's; two Newton steps along its gradient,
   // a point that would move more than 1% of the bounding-box diagonal stays
   // put); smooth_normals: take the kept point's normal from that implicit's
   // gradient. Then quantize as usual: the file stores ordinary centers and the
