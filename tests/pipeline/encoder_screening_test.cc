@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codec/encode/orientation.h"
@@ -72,8 +73,26 @@ std::string SharedData(const char* name) {
   return std::string(CSRBF_SHARED_DATA_DIR) + "/" + name;
 }
 
-const char* const kSharedModels[] = {"bunny.ply", "igea.ply",   "beetle-alt.ply", "alligator.ply",
-                                     "cow.ply",   "spot.ply",   "teapot.ply"};
+// The shared models that are present, as csrbf-enc reads them.
+std::vector<std::pair<std::string, tools::InputCloud>> SharedModels() {
+  std::vector<std::pair<std::string, tools::InputCloud>> out;
+  for (const char* name : {"bunny.ply", "igea.ply", "beetle-alt.ply", "alligator.ply", "cow.ply",
+                           "spot.ply", "teapot.ply"}) {
+    if (!std::filesystem::exists(SharedData(name))) continue;
+    auto c = tools::LoadPointCloud(SharedData(name));
+    EXPECT_TRUE(c.ok()) << name << ": " << c.status().ToString();
+    if (c.ok()) out.emplace_back(name, std::move(c).value());
+  }
+  return out;
+}
+
+// A flat square grid of side*side points spaced 0.1 apart at z = 0.
+Cloud Plate(int side) {
+  Cloud c;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) c.Add({i * 0.1, j * 0.1, 0}, {0, 0, 1});
+  return c;
+}
 
 TEST(GrossOutliers, OneStrayPointIsFoundAtEveryFarDistance) {
   for (double far : {5.0, 10.0, 100.0, 1e6, 1e30, 1e300}) {
@@ -122,10 +141,7 @@ TEST(GrossOutliers, CleanShapesWithThinFlatOrDistantPartsLoseNothing) {
   }
   {
     // A flat plate (zero thickness: the isotropic scale keeps it inside).
-    Cloud c;
-    for (int i = 0; i < 60; ++i)
-      for (int j = 0; j < 60; ++j) c.Add({i * 0.1, j * 0.1, 0}, {0, 0, 1});
-    EXPECT_TRUE(FindGrossOutliers(c.p).outliers.empty());
+    EXPECT_TRUE(FindGrossOutliers(Plate(60).p).outliers.empty());
   }
   {
     // Two objects far apart, 80% and 20%: the small one is a part, not
@@ -147,18 +163,14 @@ TEST(GrossOutliers, CleanShapesWithThinFlatOrDistantPartsLoseNothing) {
 }
 
 TEST(GrossOutliers, SharedModelsLoseNoPoint) {
-  int seen = 0;
-  for (const char* name : kSharedModels) {
-    if (!std::filesystem::exists(SharedData(name))) continue;
-    ++seen;
-    auto c = tools::LoadPointCloud(SharedData(name));
-    ASSERT_TRUE(c.ok()) << name;
-    const auto scan = FindGrossOutliers(c->positions);
+  const auto models = SharedModels();
+  if (models.empty()) GTEST_SKIP() << "no ../shared/data";
+  for (const auto& [name, c] : models) {
+    const auto scan = FindGrossOutliers(c.positions);
     EXPECT_TRUE(scan.outliers.empty()) << name << ": " << scan.outliers.size();
     // Not even close: every point is inside the fences.
     EXPECT_EQ(scan.candidates, 0u) << name;
   }
-  if (seen == 0) GTEST_SKIP() << "no ../shared/data";
 }
 
 TEST(GrossOutliers, EncodeLeavesThemOutAndSaysSo) {
@@ -216,31 +228,25 @@ TEST(NormalOrientation, InvertedNormalsScoreNegativeOutwardPositive) {
     EXPECT_LE(in, kInvertedScore) << k.name;
   }
   // A flat sheet has no outside: score 0 either way, nothing flipped.
-  Cloud plate;
-  for (int i = 0; i < 40; ++i)
-    for (int j = 0; j < 40; ++j) plate.Add({i * 0.1, j * 0.1, 0}, {0, 0, 1});
+  const Cloud plate = Plate(40);
   EXPECT_NEAR(OutwardScore(plate.p, plate.n), 0.0, 1e-12);
 }
 
 TEST(NormalOrientation, SharedModelsFaceOutAndFlippedOnesAreFound) {
-  int seen = 0;
-  for (const char* name : kSharedModels) {
-    if (!std::filesystem::exists(SharedData(name))) continue;
-    ++seen;
-    auto c = tools::LoadPointCloud(SharedData(name));
-    ASSERT_TRUE(c.ok()) << name;
-    const double out = OutwardScore(c->positions, c->normals);
-    const double in = OutwardScore(c->positions, Negated(c->normals));
+  const auto models = SharedModels();
+  if (models.empty()) GTEST_SKIP() << "no ../shared/data";
+  for (const auto& [name, c] : models) {
+    const double out = OutwardScore(c.positions, c.normals);
+    const double in = OutwardScore(c.positions, Negated(c.normals));
     EXPECT_GT(out, kInvertedScore) << name;
     // The alligator is flat (z = 0): no side to face, score 0.
-    if (std::string(name) == "alligator.ply") {
+    if (name == "alligator.ply") {
       EXPECT_NEAR(out, 0.0, 1e-9);
     } else {
       EXPECT_GT(out, 0.7) << name;
       EXPECT_LE(in, kInvertedScore) << name;
     }
   }
-  if (seen == 0) GTEST_SKIP() << "no ../shared/data";
 }
 
 TEST(NormalOrientation, EncodeFlipsInvertedNormalsUnlessTold) {

@@ -79,6 +79,10 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
                8.0 * r.position_bytes / n, 8.0 * r.normal_bytes / n, 8.0 * r.coefficient_bytes / n);
   if (r.halving_bytes) std::fprintf(out, ", halvings %.2f", 8.0 * r.halving_bytes / n);
   std::fprintf(out, "\n");
+  if (r.stop_reason == "default")
+    std::fprintf(out, "  no count was given: the default keeps at most %u points "
+                      "(--points N or --ratio R to choose)\n",
+                 r.kept_points);
   if (r.merged_points)
     std::fprintf(out, "  %u points shared a quantization cell with another and were merged\n",
                  r.merged_points);
