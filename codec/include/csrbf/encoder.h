@@ -41,10 +41,10 @@ struct EncodeOptions {
   // With none set: keep min(n, default_points) points, so that the fit's
   // time and memory stay bounded on any input (0 = keep every point, the
   // former default: 1.5M points ran past 9 minutes at 5.8 GB). 50,000 by
-  // measurement (README "Default point count"): every shared model but igea
-  // keeps all its points; igea (134k) keeps 50k at 86.6 dB in 273 KB, 3.7 s
-  // CPU, 222 MB (all 134k: 89.8 dB, 681 KB, 4.4 s, 494 MB), and a 2M-point
-  // input takes 50k in bounded time and memory (BENCHMARKS.md, Scaling).
+  // measurement (README "Default point count", BENCHMARKS.md "Encoder
+  // defaults"): every shared model but igea keeps all its points; igea
+  // (134k) keeps 50k at 86.6 dB in 273 KB (all of it: 89.8 dB, 681 KB, 2.2x
+  // the memory), and a 2M-point input 50k in 24 s of CPU and 391 MB.
   uint32_t default_points = 50000;
 
   // --- Input screening (the report says what was found and done) ---
