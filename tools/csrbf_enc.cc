@@ -28,7 +28,11 @@ are read as streams. Vertex properties other than x y z nx ny nz (colours,
 intensity, ...) are not stored; a note on stderr names them. OUTPUT may be -
 for standard output; see "Output" for how files are written.
 
-How many points to keep (default: all of them; give at most one of these):
+How many points to keep (give at most one of these; default: every point of
+an input of up to 50,000 points, 50,000 of a larger one: the fit's time and
+memory grow with the points kept; 50,000 keep igea (134k points) at 86.6 dB
+in 273 KB, where all of them take 681 KB for 89.8 dB; README "Default point
+count"):
   --points N          keep N points
   --ratio R           keep the fraction R (0 < R <= 1) of the input
   --min-density       subsample until every support holds only its own point
@@ -54,6 +58,13 @@ Subsampling and reconstruction:
                       1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
 
+Input checks (what was found and done is printed, and in --json):
+  --keep-outliers     encode gross outliers (points far outside the rest of
+                      the data and not connected to it) instead of leaving
+                      them out; they then set the bounding box and the grid
+  --keep-normals      encode normals that point inward as given instead of
+                      flipping them (an inside-out surface)
+
 Coding:
   --pos-bits V        bits per axis for positions, 1..24 (default 12)
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
@@ -71,7 +82,8 @@ Coding:
 Output:
   -f, --force         replace OUTPUT if it is an existing file
   -q, --quiet         print nothing but errors (and no notes)
-  -v, --verbose       print the stages and their timings
+  -v, --verbose       print each stage as it starts (one line, also when
+                      stderr is not a terminal) and the timings
   --json              print the run's figures as one JSON object on stdout
                       (with -o -, the JSON goes to stderr), including the
                       exact error of the file against the input (see
@@ -168,6 +180,12 @@ int Run(int argc, char** argv) {
       opt.alpha = args.Number(0.05, 100);
     } else if (a == "--beta") {
       opt.beta = args.Number(0.05, 100);
+    } else if (a == "--keep-outliers") {
+      args.NoValue();
+      opt.remove_outliers = false;
+    } else if (a == "--keep-normals") {
+      args.NoValue();
+      opt.fix_inverted_normals = false;
     } else if (a == "--no-smooth") {
       args.NoValue();
       opt.smooth_centers = opt.smooth_normals = false;
@@ -217,7 +235,7 @@ int Run(int argc, char** argv) {
   OutputSet outputs(force);
   if (Status s = outputs.Add(output); !s.ok()) return Fail("csrbf-enc", s);
   FILE* info = outputs.WritesStdout() ? stderr : stdout;
-  Progress progress(!quiet && StderrIsTerminal());
+  Progress progress(Progress::ModeFor(quiet, verbose, StderrIsTerminal()), "csrbf-enc");
   opt.progress = progress.Callback();
 
   auto cloud = LoadPointCloud(input);
@@ -247,6 +265,9 @@ int Run(int argc, char** argv) {
   if (!file.ok()) return Fail("csrbf-enc", file.status().WithContext(input));
   const ByteView contents[] = {*file};
   if (Status s = outputs.Commit(contents); !s.ok()) return Fail("csrbf-enc", s);
+  if (!quiet)
+    for (const std::string& w : ScreeningWarnings(rep))
+      std::fprintf(stderr, "csrbf-enc: warning: %s\n", w.c_str());
 
   if (json) {
     std::fputs(EncodeReportJson(rep, opt).c_str(), info);

@@ -25,10 +25,9 @@
 namespace csrbf {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using encode_internal::Clock;
+using encode_internal::Since;
+using encode_internal::Unit;
 
 Status ValidateInput(std::span<const Vec3> positions, std::span<const Vec3> normals) {
   if (positions.empty()) return Status(ErrorCode::kInvalidArgument, "encoder: the input has no points");
@@ -65,8 +64,6 @@ void BoundingBox(std::span<const Vec3> pts, Vec3* lo, Vec3* extent) {
   for (int k = 0; k < 3; ++k) (*extent)[k] = b[k] - a[k];
 }
 
-Vec3 Unit(const Vec3& n) { return (1.0 / Norm(n)) * n; }
-
 // SmoothKept's largest move, normalized units (bbox diagonal 1): a guard
 // against a stray MPU patch far from the data (where f is an extrapolated
 // quadric); the noise of a scan is orders of magnitude smaller (on the bunny
@@ -93,107 +90,15 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
   return Status::Ok();
 }
 
-Result<Selection> PrepareSelection(std::span<const Vec3> positions, std::span<const Vec3> normals,
-                                   const EncodeOptions& opt, EncodeReport* rep) {
-  // Curvature and eq. 9 run in normalized coordinates (bbox diagonal 1), so
-  // that alpha and epsilon mean the same on every model.
-  Selection s;
-  s.transform = ComputeNormalization(positions);
-  s.normalized = ApplyNormalization(s.transform, positions);
-  std::vector<Vec3> unit(positions.size());
-  for (size_t i = 0; i < unit.size(); ++i) unit[i] = Unit(normals[i]);
-  if (opt.progress) opt.progress("curvature", 0.0);
-  auto t0 = Clock::now();
-  // EstimateCurvatures in two steps, keeping the implicit for SmoothKept.
-  const MpuOptions mpu_options;
-  CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(s.normalized, unit, mpu_options));
-  s.max_curvature = MaxAbsCurvatures(CurvaturesOf(mpu, s.normalized, mpu_options.threads));
-  s.surface = std::make_shared<const MpuImplicit>(std::move(mpu));
-  rep->t_curvature = Since(t0);
-  return s;
-}
-
-Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptions& opt,
-                                           uint32_t target_points, EncodeReport* rep) {
-  if (opt.progress) opt.progress("subsampling", 0.3);
-  auto t0 = Clock::now();
-  SubsampleOptions so;
-  so.alpha = opt.alpha;  // 0: the subsampler picks alpha from the target
-  if (opt.epsilon_relative >= 0) so.epsilon_relative = opt.epsilon_relative;
-  if (target_points > 0) {
-    so.target_points = target_points;
-  } else {
-    so.target_points = opt.target_points;
-    so.target_ratio = opt.target_points ? 0 : opt.target_ratio;
-  }
-  // Points alone in their support are kept (the paper's minimal density):
-  // removing them opens holes. The run may then stop above the target, and
-  // the report says so.
-  so.min_density = true;
-  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
-  // The automatic alpha aims the minimal density just below the target but
-  // can land a little above it; then widen the support (the minimal-density
-  // count falls as 1 / alpha^2) so that the count asked for is met.
-  const uint64_t want = so.target_points ? so.target_points
-                        : uint64_t(std::ceil(so.target_ratio * double(s.normalized.size())));
-  for (int retry = 0; retry < 4 && opt.alpha == 0 && want > 0 && sr.kept.size() > want &&
-                      sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity;
-       ++retry) {
-    so.alpha = sr.alpha * std::sqrt(double(sr.kept.size()) / double(want)) * 1.05;
-    CSRBF_ASSIGN_OR_RETURN(sr, Subsample(s.normalized, s.max_curvature, so));
-  }
-  rep->t_subsample = Since(t0);
-  rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
-                         ? "minimal-density" : "target";
-  rep->sigma_subsample = s.transform.InvertLength(sr.sigma);
-  return std::move(sr.kept);
-}
-
-KeptGeometry SmoothKept(const MpuImplicit& surface, const NormalizeTransform& transform,
-                        std::span<const Vec3> positions, std::span<const Vec3> normals,
-                        std::span<const uint32_t> kept, double max_move, bool positions_too,
-                        bool normals_too) {
-  KeptGeometry g;
-  g.positions.resize(kept.size());
-  g.normals.resize(kept.size());
-  for (size_t i = 0; i < kept.size(); ++i) {
-    const Vec3 p0 = transform.Apply(positions[kept[i]]);
-    const Vec3 n0 = Unit(normals[kept[i]]);
-    g.positions[i] = positions[kept[i]];
-    g.normals[i] = n0;
-    Vec3 q = p0;
-    bool ok = true;
-    for (int step = 0; step < (positions_too ? 2 : 0) && ok; ++step) {
-      const ImplicitJet jet = surface.Evaluate(q);
-      const double g2 = Dot(jet.gradient, jet.gradient);
-      ok = std::fabs(jet.value) < 1e29 && g2 > 0 && std::isfinite(g2);
-      if (ok) q = q - (jet.value / g2) * jet.gradient;
-    }
-    if (!ok || !(Norm(q - p0) <= max_move)) continue;
-    Vec3 n = n0;
-    if (normals_too) {
-      const ImplicitJet jet = surface.Evaluate(q);
-      const double len = Norm(jet.gradient);
-      // The MPU is positive outside, where the input normals point; a
-      // gradient against the input normal means the fit is wrong there.
-      if (!(std::fabs(jet.value) < 1e29 && len > 0 && Dot(jet.gradient, n0) > 0)) continue;
-      n = (1.0 / len) * jet.gradient;
-    }
-    g.positions[i] = transform.Invert(q);
-    g.normals[i] = n;
-    ++g.moved;
-  }
-  return g;
-}
-
 Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> normals,
                          std::span<const uint32_t> kept, const EncodeOptions& opt,
-                         EncodeReport* rep_out, const Selection* selection) {
+                         EncodeReport* rep_out, const Selection* selection,
+                         double psnr_peak) {
   EncodeReport& rep = *rep_out;
   rep.input_points = uint32_t(positions.size());
   rep.kept_points = uint32_t(kept.size());
   // 2. Quantize (spec §5.2, §8.1) and merge points that share a cell.
-  if (opt.progress) opt.progress("geometry", 0.5);
+  if (opt.progress) opt.progress("geometry", kProgressGeometry);
   auto t0 = Clock::now();
   std::vector<Vec3> kept_pos(kept.size()), kept_nrm(kept.size());
   const bool smooth = selection && selection->surface &&
@@ -243,7 +148,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                                                           p_hat, n_in, &n_hat));
   rep.t_geometry = Since(t0);
 
-  if (opt.progress) opt.progress("fit", 0.6);
+  if (opt.progress) opt.progress("fit", kProgressFit);
   // 4. Support, off-surface centers and the fit, all on the decoded geometry.
   t0 = Clock::now();
   auto sigma_rec = RecommendedSupportSize(p_hat);
@@ -270,7 +175,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   rep.solver = fr.solver;
   rep.t_fit = Since(t0);
 
-  if (opt.progress) opt.progress("coefficients", 0.85);
+  if (opt.progress) opt.progress("coefficients", kProgressCoefficients);
   // 5. Coefficients: float32 as stored (spec §10), coded.
   t0 = Clock::now();
   std::vector<float> lambda32(lambda.size());
@@ -320,14 +225,15 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
 
   // 7. Quality of exactly what the decoder will rebuild.
   if (opt.measure_quality) {
-    if (opt.progress) opt.progress("quality", 0.9);
+    if (opt.progress) opt.progress("quality", kProgressQuality);
     t0 = Clock::now();
     CSRBF_ASSIGN_OR_RETURN(Implicit f, Implicit::Create(h.kernel, h.sigma, centers, decoded_lambda));
     // Kept input points became centers (up to quantization): the second PSNR
     // figure leaves them out (fit/implicit/include/csrbf/psnr.h).
     std::vector<uint8_t> is_center(positions.size(), 0);
     for (uint32_t i : kept) is_center[i] = 1;
-    QualityReport q = MeasureQuality(f, positions, BoundingBoxDiagonal(positions), is_center);
+    const double peak = psnr_peak > 0 ? psnr_peak : BoundingBoxDiagonal(positions);
+    QualityReport q = MeasureQuality(f, positions, peak, is_center);
     rep.psnr_db = q.psnr_db;
     rep.psnr_between_centers_db = q.psnr_between_centers_db;
     rep.holes = q.holes;
@@ -344,21 +250,34 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   const auto t_start = Clock::now();
   EncodeReport rep;
   CSRBF_RETURN_IF_ERROR(ValidateEncodeInput(positions, normals, opt));
-  const bool subsample = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  const ScreenedInput in = ScreenInput(positions, normals, opt, &rep);
+  const size_t n = in.positions.size();
+  const bool count_given = opt.target_points > 0 || opt.target_ratio > 0 || opt.min_density;
+  // EncodeOptions::default_points: the count when none is given.
+  const uint32_t default_count =
+      !count_given && opt.default_points > 0 && n > opt.default_points ? opt.default_points : 0;
   std::vector<uint32_t> kept;
   std::optional<Selection> s;  // its MPU surface also smooths the kept points
-  if (subsample && positions.size() > 1 && opt.target_points < positions.size()) {
-    CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(positions, normals, opt, &rep));
-    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, 0, &rep));
+  if ((count_given || default_count > 0) && n > 1 && opt.target_points < n) {
+    const uint64_t target =
+        default_count      ? default_count
+        : opt.target_points ? opt.target_points
+        : opt.target_ratio > 0 ? uint64_t(std::ceil(opt.target_ratio * double(n)))
+                               : 0;
+    CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(in.positions, in.normals, opt, &rep,
+                                               SelectionSize(opt, n, target)));
+    CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, default_count, &rep));
+    if (default_count > 0 && rep.stop_reason == "target") rep.stop_reason = "default";
   } else {
     // Every point kept: nothing to gain from smoothing (the input is the data).
-    kept.resize(positions.size());
+    kept.resize(n);
     std::iota(kept.begin(), kept.end(), 0u);
     rep.stop_reason = "all-points";
   }
-  CSRBF_ASSIGN_OR_RETURN(Bytes out,
-                         EncodeKept(positions, normals, kept, opt, &rep, s ? &*s : nullptr));
-  MeasureExactQuality(out, positions, normals, opt, &rep);
+  CSRBF_ASSIGN_OR_RETURN(Bytes out, EncodeKept(in.positions, in.normals, kept, opt, &rep,
+                                               s ? &*s : nullptr, in.psnr_peak));
+  rep.input_points = uint32_t(positions.size());
+  MeasureExactQuality(out, in, positions.size(), opt, &rep);
   rep.t_total = Since(t_start);
   if (opt.progress) opt.progress("done", 1.0);
   if (report_out) *report_out = rep;

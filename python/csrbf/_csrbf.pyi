@@ -26,6 +26,20 @@ class EncodeReport:
     @property
     def input_points(self) -> int: ...
     @property
+    def outliers(self) -> int: ...
+    @property
+    def outliers_removed(self) -> bool: ...
+    @property
+    def outlier_distance(self) -> float: ...
+    @property
+    def normal_orientation(self) -> float: ...
+    @property
+    def normals_inverted(self) -> bool: ...
+    @property
+    def normals_flipped(self) -> bool: ...
+    @property
+    def selection_points(self) -> int: ...
+    @property
     def kept_points(self) -> int: ...
     @property
     def merged_points(self) -> int: ...
@@ -158,6 +172,8 @@ def encode(
     coefficient_bits: Optional[int] = None,
     ppm_order: Optional[int] = None,
     meta: Optional[str] = None,
+    keep_outliers: bool = False,
+    keep_normals: bool = False,
     measure_quality: bool = True,
     report: Literal[False] = False,
 ) -> bytes:
@@ -184,6 +200,8 @@ def encode(
     coefficient_bits: Optional[int] = None,
     ppm_order: Optional[int] = None,
     meta: Optional[str] = None,
+    keep_outliers: bool = False,
+    keep_normals: bool = False,
     measure_quality: bool = True,
     report: Literal[True],
 ) -> Tuple[bytes, EncodeReport]:

@@ -63,7 +63,7 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
                   std::optional<int> normal_bits, std::optional<std::string> scheme,
                   std::optional<std::string> coefficients, std::optional<int> coefficient_bits,
                   std::optional<int> ppm_order, std::optional<std::string> meta,
-                  bool measure_quality, bool report) {
+                  bool keep_outliers, bool keep_normals, bool measure_quality, bool report) {
   EncodeOptions opt;
   Targets target;
   if (points_kept) {
@@ -121,6 +121,8 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
     opt.coefficients.ppm_order = *ppm_order;
   }
   if (meta) opt.meta = *meta;
+  opt.remove_outliers = !keep_outliers;
+  opt.fix_inverted_normals = !keep_normals;
   opt.measure_quality = measure_quality;
 
   const Vec3Array p = Vec3Array::From(points, "points");
@@ -168,6 +170,20 @@ void RegisterEncode(py::module_& m) {
                            "(the figures of csrbf-enc --json).")
       .def_property_readonly("input_points", Field(&EncodeReport::input_points),
                              "points given to encode")
+      .def_property_readonly("outliers", Field(&EncodeReport::outliers),
+                             "gross outliers found in the input")
+      .def_property_readonly("outliers_removed", Field(&EncodeReport::outliers_removed),
+                             "True: the outliers were left out of the encode")
+      .def_property_readonly("outlier_distance", Field(&EncodeReport::outlier_distance),
+                             "the farthest outlier's distance beyond the data's fences, model units")
+      .def_property_readonly("normal_orientation", Field(&EncodeReport::normal_orientation),
+                             "outward score of the normals in [-1, 1]; <= -0.4 reads as inverted")
+      .def_property_readonly("normals_inverted", Field(&EncodeReport::normals_inverted),
+                             "the normals look inverted (pointing inside)")
+      .def_property_readonly("normals_flipped", Field(&EncodeReport::normals_flipped),
+                             "... and the encoder flipped them")
+      .def_property_readonly("selection_points", Field(&EncodeReport::selection_points),
+                             "input points the curvature and subsampling saw (0: none ran)")
       .def_property_readonly("kept_points", Field(&EncodeReport::kept_points),
                              "points kept by the subsampling")
       .def_property_readonly("merged_points", Field(&EncodeReport::merged_points),
@@ -176,7 +192,8 @@ void RegisterEncode(py::module_& m) {
                              "kept points moved onto the MPU surface")
       .def_property_readonly("points", Field(&EncodeReport::points), "surface points written (N)")
       .def_property_readonly("stop_reason", Field(&EncodeReport::stop_reason),
-                             "'target', 'minimal-density' or 'all-points'")
+                             "'target', 'default' (the default count reached), 'minimal-density' "
+                             "or 'all-points'")
       .def_property_readonly("sigma_subsample", Field(&EncodeReport::sigma_subsample),
                              "subsampling support radius, model units")
       .def_property_readonly("sigma", Field(&EncodeReport::sigma),
@@ -206,12 +223,13 @@ void RegisterEncode(py::module_& m) {
       .def_property_readonly("seconds", [](const EncodeResult& r) {
             const EncodeReport& e = r.report;
             py::dict d;
+            d["screening"] = e.t_screening;
             d["curvature"] = e.t_curvature, d["subsample"] = e.t_subsample;
             d["geometry"] = e.t_geometry, d["fit"] = e.t_fit;
             d["coefficients"] = e.t_coefficients, d["quality"] = e.t_quality;
             d["total"] = e.t_total;
             return d;
-          }, "seconds per stage: curvature, subsample, geometry, fit, coefficients, quality, total")
+          }, "seconds per stage: screening, curvature, subsample, geometry, fit, coefficients, quality, total")
       .def_property_readonly("choice", [](const EncodeResult& r) { return r.choice; },
                              "what target_psnr / target_size chose ('' otherwise)")
       .def("to_dict", [](const EncodeResult& r) {
@@ -233,6 +251,7 @@ void RegisterEncode(py::module_& m) {
         py::arg("normal_bits") = py::none(), py::arg("scheme") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("coefficient_bits") = py::none(),
         py::arg("ppm_order") = py::none(), py::arg("meta") = py::none(),
+        py::arg("keep_outliers") = false, py::arg("keep_normals") = false,
         py::arg("measure_quality") = true, py::arg("report") = false,
         R"(Encode a point set with normals into the bytes of a .csrbf file.
 
@@ -246,7 +265,7 @@ The options are csrbf-enc's, with its defaults when left at None:
   min_density subsample to the minimal density   (--min-density)
   target_psnr the smallest file whose PSNR reaches this many dB (--target-psnr)
   target_size the best PSNR whose file fits in this many bytes (--target-size)
-              With none of the five, every point is kept.
+              With none of the five, min(n, 50,000) points are kept.
   alpha       subsampling support factor (default: chosen from the target)
   epsilon     curvature weight as a multiple of the median curvature (100)
   beta        reconstruction support factor (1.5)
@@ -260,6 +279,10 @@ The options are csrbf-enc's, with its defaults when left at None:
               'lossless-ppm' | 'lossless-zstd'; coefficient_bits for the
               lossy modes, ppm_order (0..8) for lossless-ppm
   meta        text stored in the file's meta chunk (key=value lines)
+  keep_outliers  encode gross outliers as given instead of leaving them
+              out (False; --keep-outliers; the report counts them either way)
+  keep_normals   keep normals that point inward instead of flipping them
+              (False; --keep-normals)
   measure_quality  measure the PSNR of the result (True)
   report      also return an EncodeReport: (bytes, report)
 

@@ -52,6 +52,21 @@ def test_same_bytes_as_csrbf_enc(tools, torus_ply, tmp_path, cli_options, keywor
     assert csrbf.encode(cloud.points, cloud.normals, **keywords) == expected
 
 
+@pytest.mark.parametrize("cli_options,keywords", [
+    ([], dict()),
+    (["--keep-outliers", "--keep-normals"], dict(keep_outliers=True, keep_normals=True)),
+])
+def test_same_bytes_after_screening(tools, tmp_path, cli_options, keywords):
+    p, n = torus(2000)
+    p = np.vstack([p, [[50.0, 50.0, 0.0]]])
+    n = -np.vstack([n, [[0.0, 0.0, 1.0]]])
+    source = tmp_path / "screened.ply"
+    csrbf.write_ply(source, p, n)
+    cloud = csrbf.read_ply(source)
+    expected = cli_encode(tools, source, tmp_path / "cli.csrbf", ["--points", "400", *cli_options])
+    assert csrbf.encode(cloud.points, cloud.normals, points_kept=400, **keywords) == expected
+
+
 def test_same_bytes_with_estimated_normals(tools, tmp_path):
     p, _ = sphere(1200)
     path = tmp_path / "bare.ply"

@@ -143,6 +143,26 @@ def test_report_matches_the_cli_json_keys():
     assert report.kept_points == 200 and report.stop_reason == "target"
 
 
+def test_screening_removes_an_outlier_and_flips_inward_normals():
+    p, n = sphere(1500)
+    p = np.vstack([p, [[40.0, 0.0, 0.0]]])
+    n = -np.vstack([n, [[1.0, 0.0, 0.0]]])  # every normal points inside
+    _, screened = csrbf.encode(p, n, points_kept=300, report=True)
+    assert screened.outliers == 1 and screened.outliers_removed
+    assert screened.outlier_distance > 30
+    assert screened.normals_inverted and screened.normals_flipped
+    assert screened.normal_orientation <= -0.4
+    assert screened.to_dict()["seconds"] == screened.seconds
+
+    data, kept = csrbf.encode(p, n, points_kept=300, keep_outliers=True, keep_normals=True,
+                              report=True)
+    assert kept.outliers == 1 and not kept.outliers_removed
+    assert kept.normals_inverted and not kept.normals_flipped
+    # Kept as given: the decoded normals still point inside.
+    d = csrbf.decode(data)
+    assert (np.sum(d.normals * d.points, axis=1) < 0).mean() > 0.95
+
+
 def test_evaluate_shapes_and_threads(sphere_decoded):
     d = sphere_decoded
     grid = np.stack(np.meshgrid(*[np.linspace(-1.2, 1.2, 20)] * 3, indexing="ij"), axis=-1)
