@@ -20,6 +20,7 @@ option(CSRBF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 # Under emcmake: only the decoder modules, as csrbf.js + csrbf.wasm and the
 # viewer page (wasm/, web/; scripts/build-web.sh).
 option(CSRBF_WASM "Build the WebAssembly decoder and the viewer page instead (needs emcmake)" OFF)
+option(CSRBF_PYTHON "Build the Python module csrbf (python/; needs pybind11-dev)" OFF)
 
 # Determinism (spec §5.1): the decoder must rebuild the encoder's floats bit for
 # bit, so no contraction of a*b+c into FMA and no fast-math anywhere.
@@ -130,6 +131,9 @@ endif()
 if(CSRBF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CSRBF_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(wasm)  # natively: the benchmark that times the module's C++ side

@@ -29,8 +29,9 @@ using namespace csrbf;
 using namespace csrbf::bench;
 
 constexpr char kTool[] = "csrbf-bench";
-const char* const kSections[] = {"kernels", "cost",    "subsamplers", "rate",   "timings",
-                                 "coefficients", "renders", "scaling", "corpus", "rd"};
+const char* const kSections[] = {"kernels",  "cost",         "subsamplers", "rate",
+                                 "timings",  "coefficients", "renders",     "scaling",
+                                 "defaults", "corpus",       "rd"};
 
 void Help() {
   std::printf(
@@ -43,10 +44,12 @@ void Help() {
       "  -o DIR              output directory (created)\n"
       "  --quick             a reduced run on a small generated model (< 1 minute)\n"
       "  --only LIST         comma-separated sections: kernels, cost, subsamplers,\n"
-      "                      rate, timings, coefficients, renders, scaling (these\n"
-      "                      on the MODEL arguments), corpus, rd (these on the\n"
-      "                      corpus: every PLY in --data plus the generated shapes\n"
-      "                      adaptive, thin, cad, noisy, open, far)\n"
+      "                      rate, timings, coefficients, renders, scaling and\n"
+      "                      defaults (the encoder's defaults and input screening,\n"
+      "                      one table over every MODEL) run on the MODEL\n"
+      "                      arguments; corpus and rd on the corpus: every PLY in\n"
+      "                      --data plus the generated shapes adaptive, thin, cad,\n"
+      "                      noisy, open, far\n"
       "  --data DIR          the corpus's PLY folder (default $CSRBF_SHARED_DATA_DIR,\n"
       "                      else ../shared/data)\n"
       "  --models LIST       comma-separated corpus model names (default: all)\n"
@@ -144,9 +147,12 @@ int main(int argc, char** argv) {
           args.Usage("bad corpus size '" + s + "' (a point count, or a fraction below 1)");
         corpus.sizes.push_back(v);
       }
+    } else if (a == "--defaults-child") {  // hidden: one defaults measurement
+      const std::string spec = args.Value();
+      return RunDefaultsChild(spec, args.Value());
     } else if (a == "--scaling-child") {  // hidden: one scaling measurement
       const uint64_t n = uint64_t(args.Integer(100, 16000000));
-      return RunScalingChild(n, int(args.Integer(1, 100)));
+      return RunScalingChild(n, args.Value());
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       args.Usage("unknown option " + a);
     } else {
@@ -237,6 +243,12 @@ int main(int argc, char** argv) {
   if (want("scaling")) {
     std::fprintf(stderr, "%s: scaling\n", kTool);
     check(RunScaling(cfg, &report));
+  }
+  if (want("defaults")) {
+    std::fprintf(stderr, "%s: defaults\n", kTool);
+    std::vector<std::string> specs;
+    for (const Input& in : inputs) specs.push_back(in.spec);
+    check(RunEncoderDefaults(specs, cfg, &report));
   }
   if (want("corpus") || want("rd")) {
     std::fprintf(stderr, "%s: corpus\n", kTool);

@@ -2,11 +2,13 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "csrbf/encoder.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/encode_report.h"
+#include "tools/common/output_files.h"
 #include "tools/common/ply_input.h"
 #include "tools/common/version.h"
 
@@ -24,9 +26,16 @@ faces, else estimated), - for standard input, or a built-in shape
 (builtin:torus, builtin:sphere, and meshes with known traits:
 builtin:adaptive (density varying 100:1), builtin:thin (a 0.02 sheet),
 builtin:cad (sharp edges), builtin:noisy, builtin:open, builtin:far (at
-1e6)). OUTPUT may be - for standard output.
+1e6)). Pipes, FIFOs and <(process substitution) are read as streams. Vertex
+properties other than x y z nx ny nz (colours, intensity, ...) are not
+stored; a note on stderr names them. OUTPUT may be - for standard output;
+see "Output" for how files are written.
 
-How many points to keep (default: all of them):
+How many points to keep (give at most one of these; default: every point of
+an input of up to 50,000 points, 50,000 of a larger one: the fit's time and
+memory grow with the points kept; 50,000 keep igea (134k points) at 86.6 dB
+in 273 KB, where all of them take 681 KB for 89.8 dB; README "Default point
+count"):
   --points N          keep N points
   --ratio R           keep the fraction R (0 < R <= 1) of the input
   --min-density       subsample until every support holds only its own point
@@ -52,6 +61,13 @@ Subsampling and reconstruction:
                       1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
 
+Input checks (what was found and done is printed, and in --json):
+  --keep-outliers     encode gross outliers (points far outside the rest of
+                      the data and not connected to it) instead of leaving
+                      them out; they then set the bounding box and the grid
+  --keep-normals      encode normals that point inward as given instead of
+                      flipping them (an inside-out surface)
+
 Coding:
   --pos-bits V        bits per axis for positions, 1..24 (default 12)
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
@@ -67,9 +83,10 @@ Coding:
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:
-  -f, --force         overwrite OUTPUT if it exists
-  -q, --quiet         print nothing but errors
-  -v, --verbose       print the stages and their timings
+  -f, --force         replace OUTPUT if it is an existing file
+  -q, --quiet         print nothing but errors (and no notes)
+  -v, --verbose       print each stage as it starts (one line, also when
+                      stderr is not a terminal) and the timings
   --json              print the run's figures as one JSON object on stdout
                       (with -o -, the JSON goes to stderr), including the
                       exact error of the file against the input (see
@@ -77,8 +94,15 @@ Output:
   -h, --help          this help
   --version           print the version
 
-Exit status: 0 on success, 1 on an error (nothing is written), 2 on a usage
-error.
+OUTPUT is written atomically: to an unnamed temporary file beside it, named
+only once complete, never replacing a file that appeared meanwhile (nothing is
+left on an error, Ctrl-C, SIGTERM or SIGHUP). A symbolic link is followed and
+its target written; devices, FIFOs and /dev/stdout are written directly; a
+directory, a block device or a file with several hard links is refused.
+
+Exit status: 0 on success, 1 on an error (nothing is written; also when
+standard output cannot be written, e.g. a closed pipe), 2 on a usage error
+(a repeated option, two ways of choosing the point count).
 
 Examples:
   csrbf-enc bunny.ply -o bunny.csrbf --points 5000
@@ -115,13 +139,15 @@ CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
 }
 
 int Run(int argc, char** argv) {
-  Args args(argc, argv, "csrbf-enc");
+  Args args(argc, argv, "csrbf-enc", {{"-o", "--output"}});
   std::string input, output;
   bool force = false, quiet = false, verbose = false, json = false;
   double target_psnr = 0;
   uint64_t target_size = 0;
   int ppm_order = -1;
   std::string coef_spec;
+  // The options that choose the point count, as given: at most one may be.
+  std::vector<std::string> count_options;
   EncodeOptions opt;
   while (!args.Done()) {
     std::string a = args.Next();
@@ -139,19 +165,30 @@ int Run(int argc, char** argv) {
       json = true;
     } else if (a == "--points") {
       opt.target_points = uint32_t(args.Integer(1, kSpecMaxPoints));
+      count_options.push_back(a);
     } else if (a == "--ratio") {
       opt.target_ratio = args.Number(1e-9, 1);
+      count_options.push_back(a);
     } else if (a == "--min-density") {
       args.NoValue();
+      if (!opt.min_density) count_options.push_back(a);
       opt.min_density = true;
     } else if (a == "--target-psnr") {
       target_psnr = args.Number(1, 300);
+      count_options.push_back(a);
     } else if (a == "--target-size") {
       target_size = uint64_t(args.Integer(64, 1L << 40));
+      count_options.push_back(a);
     } else if (a == "--alpha") {
       opt.alpha = args.Number(0.05, 100);
     } else if (a == "--beta") {
       opt.beta = args.Number(0.05, 100);
+    } else if (a == "--keep-outliers") {
+      args.NoValue();
+      opt.remove_outliers = false;
+    } else if (a == "--keep-normals") {
+      args.NoValue();
+      opt.fix_inverted_normals = false;
     } else if (a == "--no-smooth") {
       args.NoValue();
       opt.smooth_centers = opt.smooth_normals = false;
@@ -186,9 +223,9 @@ int Run(int argc, char** argv) {
   }
   if (input.empty()) args.Usage("no input (a .ply file, -, or builtin:torus)");
   if (output.empty()) args.Usage("no output file (-o OUTPUT.csrbf, or -o - for stdout)");
-  if (target_psnr > 0 && target_size > 0) args.Usage("--target-psnr and --target-size exclude each other");
-  if ((target_psnr > 0 || target_size > 0) && (opt.target_points || opt.target_ratio > 0 || opt.min_density))
-    args.Usage("--target-psnr/--target-size choose the point count; drop --points/--ratio/--min-density");
+  if (count_options.size() > 1)
+    args.Usage(count_options[0] + " and " + count_options[1] +
+               " both choose how many points to keep: give one");
   if (!coef_spec.empty()) {
     opt.coefficients = ParseCoef(args, coef_spec, ppm_order);
   } else if (ppm_order >= 0) {
@@ -198,15 +235,21 @@ int Run(int argc, char** argv) {
     args.Usage("--ppm-order applies to lossless PPM coefficients only");
 
   // Refuse before the long work, not after it.
-  if (Status s = CheckWritable(output, force); !s.ok()) return Fail("csrbf-enc", s);
-  InstallInterruptCleanup();
-  FILE* info = output == "-" ? stderr : stdout;
-  Progress progress(!quiet && StderrIsTerminal());
+  OutputSet outputs(force);
+  if (Status s = outputs.Add(output); !s.ok()) return Fail("csrbf-enc", s);
+  FILE* info = outputs.WritesStdout() ? stderr : stdout;
+  Progress progress(Progress::ModeFor(quiet, verbose, StderrIsTerminal()), "csrbf-enc");
   opt.progress = progress.Callback();
 
   auto cloud = LoadPointCloud(input);
   if (!cloud.ok()) return Fail("csrbf-enc", cloud.status());
   if (verbose) std::fprintf(stderr, "csrbf-enc: input %s\n", cloud->description.c_str());
+  if (!quiet && !cloud->ignored_properties.empty()) {
+    std::string names;
+    for (const std::string& n : cloud->ignored_properties) names += " " + n;
+    std::fprintf(stderr, "csrbf-enc: note: ignoring vertex properties%s (not stored in .csrbf)\n",
+                 names.c_str());
+  }
 
   // The exact error beside the paper's figure (--json and -v only: it costs
   // seconds), against the input's faces when it has them.
@@ -223,7 +266,11 @@ int Run(int argc, char** argv) {
   }
   progress.Clear();
   if (!file.ok()) return Fail("csrbf-enc", file.status().WithContext(input));
-  if (Status s = WriteOutput(output, *file, force); !s.ok()) return Fail("csrbf-enc", s);
+  const ByteView contents[] = {*file};
+  if (Status s = outputs.Commit(contents); !s.ok()) return Fail("csrbf-enc", s);
+  if (!quiet)
+    for (const std::string& w : ScreeningWarnings(rep))
+      std::fprintf(stderr, "csrbf-enc: warning: %s\n", w.c_str());
 
   if (json) {
     std::fputs(EncodeReportJson(rep, opt).c_str(), info);
@@ -237,4 +284,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-enc", csrbf::tools::Run, argc, argv);
+}

@@ -9,16 +9,18 @@
 
 namespace csrbf::encode_internal {
 
-void MeasureExactQuality(const Bytes& file, std::span<const Vec3> positions,
-                         std::span<const Vec3> normals, const EncodeOptions& opt,
-                         EncodeReport* rep) {
+void MeasureExactQuality(const Bytes& file, const ScreenedInput& in, size_t input_points,
+                         const EncodeOptions& opt, EncodeReport* rep) {
   if (!opt.measure_quality || !opt.measure_exact_error) return;
   const auto t0 = std::chrono::steady_clock::now();
   auto measure = [&]() -> Result<ExactErrorReport> {
     CSRBF_ASSIGN_OR_RETURN(DecodedFile decoded, DecodeFile(file));
     CSRBF_ASSIGN_OR_RETURN(Implicit f, decoded.MakeImplicit());
-    return MeasureExactError(f, decoded.positions, {positions, normals, opt.input_triangles},
-                             opt.exact_error);
+    std::span<const std::array<uint32_t, 3>> triangles;
+    if (in.positions.size() == input_points) triangles = opt.input_triangles;
+    ExactErrorOptions options = opt.exact_error;
+    if (!(options.peak > 0)) options.peak = in.psnr_peak;
+    return MeasureExactError(f, decoded.positions, {in.positions, in.normals, triangles}, options);
   };
   Result<ExactErrorReport> r = measure();
   if (r.ok()) {
