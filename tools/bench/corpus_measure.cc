@@ -58,8 +58,20 @@ ModelRun::~ModelRun() = default;
 Status ModelRun::EnsureSelection() {
   if (selection_ || !selection_status_.ok()) return selection_status_;
   const double t0 = ProcessCpuSeconds();
+  const EncodeOptions defaults;
   EncodeReport rep;
-  auto s = encode_internal::PrepareSelection(model_.positions, model_.normals, EncodeOptions(), &rep);
+  if (Status s = encode_internal::ValidateEncodeInput(model_.positions, model_.normals, defaults);
+      !s.ok())
+    return selection_status_ = s;
+  input_ = std::make_unique<encode_internal::ScreenedInput>(
+      encode_internal::ScreenInput(model_.positions, model_.normals, defaults, &rep));
+  if (rep.outliers > 0 || rep.normals_flipped)
+    std::fprintf(stderr, "csrbf-bench: %s: screening: %u outliers%s, normals %s\n",
+                 model_.entry.name.c_str(), rep.outliers, rep.outliers_removed ? " removed" : "",
+                 rep.normals_flipped ? "flipped" : "kept");
+  // On every point, as Encode selects from inputs of up to
+  // kSelectionMinPoints (200,000; every corpus model is smaller).
+  auto s = encode_internal::PrepareSelection(input_->positions, input_->normals, defaults, &rep);
   selection_cpu_s_ = ProcessCpuSeconds() - t0;
   if (!s.ok()) selection_status_ = s.status();
   else selection_ = std::make_unique<encode_internal::Selection>(std::move(*s));
@@ -83,8 +95,8 @@ MeasuredSurface ModelRun::EncodeSubset(MeasuredSurface row, const std::vector<ui
                                        const EncodeOptions& o, double selection_cpu_s) {
   const double t0 = ProcessCpuSeconds();
   EncodeReport rep;
-  auto file = encode_internal::EncodeKept(model_.positions, model_.normals, kept, o, &rep,
-                                          selection_.get());
+  auto file = encode_internal::EncodeKept(input_->positions, input_->normals, kept, o, &rep,
+                                          selection_.get(), input_->psnr_peak);
   row.encode_cpu_s = selection_cpu_s + ProcessCpuSeconds() - t0;
   if (!file.ok()) {
     row.error = file.status().ToString();
@@ -129,7 +141,7 @@ const MeasuredSurface& ModelRun::Random(const CorpusSize& size) {
     return cache_[key] = row;
   }
   const double t0 = ProcessCpuSeconds();
-  const std::vector<uint32_t> kept = RandomSubset(uint32_t(model_.positions.size()), size.points, 1);
+  const std::vector<uint32_t> kept = RandomSubset(uint32_t(input_->positions.size()), size.points, 1);
   return cache_[key] = EncodeSubset(std::move(row), kept, EncodeOptions(),
                                     selection_cpu_s_ + ProcessCpuSeconds() - t0);
 }

@@ -1,8 +1,9 @@
 // The measurements of one corpus model, shared by the `corpus` and `rd`
 // sections (a file both need is encoded and measured once):
 //  - ours: the encoder's stages as Encode runs them for --points N
-//    (PrepareSelection once per model, SelectPoints, EncodeKept with the
-//    selection, so kept points are smoothed as the defaults smooth them);
+//    (ScreenInput and PrepareSelection once per model, SelectPoints,
+//    EncodeKept with the selection, so kept points are smoothed as the
+//    defaults smooth them: the same bytes as Encode);
 //  - uniform random: a random subset of the same size through the same
 //    EncodeKept with the same selection (so smoothed the same way): "fitted
 //    the same way". The encoder has no option for a given subset, hence the
@@ -27,6 +28,7 @@
 #include "tools/bench/surface_quality.h"
 
 namespace csrbf::encode_internal {
+struct ScreenedInput;
 struct Selection;
 }  // namespace csrbf::encode_internal
 
@@ -81,6 +83,10 @@ class ModelRun {
   CorpusConfig config_;
   std::string work_dir_;
   ExactErrorOptions metric_;
+  // The input as the encoder screens it (outliers out, inverted normals
+  // flipped): what ours and the random subsets are chosen from and fitted
+  // on. Quality is measured against the model as given.
+  std::unique_ptr<encode_internal::ScreenedInput> input_;
   std::unique_ptr<encode_internal::Selection> selection_;
   Status selection_status_ = Status::Ok();
   double selection_cpu_s_ = 0;

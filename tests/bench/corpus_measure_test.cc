@@ -1,0 +1,60 @@
+// The corpus's "ours" is what the encoder writes for --points N (the staged
+// API run as Encode runs it), and the uniform random subset goes through the
+// same fitting stage but is another surface.
+#include "tools/bench/corpus_measure.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "csrbf/encoder.h"
+#include "csrbf/psnr.h"
+#include "tools/common/builtin_shapes.h"
+
+namespace csrbf::bench {
+namespace {
+
+TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
+  auto shape = tools::GenerateShape("adaptive", 2000);
+  ASSERT_TRUE(shape.ok()) << shape.status().ToString();
+  CorpusModel model;
+  model.entry = {"adaptive", "builtin:adaptive", ""};
+  model.positions = shape->positions;
+  model.normals = shape->normals;
+  model.triangles = shape->triangles;
+  model.peak = BoundingBoxDiagonal(model.positions);
+  CorpusConfig config;
+  config.quick = true;  // coarse metric: this test is about the file
+  config.threads = 1;
+  ModelRun run(model, config, ::testing::TempDir());
+  const CorpusSize size{300, "15%"};
+  const MeasuredSurface& ours = run.Ours(size);
+  ASSERT_TRUE(ours.ok) << ours.error;
+
+  EncodeOptions o;
+  o.target_points = size.points;
+  EncodeReport rep;
+  auto file = Encode(model.positions, model.normals, o, &rep);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  EXPECT_EQ(ours.bytes, file->size());
+  EXPECT_EQ(ours.points, rep.points);
+  // The same decoded function, the same points, the same peak.
+  EXPECT_DOUBLE_EQ(ours.quality.paper_psnr_db, rep.psnr_db);
+
+  const MeasuredSurface& random = run.Random(size);
+  ASSERT_TRUE(random.ok) << random.error;
+  EXPECT_EQ(random.points, size.points);
+  EXPECT_NE(random.quality.paper_psnr_db, ours.quality.paper_psnr_db);
+  // Both directions and the symmetric figure are consistent: the symmetric
+  // figure is the worse RMS, and an RMS is never below the mean.
+  for (const MeasuredSurface* m : {&ours, &random}) {
+    const ExactErrorReport& e = m->quality.exact;
+    EXPECT_LE(e.forward.rms_psnr_db, e.forward.psnr_db + 1e-9);
+    EXPECT_LE(e.reverse.rms_psnr_db, e.reverse.psnr_db + 1e-9);
+    EXPECT_NEAR(e.symmetric_psnr_db, std::min(e.forward.rms_psnr_db, e.reverse.rms_psnr_db), 1e-9);
+    EXPECT_GE(e.hausdorff, std::max(e.forward.max, e.reverse.max) - 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace csrbf::bench
