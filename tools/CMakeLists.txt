@@ -17,8 +17,8 @@ endforeach()
 # csrbf-info matches original points to decoded ones (kd-tree, header only).
 target_link_libraries(csrbf-info PRIVATE nanoflann::nanoflann)
 # Google Benchmark throughput benchmarks: every tools/bench/*_bench.cc is one
-# executable linked against the whole library (and Draco where the benchmark
-# compares against it).
+# executable linked against the whole library and the tools' common code (the
+# generated shapes), and Draco where the benchmark compares against it.
 if(CSRBF_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   find_package(draco QUIET)
@@ -28,7 +28,7 @@ if(CSRBF_BUILD_BENCHMARKS)
       get_filename_component(name ${src} NAME_WE)
       add_executable(${name} ${src})
       target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-      target_link_libraries(${name} PRIVATE csrbfcodec benchmark::benchmark
+      target_link_libraries(${name} PRIVATE csrbfcodec csrbf_tool_common benchmark::benchmark
         Eigen3::Eigen nanoflann::nanoflann)
       target_compile_definitions(${name} PRIVATE
         CSRBF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,5 +1,7 @@
-// Throughput of MPU curvature and the prioritized subsampler on the bunny,
-// plus two measurement modes outside Google Benchmark:
+// Throughput of MPU curvature and the prioritized subsampler on the bunny
+// and on the generated shape whose vertex density varies 100:1
+// (builtin:adaptive, where neighbour lists grow in the dense regions), plus
+// measurement modes outside Google Benchmark:
 //
 //   subsample_bench                  Google Benchmark cases (BM_*)
 //   subsample_bench --psnr-table     PSNR at 2k/5k/10k points: uniform random vs
@@ -39,11 +41,13 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/curvature.h"
 #include "csrbf/implicit.h"
+#include "csrbf/normalize.h"
 #include "csrbf/offsurface.h"
 #include "csrbf/ply.h"
 #include "csrbf/psnr.h"
 #include "csrbf/subsample.h"
 #include "csrbf/support_size.h"
+#include "tools/common/builtin_shapes.h"
 
 namespace csrbf {
 namespace {
@@ -72,6 +76,24 @@ const Model& Bunny() {
     b.kmax = MaxAbsCurvatures(*k);
     b.ok = true;
     return b;
+  }();
+  return m;
+}
+
+// builtin:adaptive (40,000 vertices), normalized to a bounding-box diagonal
+// of 1 as the encoder subsamples it.
+const Model& Adaptive() {
+  static Model m = [] {
+    Model a;
+    auto shape = tools::GenerateShape("adaptive");
+    if (!shape.ok()) return a;
+    a.points = ApplyNormalization(ComputeNormalization(shape->positions), shape->positions);
+    a.normals = shape->normals;
+    auto k = EstimateCurvatures(a.points, a.normals, MpuOptions{});
+    if (!k.ok()) return a;
+    a.kmax = MaxAbsCurvatures(*k);
+    a.ok = true;
+    return a;
   }();
   return m;
 }
@@ -358,48 +380,51 @@ void BM_CurvatureBunny(benchmark::State& state) {
 }
 BENCHMARK(BM_CurvatureBunny)->Unit(benchmark::kMillisecond);
 
-void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
-  const Model& m = Bunny();
+// Subsampling of `m` to 10%: at `alpha` with min_density off, or (alpha 0)
+// at the encoder's settings, automatic alpha (probe run included) and
+// min_density. Everything from points + curvatures in to removal order out
+// is timed.
+void SubsampleTenPercent(benchmark::State& state, const Model& m, const char* unavailable,
+                         double alpha) {
   if (!m.ok) {
-    state.SkipWithError("bunny.ply not readable");
+    state.SkipWithError(unavailable);
     return;
   }
   SubsampleOptions o;
   o.target_ratio = 0.1;
-  o.min_density = false;
-  o.alpha = static_cast<double>(state.range(0)) / 10.0;
+  if (alpha > 0) {
+    o.min_density = false;
+    o.alpha = alpha;
+  }
   size_t removed = 0;
   for (auto _ : state) {
     auto r = Subsample(m.points, m.kmax, o);
     removed = r->removal_order.size();
+    if (alpha == 0) state.counters["alpha"] = r->alpha;
     benchmark::DoNotOptimize(r);
   }
   state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// range 0: alpha x 10.
+void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
+  SubsampleTenPercent(state, Bunny(), "bunny.ply not readable",
+                      static_cast<double>(state.range(0)) / 10.0);
 }
 BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
 
-// The encoder's settings: automatic alpha (probe run included), min_density.
-// Everything from points + curvatures in to removal order out is timed.
 void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
-  const Model& m = Bunny();
-  if (!m.ok) {
-    state.SkipWithError("bunny.ply not readable");
-    return;
-  }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
-  size_t removed = 0;
-  for (auto _ : state) {
-    auto r = Subsample(m.points, m.kmax, o);
-    removed = r->removal_order.size();
-    state.counters["alpha"] = r->alpha;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
-                                                   benchmark::Counter::kIsIterationInvariantRate);
+  SubsampleTenPercent(state, Bunny(), "bunny.ply not readable", 0);
 }
 BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
+
+// The same on builtin:adaptive (range 0: alpha x 10, 0 for automatic).
+void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+  SubsampleTenPercent(state, Adaptive(), "builtin:adaptive could not be generated",
+                      static_cast<double>(state.range(0)) / 10.0);
+}
+BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(10)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
