@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "csrbf/encoder.h"
 #include "csrbf/psnr.h"
@@ -54,6 +57,37 @@ TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
     EXPECT_NEAR(e.symmetric_psnr_db, std::min(e.forward.rms_psnr_db, e.reverse.rms_psnr_db), 1e-9);
     EXPECT_GE(e.hausdorff, std::max(e.forward.max, e.reverse.max) - 1e-12);
   }
+}
+
+// Far from the origin the baselines get the model centered: VTK's float32
+// points and the float32 PLY draco_encoder reads would otherwise step by
+// 0.06 at 1e6 (about 47 dB on this torus) and measure float32, not Draco.
+TEST(CorpusMeasure, DracoMeshFarFromTheOriginIsNotLimitedByFloat32) {
+  if (std::system("command -v draco_encoder >/dev/null 2>&1") != 0) GTEST_SKIP() << "no draco_encoder";
+  auto shape = tools::GenerateShape("far", 2000);
+  ASSERT_TRUE(shape.ok()) << shape.status().ToString();
+  CorpusModel model;
+  model.entry = {"far", "builtin:far", ""};
+  model.positions = shape->positions;
+  model.normals = shape->normals;
+  model.triangles = shape->triangles;
+  model.peak = BoundingBoxDiagonal(model.positions);
+  CorpusConfig config;
+  config.quick = true;
+  config.threads = 1;
+  ModelRun run(model, config, ::testing::TempDir());
+  std::string note;
+  const std::vector<MeasuredSurface> draco = run.DracoMeshes(&note);
+  int full = 0;
+  for (const MeasuredSurface& m : draco) {
+    ASSERT_TRUE(m.ok) << m.error;
+    if (m.size != "full") continue;
+    ++full;
+    // qp 10 over a diagonal of 3.9: steps of 0.004, about 70 dB.
+    EXPECT_GT(m.quality.exact.forward.rms_psnr_db, 60) << m.setting;
+    EXPECT_EQ(m.points, model.positions.size());
+  }
+  EXPECT_EQ(full, 1) << note;
 }
 
 }  // namespace

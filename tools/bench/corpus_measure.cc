@@ -51,6 +51,10 @@ ModelRun::ModelRun(const CorpusModel& model, const CorpusConfig& config, std::st
   metric_.max_forward_points = 0;  // every input point
   metric_.peak = model.peak;
   metric_.threads = config.threads;
+  const Box box = BoundingBox(model.positions);
+  origin_ = 0.5 * (box.lo + box.hi);
+  centered_.reserve(model.positions.size());
+  for (const Vec3& p : model.positions) centered_.push_back(p - origin_);
 }
 
 ModelRun::~ModelRun() = default;
@@ -162,12 +166,13 @@ const MeasuredSurface& ModelRun::Decimated(const CorpusSize& size) {
   std::fprintf(stderr, "csrbf-bench: %s: quadric decimation to %u vertices\n",
                model_.entry.name.c_str(), size.points);
   const double t0 = ProcessCpuSeconds();
-  auto dec = Decimate(Decimator::kQuadricDecimation, model_.positions, model_.triangles,
-                      model_.normals, size.points);
+  auto dec = Decimate(Decimator::kQuadricDecimation, centered_, model_.triangles, model_.normals,
+                      size.points);
   if (!dec.ok()) {
     row.error = dec.status().ToString();
     return cache_[key] = row;
   }
+  for (Vec3& p : dec->positions) p = p + origin_;
   std::vector<uint32_t> all(dec->positions.size());
   std::iota(all.begin(), all.end(), 0u);
   EncodeOptions o;
@@ -209,14 +214,14 @@ std::vector<MeasuredSurface> ModelRun::DracoMeshes(std::string* note) {
   DecimatedMesh dm;
   for (const Job& j : jobs) {
     MeasuredSurface row = NewRow("Draco mesh", "qp " + std::to_string(j.qp), j.size, j.target);
-    std::span<const Vec3> v = model_.positions;
+    std::span<const Vec3> v = centered_;
     std::span<const std::array<uint32_t, 3>> t = model_.triangles;
     double decimate_s = 0;
     if (j.target > 0) {
       if (decimated_for != j.target) {
         // One pass, as a user runs the filter (a target reduction of
         // 1 - target / vertices).
-        auto d = DecimateToMesh(Decimator::kQuadricDecimation, model_.positions, model_.triangles,
+        auto d = DecimateToMesh(Decimator::kQuadricDecimation, centered_, model_.triangles,
                                 j.target, 1);
         if (!d.ok()) {
           row.error = d.status().ToString();
@@ -247,6 +252,7 @@ std::vector<MeasuredSurface> ModelRun::DracoMeshes(std::string* note) {
     row.encode_cpu_s = decimate_s + drc->encode_seconds;
     TriangleMesh mesh;
     mesh.vertices = std::move(drc->vertices);
+    for (Vec3& p : mesh.vertices) p = p + origin_;
     mesh.triangles = std::move(drc->triangles);
     auto q = MeasureMesh(mesh, {model_.positions, model_.normals, model_.triangles}, metric_);
     if (!q.ok()) {

@@ -13,6 +13,7 @@
 //    EncodeKept with normals from the decimated mesh;
 //  - Draco mesh: one pass of quadric decimation (what a user runs) or the
 //    full mesh, through draco_encoder -cl 10 at a qp, decoded.
+// VTK and Draco get the model centered on its bounding box (see centered_).
 // Every surface is measured by MeasureCsrbf / MeasureMesh against the
 // model's points and faces with the same options.
 #ifndef CSRBF_TOOLS_BENCH_CORPUS_MEASURE_H_
@@ -91,6 +92,12 @@ class ModelRun {
   Status selection_status_ = Status::Ok();
   double selection_cpu_s_ = 0;
   std::map<std::string, MeasuredSurface> cache_;
+  // The model moved to its bounding-box center, as the baselines get it:
+  // VTK keeps float32 points and draco_encoder reads a float32 PLY, which
+  // far from the origin (builtin:far, at 1e6: a float32 step of 0.06) would
+  // measure float32 rather than the coder; their output is moved back.
+  Vec3 origin_{0, 0, 0};
+  std::vector<Vec3> centered_;
 };
 
 EncodeOptions OptionsFor(const CodingSetting& s);
