@@ -75,7 +75,8 @@ Status WriteCorpusSection(const std::vector<ModelResults>& results, Report* r) {
       "the same fitting stage with the same smoothing (the encoder has no option for a given "
       "subset, so the bench calls its staged internal API, codec/encode/pipeline.h). "
       "**quadric decimation**: VTK's vtkQuadricDecimation of the input mesh to the same vertex "
-      "count, its vertices fitted the same way, normals from the decimated mesh.");
+      "count (the model centered on its bounding box, as VTK keeps float32 points), its vertices "
+      "fitted the same way, normals from the decimated mesh.");
   r->Text(
       "Figures: the paper's PSNR (eq. 5, Taubin distance at every input point) beside the exact "
       "ones of csrbf/exact_error.h. fwd: every input point to the decoded zero set (PSNR from "
