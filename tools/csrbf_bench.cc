@@ -2,11 +2,14 @@
 // writes CSV, SVG plots, PNG renders and BENCHMARKS.md into a directory.
 //
 //   csrbf-bench [MODEL ...] -o DIR [--only LIST] [--repeats N] [--scaling-sizes LIST]
+//               [--data DIR] [--models LIST] [--sizes LIST]
 //   csrbf-bench --quick -o DIR
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -28,7 +31,7 @@ using namespace csrbf::bench;
 constexpr char kTool[] = "csrbf-bench";
 const char* const kSections[] = {"kernels",  "cost",         "subsamplers", "rate",
                                  "timings",  "coefficients", "renders",     "scaling",
-                                 "defaults"};
+                                 "defaults", "corpus",       "rd"};
 
 void Help() {
   std::printf(
@@ -41,9 +44,24 @@ void Help() {
       "  -o DIR              output directory (created)\n"
       "  --quick             a reduced run on a small generated model (< 1 minute)\n"
       "  --only LIST         comma-separated sections: kernels, cost, subsamplers,\n"
-      "                      rate, timings, coefficients, renders, scaling,\n"
-      "                      defaults (the encoder's defaults and input screening\n"
-      "                      over every MODEL in one table)\n"
+      "                      rate, timings, coefficients, renders, scaling and\n"
+      "                      defaults (the encoder's defaults and input screening,\n"
+      "                      one table over every MODEL) run on the MODEL\n"
+      "                      arguments; corpus and rd on the corpus: every PLY in\n"
+      "                      --data plus the generated shapes adaptive, thin, cad,\n"
+      "                      noisy, open, far\n"
+      "  --data DIR          the corpus's PLY folder (default $CSRBF_SHARED_DATA_DIR,\n"
+      "                      else ../shared/data)\n"
+      "  --models LIST       comma-separated corpus model names (default: all)\n"
+      "  --sizes LIST        corpus sizes: point counts, or fractions (< 1) of each\n"
+      "                      model (default 2000,5000,10000; 0.1,0.25,0.5 for a model\n"
+      "                      under 20,000 points); the rd curve adds 1,000 points\n"
+      "                      (5%%) only with the default\n"
+      "  --cache DIR         save each corpus model's results in DIR and reuse them\n"
+      "                      when present (resume a run; share one DIR between\n"
+      "                      processes run on --models subsets, then run once more\n"
+      "                      over all models to write the sections)\n"
+      "  --metric-threads N  threads of the exact metric (default 2)\n"
       "  --repeats N         runs per timing (median reported; default 3, quick 2)\n"
       "  --scaling-sizes L   comma-separated input sizes for the scaling section\n"
       "                      (default 10000,100000,1000000,10000000; quick 2000,10000)\n"
@@ -84,6 +102,9 @@ int main(int argc, char** argv) {
   BenchConfig cfg;
   int repeats = 0;
   std::vector<uint64_t> sizes;
+  CorpusConfig corpus;
+  const char* data_env = std::getenv("CSRBF_SHARED_DATA_DIR");
+  corpus.data_dir = data_env && *data_env ? data_env : "../shared/data";
   while (!args.Done()) {
     const std::string a = args.Next();
     if (a == "-h" || a == "--help") {
@@ -110,6 +131,22 @@ int main(int argc, char** argv) {
         if (*end != 0 || !(v >= 100 && v <= 1.6e7)) args.Usage("bad scaling size '" + s + "'");
         sizes.push_back(uint64_t(v));
       }
+    } else if (a == "--data") {
+      corpus.data_dir = args.Value();
+    } else if (a == "--cache") {
+      corpus.cache_dir = args.Value();
+    } else if (a == "--metric-threads") {
+      corpus.threads = int(args.Integer(1, 64));
+    } else if (a == "--models") {
+      for (const std::string& s : Split(args.Value())) corpus.models.insert(s);
+    } else if (a == "--sizes") {
+      for (const std::string& s : Split(args.Value())) {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (*end != 0 || !(v > 0 && v <= 1e7) || (v >= 1 && v != std::floor(v)))
+          args.Usage("bad corpus size '" + s + "' (a point count, or a fraction below 1)");
+        corpus.sizes.push_back(v);
+      }
     } else if (a == "--defaults-child") {  // hidden: one defaults measurement
       const std::string spec = args.Value();
       return RunDefaultsChild(spec, args.Value());
@@ -129,12 +166,15 @@ int main(int argc, char** argv) {
                       : cfg.quick    ? std::vector<uint64_t>{2000, 10000}
                                      : std::vector<uint64_t>{10000, 100000, 1000000, 10000000};
   cfg.self_exe = SelfExe(argv[0]);
+  corpus.quick = cfg.quick;
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   cfg.work_dir = out_dir + "/scratch";
   std::filesystem::create_directories(cfg.work_dir, ec);
+  if (!corpus.cache_dir.empty()) std::filesystem::create_directories(corpus.cache_dir, ec);
   if (ec) {
-    std::fprintf(stderr, "%s: cannot create %s: %s\n", kTool, cfg.work_dir.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "%s: cannot create %s%s%s: %s\n", kTool, cfg.work_dir.c_str(),
+                 corpus.cache_dir.empty() ? "" : " or ", corpus.cache_dir.c_str(), ec.message().c_str());
     return tools::kExitError;
   }
   auto want = [&](const char* s) { return only.empty() || only.count(s) > 0; };
@@ -209,6 +249,10 @@ int main(int argc, char** argv) {
     std::vector<std::string> specs;
     for (const Input& in : inputs) specs.push_back(in.spec);
     check(RunEncoderDefaults(specs, cfg, &report));
+  }
+  if (want("corpus") || want("rd")) {
+    std::fprintf(stderr, "%s: corpus\n", kTool);
+    check(RunCorpusSections(cfg, corpus, want("corpus"), want("rd"), &report, &model_lines));
   }
   std::string pre = "# libcsrbfcodec benchmarks\n\n";
   pre += "Generated by csrbf-bench " + std::string(tools::kLibraryVersion) + " with\n\n    " +

@@ -23,10 +23,13 @@ CSRBF fit on the quantized geometry the decoder will see, and entropy coding.
 
 INPUT is a .ply file (ascii or binary; normals from nx ny nz, else from the
 faces, else estimated), - for standard input, or a built-in shape
-(builtin:torus, builtin:sphere). Pipes, FIFOs and <(process substitution)
-are read as streams. Vertex properties other than x y z nx ny nz (colours,
-intensity, ...) are not stored; a note on stderr names them. OUTPUT may be -
-for standard output; see "Output" for how files are written.
+(builtin:torus, builtin:sphere, and meshes with known traits:
+builtin:adaptive (density varying 100:1), builtin:thin (a 0.02 sheet),
+builtin:cad (sharp edges), builtin:noisy, builtin:open, builtin:far (at
+1e6)). Pipes, FIFOs and <(process substitution) are read as streams. Vertex
+properties other than x y z nx ny nz (colours, intensity, ...) are not
+stored; a note on stderr names them. OUTPUT may be - for standard output;
+see "Output" for how files are written.
 
 How many points to keep (give at most one of these; default: every point of
 an input of up to 50,000 points, 50,000 of a larger one: the fit's time and

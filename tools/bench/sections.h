@@ -13,6 +13,7 @@
 
 #include "csrbf/status.h"
 #include "tools/bench/bench_model.h"
+#include "tools/bench/corpus_models.h"
 #include "tools/bench/report.h"
 
 namespace csrbf::bench {
@@ -46,6 +47,11 @@ Status RunScaling(const BenchConfig& c, Report* r);
 // Not per model: every model spec in one table (encoder_defaults.cc).
 Status RunEncoderDefaults(const std::vector<std::string>& specs, const BenchConfig& c,
                           Report* r);
+// The corpus table (issue 15) and the rate-distortion section against the
+// Draco-mesh frontier (issue 17), over the models of `cc`, each model loaded
+// and measured once for both; `inputs` gets one Markdown line per model.
+Status RunCorpusSections(const BenchConfig& c, const CorpusConfig& cc, bool corpus, bool rd,
+                         Report* r, std::string* inputs);
 
 // The hidden child mode of the scaling section: encodes a generated noisy
 // torus of n points to `count` ("1%", "10%", a point count, or "default")
