@@ -38,6 +38,13 @@ if(CSRBF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Whatever else sets the flags (a user, a toolchain file, a compiler's
+# defaults), a build that would break bit-exact decoding fails: fp_guard.h in
+# every module source, and a probe run before the modules compile
+# (DEVELOPERS.md, "Floating-point guard").
+include(format/fp_guard/fp_guard.cmake)
+csrbf_add_fp_check()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -69,6 +76,7 @@ function(csrbf_add_module name)
     "$<BUILD_INTERFACE:${CSRBF_PUBLIC_INCLUDE_DIRS}>"
     PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${M_LINK})
+  csrbf_fp_guard(${name})
   set_property(GLOBAL APPEND PROPERTY CSRBF_ALL_MODULES ${name})
   if(M_DECODER)
     set_property(GLOBAL APPEND PROPERTY CSRBF_DECODER_MODULES ${name})

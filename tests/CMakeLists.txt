@@ -86,3 +86,9 @@ if(TARGET csrbf-bench)
     add_dependencies(bench_tests csrbf-bench)
   endif()
 endif()
+
+# The floating-point guard trips on fast-math, x87 precision and FMA
+# contraction (format/fp_guard/, DEVELOPERS.md "Floating-point guard").
+add_test(NAME fp_guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fp_guard/check.sh
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(fp_guard PROPERTIES TIMEOUT 600)
