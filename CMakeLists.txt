@@ -53,12 +53,13 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 include(GNUInstallDirs)
 
 # Public headers live in each module's include/ folder and install as
-# include/csrbf/*.h.
+# include/csrbf/*.h, and the C API's as include/csrbf.h.
 set(CSRBF_PUBLIC_INCLUDE_DIRS
   ${PROJECT_SOURCE_DIR}/format/include
   ${PROJECT_SOURCE_DIR}/codec/include
   ${PROJECT_SOURCE_DIR}/fit/implicit/include
-  ${PROJECT_SOURCE_DIR}/fit/include)
+  ${PROJECT_SOURCE_DIR}/fit/include
+  ${PROJECT_SOURCE_DIR}/capi/include)
 
 # csrbf_add_module(<name> DIR <folder> [LINK <targets>...] [DECODER])
 # One OBJECT library from every .cc in <folder> (not recursive). DECODER marks
@@ -86,6 +87,7 @@ endfunction()
 add_subdirectory(format)
 add_subdirectory(codec)
 add_subdirectory(fit)
+add_subdirectory(capi)
 
 # The installed libraries: libcsrbfcodec.a, libcsrbfcodec.so, and the
 # decoder-only libcsrbfcodec_dec.a (no fitter, no Eigen at link time).
@@ -129,7 +131,7 @@ add_subdirectory(fuzz)
 
 # --- install: headers, libraries, tools, CMake package, pkg-config file ---
 foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
-  install(DIRECTORY ${d}/csrbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  install(DIRECTORY ${d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(TARGETS csrbfcodec csrbfcodec_shared csrbfcodec_dec EXPORT csrbfcodecTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,0 +1,5 @@
+# The C API (capi/include/csrbf.h). Its decoding half is a decoder module, so
+# libcsrbfcodec_dec has it too.
+csrbf_add_module(csrbf_capi DIR capi DECODER)
+# capi/version.cc checks the header's version macros against project(VERSION).
+target_compile_definitions(csrbf_capi PRIVATE CSRBF_PROJECT_VERSION="${PROJECT_VERSION}")
