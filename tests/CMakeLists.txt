@@ -87,6 +87,28 @@ if(TARGET csrbf-bench)
   endif()
 endif()
 
+# The C API from C programs (C99, compiled as C, -pedantic-errors so that
+# csrbf.h is strict C99): decoding against the decoder-only library, and the
+# thread-safety promises.
+file(GLOB csrbf_valid_vectors CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/spec/vectors/valid/*.csrbf)
+file(GLOB csrbf_invalid_vectors CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/spec/vectors/invalid/*.csrbf)
+function(csrbf_add_c_test name src library)
+  add_executable(${name} capi/${src} capi/test_util.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+    LINKER_LANGUAGE CXX)  # the static libraries are C++
+  target_compile_options(${name} PRIVATE -pedantic-errors)
+  target_link_libraries(${name} PRIVATE ${library} m)
+endfunction()
+csrbf_add_c_test(capi_decode_test decode_test.c csrbfcodec_dec)
+add_test(NAME capi_decode COMMAND capi_decode_test
+  --valid ${csrbf_valid_vectors} --invalid ${csrbf_invalid_vectors})
+find_package(Threads REQUIRED)
+csrbf_add_c_test(capi_threads_test threads_test.c csrbfcodec_dec)
+target_link_libraries(capi_threads_test PRIVATE Threads::Threads)
+add_test(NAME capi_threads
+  COMMAND capi_threads_test ${PROJECT_SOURCE_DIR}/spec/vectors/valid/003-sphere-300.csrbf)
+set_tests_properties(capi_decode capi_threads PROPERTIES TIMEOUT 600)
+
 # The floating-point guard trips on fast-math, x87 precision and FMA
 # contraction (format/fp_guard/, DEVELOPERS.md "Floating-point guard").
 add_test(NAME fp_guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fp_guard/check.sh
