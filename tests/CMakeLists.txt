@@ -88,8 +88,8 @@ if(TARGET csrbf-bench)
 endif()
 
 # The C API from C programs (C99, compiled as C, -pedantic-errors so that
-# csrbf.h is strict C99): decoding against the decoder-only library, and the
-# thread-safety promises.
+# csrbf.h is strict C99): decoding against the decoder-only library, encoding
+# against the shared library, and the thread-safety promises.
 file(GLOB csrbf_valid_vectors CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/spec/vectors/valid/*.csrbf)
 file(GLOB csrbf_invalid_vectors CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/spec/vectors/invalid/*.csrbf)
 function(csrbf_add_c_test name src library)
@@ -107,7 +107,9 @@ csrbf_add_c_test(capi_threads_test threads_test.c csrbfcodec_dec)
 target_link_libraries(capi_threads_test PRIVATE Threads::Threads)
 add_test(NAME capi_threads
   COMMAND capi_threads_test ${PROJECT_SOURCE_DIR}/spec/vectors/valid/003-sphere-300.csrbf)
-set_tests_properties(capi_decode capi_threads PROPERTIES TIMEOUT 600)
+csrbf_add_c_test(capi_encode_test encode_test.c csrbfcodec_shared)
+add_test(NAME capi_encode COMMAND capi_encode_test)
+set_tests_properties(capi_decode capi_threads capi_encode PROPERTIES TIMEOUT 600)
 
 # The floating-point guard trips on fast-math, x87 precision and FMA
 # contraction (format/fp_guard/, DEVELOPERS.md "Floating-point guard").
