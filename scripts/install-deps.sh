@@ -19,6 +19,7 @@ packages=(
   xz-utils p7zip-full fpzip-utils # general-purpose and float baselines for the coefficient benchmark
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
+  clang-format-14 clang-tidy-14  # scripts/check-format.sh, scripts/check-tidy.sh
 )
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 

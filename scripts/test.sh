@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # Fresh Debian 12 -> every test. .ci/run runs exactly this.
 #
-#  1. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
-#     conformance vectors, end-to-end and CLI tests, the install check and the
-#     replay of every fuzz regression and corpus file.
-#  2. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
+#  1. Format check of the folders in the house format (scripts/check-format.sh).
+#  2. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
+#     conformance vectors, end-to-end and CLI tests, the C API from C, the
+#     floating-point guard, the install check and the replay of every fuzz
+#     regression and corpus file.
+#  3. clang-tidy on its folders (scripts/check-tidy.sh).
+#  4. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the unit tests again under it.
-#  3. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#  5. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
 #
-# CSRBF_QUICK=1 runs only stage 1 (for a fast local check).
+# CSRBF_QUICK=1 runs only stages 1 and 2 (for a fast local check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 stage() { printf '\n== %s (%s)\n' "$1" "$(date +%T)"; }
+
+stage "format check"
+bash scripts/check-format.sh
 
 stage "release build"
 build=${CSRBF_BUILD_DIR:-build/release}
@@ -22,6 +28,9 @@ stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 
 if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
+
+stage "static checks (clang-tidy-14)"
+bash scripts/check-tidy.sh "${CSRBF_TIDY_BUILD_DIR:-build/tidy}"
 
 stage "sanitizer build (clang-14, ASan + UBSan)"
 sbuild=${CSRBF_SANITIZE_BUILD_DIR:-build/sanitize}

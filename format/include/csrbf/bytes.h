@@ -30,7 +30,7 @@ inline ByteView AsBytes(std::string_view s) {
 // being parsed in error messages ("HEAD payload").
 class ByteReader {
  public:
-  ByteReader(ByteView data, uint64_t base_offset = 0, std::string_view what = "input")
+  explicit ByteReader(ByteView data, uint64_t base_offset = 0, std::string_view what = "input")
       : data_(data), base_offset_(base_offset), what_(what) {}
 
   size_t remaining() const { return data_.size() - pos_; }

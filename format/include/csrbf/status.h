@@ -118,9 +118,12 @@ class [[nodiscard]] Result {
 // returns its Status.
 #define CSRBF_ASSIGN_OR_RETURN(lhs, expr) \
   CSRBF_ASSIGN_OR_RETURN_IMPL_(CSRBF_STATUS_CONCAT_(csrbf_result_, __LINE__), lhs, expr)
+// NOLINTBEGIN(bugprone-macro-parentheses): `tmp` is a name and `lhs` a
+// declaration; parentheses would not compile.
 #define CSRBF_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
   auto tmp = (expr);                                 \
   if (!tmp.ok()) return tmp.status();                \
   lhs = std::move(tmp).value()
+// NOLINTEND(bugprone-macro-parentheses)
 
 #endif  // CSRBF_STATUS_H_
