@@ -20,6 +20,8 @@ packages=(
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
   clang-format-14 clang-tidy-14  # scripts/check-format.sh, scripts/check-tidy.sh
+  # The 32-bit decoder stage of scripts/test.sh (scripts/i386-toolchain.cmake).
+  gcc-multilib g++-multilib libzstd-dev:i386 libgtest-dev:i386 libgmock-dev:i386
 )
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 
@@ -33,6 +35,8 @@ if [ ${#missing[@]} -eq 0 ]; then
 fi
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+# The :i386 packages need the architecture enabled before apt-get update.
+if ! dpkg --print-foreign-architectures | grep -qx i386; then $SUDO dpkg --add-architecture i386; fi
 echo "install-deps: installing ${missing[*]}"
 $SUDO apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -7,9 +7,11 @@
 #     floating-point guard, the install check and the replay of every fuzz
 #     regression and corpus file.
 #  3. clang-tidy on its folders (scripts/check-tidy.sh).
-#  4. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
+#  4. The decoder-only library and its conformance tests built as 32-bit x86
+#     (scripts/i386-toolchain.cmake) and run.
+#  5. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the unit tests again under it.
-#  5. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#  6. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
 #
 # CSRBF_QUICK=1 runs only stages 1 and 2 (for a fast local check).
 set -euo pipefail
@@ -31,6 +33,17 @@ if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
 
 stage "static checks (clang-tidy-14)"
 bash scripts/check-tidy.sh "${CSRBF_TIDY_BUILD_DIR:-build/tidy}"
+
+stage "32-bit decoder build (gcc -m32, SSE2)"
+b32=${CSRBF_I386_BUILD_DIR:-build/i386}
+cmake -S . -B "$b32" --toolchain scripts/i386-toolchain.cmake -DCMAKE_BUILD_TYPE=Release \
+  -DCSRBF_WERROR=ON -DCSRBF_BUILD_TOOLS=OFF -DCSRBF_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$b32" -j"$(nproc)" --target csrbfcodec_dec conformance_tests coef_tests \
+  capi_decode_test capi_threads_test
+stage "32-bit decoder tests"
+"$b32/tests/conformance_tests" --gtest_brief=1
+"$b32/tests/coef_tests" --gtest_brief=1
+ctest --test-dir "$b32" --output-on-failure -j"$(nproc)" -R '^capi_(decode|threads)$'
 
 stage "sanitizer build (clang-14, ASan + UBSan)"
 sbuild=${CSRBF_SANITIZE_BUILD_DIR:-build/sanitize}
