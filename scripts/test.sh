@@ -6,14 +6,17 @@
 #     conformance vectors, end-to-end and CLI tests, the C API from C, the
 #     floating-point guard, the install check and the replay of every fuzz
 #     regression and corpus file.
-#  3. clang-tidy on its folders (scripts/check-tidy.sh).
-#  4. The decoder-only library and its conformance tests built as 32-bit x86
+#  3. The WebAssembly decoder and the viewer page (scripts/test-web.sh):
+#     against the native tools of stage 2 under Node, and in headless
+#     Chromium when Chromium is installed (the test says when it skips).
+#  4. clang-tidy on its folders (scripts/check-tidy.sh).
+#  5. The decoder-only library and its conformance tests built as 32-bit x86
 #     (scripts/i386-toolchain.cmake) and run.
-#  5. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
+#  6. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the unit tests again under it.
-#  6. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#  7. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
 #
-# CSRBF_QUICK=1 runs only stages 1 and 2 (for a fast local check).
+# CSRBF_QUICK=1 runs only stages 1 to 3 (for a fast local check).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -28,6 +31,9 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
 stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
+
+stage "WebAssembly decoder and viewer page"
+CSRBF_BUILD_DIR="$build" bash scripts/test-web.sh
 
 if [ "${CSRBF_QUICK:-0}" = 1 ]; then exit 0; fi
 

@@ -87,6 +87,13 @@ if(TARGET csrbf-bench)
   endif()
 endif()
 
+# The exact error metric (fit/metric): analytic shapes, brute-force
+# references, and end to end on the shared models.
+if(TARGET csrbf_tool_common)
+  csrbf_add_test_suite(metric_tests DIR metric
+    MODULES csrbf_format csrbf_implicit csrbf_mesh csrbf_metric csrbf_tool_common)
+endif()
+
 # The C API from C programs (C99, compiled as C, -pedantic-errors so that
 # csrbf.h is strict C99): decoding against the decoder-only library, encoding
 # against the shared library, and the thread-safety promises.
