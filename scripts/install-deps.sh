@@ -5,6 +5,8 @@
 #
 # Optional: CSRBF_WITH_VTK=1 also installs libvtk9-dev (large) for the decimation
 # baselines of csrbf-bench; the build enables that part only when VTK is found.
+# CSRBF_WITH_OPEN3D=1 installs python3-open3d (large), which
+# examples/python_quickstart.py then hands its mesh to.
 set -euo pipefail
 
 packages=(
@@ -20,6 +22,11 @@ packages=(
   python3             # tests check that the tools' --json output parses
   libpng-dev          # csrbf-dec --render writes PNG (tools/common/render.cc)
   emscripten nodejs   # the WebAssembly decoder and its tests (wasm/, web/, scripts/build-web.sh)
+  # The Python module (python/, scripts/install-python.sh): pybind11, and pip
+  # building it offline into a venv that sees Debian's numpy; pytest and mypy
+  # for its tests.
+  pybind11-dev python3-dev python3-venv python3-pip python3-setuptools python3-wheel
+  python3-numpy python3-pytest python3-mypy
   clang-format-14 clang-tidy-14  # scripts/check-format.sh, scripts/check-tidy.sh
   # The 32-bit decoder stage of scripts/test.sh (scripts/i386-toolchain.cmake).
   gcc-multilib g++-multilib libzstd-dev:i386 libgtest-dev:i386 libgmock-dev:i386
@@ -27,6 +34,7 @@ packages=(
 # npm comes with some nodejs builds; Debian's nodejs needs the npm package.
 if ! command -v npm >/dev/null; then packages+=(npm); fi
 if [ "${CSRBF_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
+if [ "${CSRBF_WITH_OPEN3D:-0}" = 1 ]; then packages+=(python3-open3d); fi
 
 # Chromium runs the viewer's browser test (web/test/browser.test.js), which
 # skips, saying so, where it cannot be installed.

@@ -8,11 +8,11 @@
 #include "csrbf/decoder.h"
 #include "csrbf/exact_error.h"
 #include "csrbf/psnr.h"
-#include "csrbf/support_size.h"
 #include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/exact_report.h"
+#include "tools/common/file_info.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
 #include "tools/common/report_fields.h"
@@ -25,7 +25,9 @@ constexpr char kHelp[] = R"(Usage: csrbf-info FILE.csrbf [options]
 
 Prints what a .csrbf file holds: format version, kernel, counts, sigma, delta,
 bounding box, quantization, every chunk with its size and checksum status, and
-bits per point per stream. FILE may be - for standard input.
+bits per point per stream. FILE may be - for standard input; any input is
+read as a stream and checked as it arrives (a file that is not a .csrbf stops
+at its first byte).
 
 Options:
   --psnr ORIGINAL.ply  also measure the decoded surface against the original
@@ -54,8 +56,8 @@ Options:
   -h, --help           this help
   --version            print the version
 
-Exit status: 0 on success, 1 if the file is damaged or unreadable, 2 on a
-usage error.
+Exit status: 0 on success, 1 if the file is damaged or unreadable or standard
+output cannot be written (a full disk, a closed pipe), 2 on a usage error.
 
 Examples:
   csrbf-info bunny.csrbf
@@ -102,10 +104,9 @@ int Run(int argc, char** argv) {
   }
   if (input.empty()) args.Usage("no input file");
 
-  auto bytes = ReadInput(input);
-  if (!bytes.ok()) return Fail("csrbf-info", bytes.status());
-  ContainerSummary listing = ListChunks(*bytes);
-  auto decoded = DecodeFile(*bytes);
+  Bytes bytes;  // as far as it was read: up to the first error
+  auto decoded = DecodeInput(input, &bytes);
+  ContainerSummary listing = ListChunks(bytes);
   if (!decoded.ok()) {
     // Still show the chunk listing: it says where the damage is.
     if (!json) {
@@ -113,15 +114,11 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "  chunk %s at %llu: %u bytes, crc %s\n", TagName(c.tag).c_str(),
                      (unsigned long long)c.offset, c.payload_bytes, c.crc_ok ? "ok" : "BAD");
     }
-    return Fail("csrbf-info", decoded.status().WithContext(input));
+    return Fail("csrbf-info", decoded.status());
   }
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
   const double n = h.point_count;
-  // The density rule sigma is scaled from (fit/include/csrbf/support_size.h),
-  // on the decoded points: sigma / sigma_rec is the encoder's beta.
-  auto sigma_rec = RecommendedSupportSize(f.positions);
-  const double rec = sigma_rec.ok() ? *sigma_rec : 0.0;
 
   QualityReport q;
   PointToSurfaceReport pq;
@@ -148,23 +145,7 @@ int Run(int argc, char** argv) {
 
   if (json) {
     JsonWriter j;
-    WriteHeaderSummary(j, h, f.format_minor);
-    j.Field("recommended_support", rec);
-    j.Field("beta", rec > 0 ? h.sigma / rec : 0.0);
-    WriteHeaderCoding(j, h);
-    j.Field("file_bytes", uint64_t(bytes->size()));
-    j.Field("bits_per_point", 8.0 * bytes->size() / n);
-    j.BeginObject("streams");
-    for (const ChunkInfo& c : listing.chunks) {
-      const char* key = StreamKey(c.tag);
-      if (!key) continue;
-      j.BeginObject(key);
-      j.Field("bytes", uint64_t(c.payload_bytes));
-      j.Field("bits_per_point", 8.0 * c.payload_bytes / n);
-      j.Field("crc_ok", c.crc_ok);
-      j.EndObject();
-    }
-    j.EndObject();
+    WriteFileInfoFields(j, f, listing);
     if (have_quality) {
       j.Field("psnr_db", q.psnr_db);
       j.Field("psnr_between_centers_db", q.psnr_between_centers_db);
@@ -183,8 +164,10 @@ int Run(int argc, char** argv) {
     return 0;
   }
 
+  // sigma / the decoded points' recommended support is the encoder's beta.
+  const double rec = DecodedRecommendedSupport(f);
   std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
-              (unsigned long long)bytes->size());
+              (unsigned long long)bytes.size());
   std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
               KernelName(h.kernel).data(), h.sigma, h.delta,
               h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
@@ -195,14 +178,12 @@ int Run(int argc, char** argv) {
   std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
               h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
   std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",
-              h.position_bits, h.position_scheme == PositionScheme::kSet ? "set" : "paper",
-              h.normal_bits,
-              h.normal_scheme == NormalScheme::kPaper ? "paper"
-              : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral" : "predicted");
+              h.position_bits, PositionSchemeName(h.position_scheme), h.normal_bits,
+              NormalSchemeName(h.normal_scheme));
   std::printf("  coefficients    %s", CoefficientModeName(h.coefficient_mode).data());
   if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
   if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);
-  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes->size() / n);
+  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes.size() / n);
   std::printf("  chunks:\n");
   for (const ChunkInfo& c : listing.chunks)
     std::printf("    %-4s at %8llu  %9u bytes  %7.2f bits/point  crc %s\n", TagName(c.tag).c_str(),
@@ -224,4 +205,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-info", csrbf::tools::Run, argc, argv);
+}
