@@ -95,8 +95,8 @@ template <typename T>
 csrbf_status CreateDefault(T** out) noexcept {
   return Guarded([&] {
     if (!out) return InvalidArgument("out is NULL");
-    *out = new T();
-    return Status::Ok();
+    *out = new (std::nothrow) T();
+    return *out ? Status::Ok() : Status(ErrorCode::kOutOfMemory, "out of memory");
   });
 }
 
