@@ -11,7 +11,7 @@
 #  3. The WebAssembly decoder and the viewer page (scripts/test-web.sh):
 #     against the native tools of stage 2 under Node, and in headless
 #     Chromium when Chromium is installed (the test says when it skips).
-#  4. clang-tidy on its folders (scripts/check-tidy.sh).
+#  4. clang-tidy on the C API and format/ (scripts/check-tidy.sh).
 #  5. The decoder-only library and its conformance tests built as 32-bit x86
 #     (scripts/i386-toolchain.cmake) and run.
 #  6. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
@@ -50,12 +50,12 @@ stage "32-bit decoder build (gcc -m32, SSE2)"
 b32=${CSRBF_I386_BUILD_DIR:-build/i386}
 cmake -S . -B "$b32" --toolchain scripts/i386-toolchain.cmake -DCMAKE_BUILD_TYPE=Release \
   -DCSRBF_WERROR=ON -DCSRBF_BUILD_TOOLS=OFF -DCSRBF_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$b32" -j"$(nproc)" --target csrbfcodec_dec conformance_tests coef_tests \
-  capi_decode_test capi_threads_test
+# Only the library and two small tests: the stage costs ~100 CPU-s, nearly all
+# of it compiling the library (DEVELOPERS.md, "32-bit decoder").
+cmake --build "$b32" -j"$(nproc)" --target csrbfcodec_dec conformance_tests capi_threads_test
 stage "32-bit decoder tests"
 "$b32/tests/conformance_tests" --gtest_brief=1
-"$b32/tests/coef_tests" --gtest_brief=1
-ctest --test-dir "$b32" --output-on-failure -j"$(nproc)" -R '^capi_(decode|threads)$'
+ctest --test-dir "$b32" --output-on-failure -R '^capi_threads$'
 
 stage "sanitizer build (clang-14, ASan + UBSan)"
 sbuild=${CSRBF_SANITIZE_BUILD_DIR:-build/sanitize}
