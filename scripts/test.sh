@@ -64,8 +64,11 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$sbuild" -DCMAKE_BUILD_TYPE=RelWithDeb
 cmake --build "$sbuild" -j"$(nproc)"
 stage "tests under ASan + UBSan"
 # Leaks are errors too; the slow end-to-end bunny run is covered by the release stage.
+# install_package and fp_guard build other projects (the release stage ran both,
+# fp_guard with gcc and clang), so nothing in them runs under the sanitizers.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$sbuild" --output-on-failure -j"$(nproc)" --timeout 1800 -E "install_package"
+  ctest --test-dir "$sbuild" --output-on-failure -j"$(nproc)" --timeout 1800 \
+  -E '^(install_package|fp_guard)$'
 
 stage "fuzzing, ${FUZZ_SECONDS:-20} s per target"
 CSRBF_FUZZ_BUILD_DIR="$sbuild" SECONDS_PER_TARGET="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
