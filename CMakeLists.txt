@@ -42,6 +42,13 @@ if(CSRBF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Whatever else sets the flags (a user, a toolchain file, a compiler's
+# defaults), a build that would break bit-exact decoding fails: fp_guard.h in
+# every module source, and a probe run before the modules compile
+# (DEVELOPERS.md, "Floating-point guard").
+include(format/fp_guard/fp_guard.cmake)
+csrbf_add_fp_check()
+
 if(CSRBF_WASM)
   include(wasm/dependencies.cmake)  # zstd for the browser; no Eigen, no nanoflann
 else()
@@ -54,12 +61,13 @@ endif()
 include(GNUInstallDirs)
 
 # Public headers live in each module's include/ folder and install as
-# include/csrbf/*.h.
+# include/csrbf/*.h, and the C API's as include/csrbf.h.
 set(CSRBF_PUBLIC_INCLUDE_DIRS
   ${PROJECT_SOURCE_DIR}/format/include
   ${PROJECT_SOURCE_DIR}/codec/include
   ${PROJECT_SOURCE_DIR}/fit/implicit/include
-  ${PROJECT_SOURCE_DIR}/fit/include)
+  ${PROJECT_SOURCE_DIR}/fit/include
+  ${PROJECT_SOURCE_DIR}/capi/include)
 
 # csrbf_add_module(<name> DIR <folder> [LINK <targets>...] [DECODER])
 # One OBJECT library from every .cc in <folder> (not recursive). DECODER marks
@@ -80,6 +88,7 @@ function(csrbf_add_module name)
     "$<BUILD_INTERFACE:${CSRBF_PUBLIC_INCLUDE_DIRS}>"
     PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${M_LINK})
+  csrbf_fp_guard(${name})
   set_property(GLOBAL APPEND PROPERTY CSRBF_ALL_MODULES ${name})
   if(M_DECODER)
     set_property(GLOBAL APPEND PROPERTY CSRBF_DECODER_MODULES ${name})
@@ -89,6 +98,11 @@ endfunction()
 add_subdirectory(format)
 add_subdirectory(codec)
 add_subdirectory(fit)
+# The C API is not in the WebAssembly module, whose wasm/exports.cc has
+# functions of the same names for wasm/api.js.
+if(NOT CSRBF_WASM)
+  add_subdirectory(capi)
+endif()
 
 # The installed libraries: libcsrbfcodec.a, libcsrbfcodec.so, and the
 # decoder-only libcsrbfcodec_dec.a (no fitter, no Eigen at link time).
@@ -140,7 +154,7 @@ add_subdirectory(wasm)  # natively: the benchmark that times the module's C++ si
 
 # --- install: headers, libraries, tools, CMake package, pkg-config file ---
 foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
-  install(DIRECTORY ${d}/csrbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  install(DIRECTORY ${d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(TARGETS csrbfcodec csrbfcodec_shared csrbfcodec_dec EXPORT csrbfcodecTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

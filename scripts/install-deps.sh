@@ -27,6 +27,9 @@ packages=(
   # for its tests.
   pybind11-dev python3-dev python3-venv python3-pip python3-setuptools python3-wheel
   python3-numpy python3-pytest python3-mypy
+  clang-format-14 clang-tidy-14  # scripts/check-format.sh, scripts/check-tidy.sh
+  # The 32-bit decoder stage of scripts/test.sh (scripts/i386-toolchain.cmake).
+  gcc-multilib g++-multilib libzstd-dev:i386 libgtest-dev:i386 libgmock-dev:i386
 )
 # npm comes with some nodejs builds; Debian's nodejs needs the npm package.
 if ! command -v npm >/dev/null; then packages+=(npm); fi
@@ -52,6 +55,8 @@ if [ ${#missing[@]} -eq 0 ] && [ ${#missing_optional[@]} -eq 0 ]; then
 fi
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+# The :i386 packages need the architecture enabled before apt-get update.
+if ! dpkg --print-foreign-architectures | grep -qx i386; then $SUDO dpkg --add-architecture i386; fi
 $SUDO apt-get update -qq
 if [ ${#missing[@]} -gt 0 ]; then
   echo "install-deps: installing ${missing[*]}"
