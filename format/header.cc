@@ -21,6 +21,7 @@ std::string_view CoefficientModeName(CoefficientMode m) {
     case CoefficientMode::kLosslessZstd: return "lossless-zstd";
     case CoefficientMode::kLossyUniform: return "lossy-uniform";
     case CoefficientMode::kLossyAdaptive: return "lossy-adaptive";
+    case CoefficientMode::kPredicted: return "predicted";
   }
   return "unknown";
 }
@@ -106,8 +107,10 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
                    "ppm_order " + std::to_string(h.ppm_order) + " outside 0..8");
       break;
     case CoefficientMode::kLosslessZstd:
+    case CoefficientMode::kPredicted:
       if (h.coefficient_bits != 0)
-        return Bad(ErrorCode::kCorrupt, base, kOffCoefBits, "coefficient_bits must be 0 in a lossless mode");
+        return Bad(ErrorCode::kCorrupt, base, kOffCoefBits,
+                   "coefficient_bits must be 0 in the lossless and predicted modes");
       if (h.ppm_order != 0)
         return Bad(ErrorCode::kCorrupt, base, kOffPpmOrder, "ppm_order must be 0 outside lossless-ppm");
       break;

@@ -44,6 +44,16 @@ Bytes EncodeLossyAdaptive(std::span<const float> lambda, int bits, std::vector<f
 Result<std::vector<float>> DecodeLossyAdaptive(ByteView payload, uint64_t offset, uint32_t n,
                                                int bits);
 
+// spec §10.13: the prediction alone (payload = K, then zero padding).
+// `iterations` < 0 = kDefaultPredictedModeIterations. The encoder fails with
+// kInvalidArgument on incomplete geometry and kLimitExceeded when the pairs
+// exceed the mode's budget; `decoded` (may be null) receives P[K] in array
+// order, exactly what the decoder computes; `pairs` (may be null) the pairs.
+Result<Bytes> EncodePredictedMode(uint32_t n, int iterations, const CoefficientGeometry& g,
+                                  std::vector<float>* decoded, uint64_t* pairs);
+Result<std::vector<float>> DecodePredictedMode(ByteView payload, uint64_t offset, uint32_t n,
+                                               const CoefficientGeometry& g);
+
 }  // namespace csrbf
 
 #endif  // CSRBF_CODEC_COEF_COEF_INTERNAL_H_

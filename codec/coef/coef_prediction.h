@@ -28,6 +28,10 @@ inline constexpr uint64_t kPredictionPairsPerByte = 48;
 inline constexpr uint64_t kPredictionCoefficientsPerByte = 4;
 // spec §10.2: the largest iteration count a stream may ask for.
 inline constexpr int kMaxPredictionIterations = 32;
+// spec §10.13: a mode-4 stream may use at most this many pairs per
+// coefficient (2N coefficients), so its work and memory are paid by the
+// point count, which POSN pays for (spec §3.4, §11.3).
+inline constexpr uint64_t kPredictedModePairsPerCoefficient = 96;
 
 // spec §10.12.2: phi(rho) of `kernel` for 0 <= rho < 1, in the specified
 // operation order.

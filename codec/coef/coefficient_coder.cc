@@ -35,6 +35,16 @@ Status ValidateCoefficientCoding(const CoefficientCoding& c, ErrorCode code) {
       if (c.bits != 0) return Status(code, "COEF: coefficient_bits must be 0 in lossless modes");
       if (c.ppm_order != 0) return Status(code, "COEF: ppm_order must be 0 outside lossless-ppm");
       return Status::Ok();
+    case CoefficientMode::kPredicted:
+      if (c.bits != 0) return Status(code, "COEF: coefficient_bits must be 0 in the predicted mode");
+      if (c.ppm_order != 0) return Status(code, "COEF: ppm_order must be 0 outside lossless-ppm");
+      if (c.prediction_iterations == 0 || c.prediction_iterations < -1 ||
+          c.prediction_iterations > kMaxPredictionIterations) {
+        return Status(code, "COEF: prediction_iterations " +
+                                std::to_string(c.prediction_iterations) +
+                                " outside 1..32 in the predicted mode");
+      }
+      return Status::Ok();
     case CoefficientMode::kLossyUniform:
     case CoefficientMode::kLossyAdaptive:
       if (c.bits < kSpecMinCoefficientBits || c.bits > kSpecMaxCoefficientBits) {
@@ -63,7 +73,8 @@ int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error) {
 }
 
 Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
-                                 const CoefficientGeometry& geometry, std::vector<float>* decoded) {
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded,
+                                 uint64_t* prediction_pairs) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c));
   if (lambda.size() % 2 != 0) {
     return Status(ErrorCode::kInvalidArgument,
@@ -96,6 +107,12 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
     case CoefficientMode::kLossyAdaptive:
       out = EncodeLossyAdaptive(lambda, c.bits, decoded);
       break;
+    case CoefficientMode::kPredicted: {
+      CSRBF_ASSIGN_OR_RETURN(out, EncodePredictedMode(uint32_t(lambda.size() / 2),
+                                                      c.prediction_iterations, geometry, decoded,
+                                                      prediction_pairs));
+      break;
+    }
   }
   if (decoded && (c.mode == CoefficientMode::kLosslessPpm ||
                   c.mode == CoefficientMode::kLosslessZstd)) {
@@ -131,6 +148,8 @@ Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32
       return DecodeLossyUniform(payload, payload_offset, point_count, c.bits);
     case CoefficientMode::kLossyAdaptive:
       return DecodeLossyAdaptive(payload, payload_offset, point_count, c.bits);
+    case CoefficientMode::kPredicted:
+      return DecodePredictedMode(payload, payload_offset, point_count, geometry);
   }
   return Status(ErrorCode::kCorrupt, "COEF: unknown coefficient_mode", payload_offset);
 }

@@ -17,6 +17,10 @@
 //  - kLossyAdaptive: quantization to a power-of-two step 2^s derived from B and
 //    max |lambda|, indices coded with the PPM model of the lossless mode at a
 //    fixed order (spec §10.8).
+//  - kPredicted: no coefficients are stored; the payload names an iteration
+//    count K and both sides take lambda = the K-iteration prediction of spec
+//    §10.12 (spec §10.13). The file's function is then the prediction, not
+//    the fit: the encoder measures its quality on exactly that.
 //
 // Thread-safety: both functions are reentrant (no shared state). Memory: the
 // PPM model is bounded by a fixed arena (spec §10.4, at most ~6 MB); the
@@ -52,7 +56,9 @@ struct CoefficientCoding {
   // decode time (each is about two passes over the ~80 neighbours per center
   // of a beta = 2 fit); 0 decodes fastest. The encoder still writes K = 0
   // when the geometry is incomplete or prediction does not make the payload
-  // smaller. Ignored by the decoder and the other modes.
+  // smaller. kPredicted: the K of the payload, 1..32, or -1 for
+  // kDefaultPredictedModeIterations. Ignored by the decoder and the other
+  // modes.
   int prediction_iterations = -1;
   friend bool operator==(const CoefficientCoding&, const CoefficientCoding&) = default;
 };
@@ -62,9 +68,18 @@ struct CoefficientCoding {
 // prediction, at ~5 ms of decode per 1,000 coefficients (8 iterations:
 // 23.7-24.5 bits at ~3.5 ms; most of the rest is finding the pairs).
 inline constexpr int kDefaultPredictionIterations = 16;
+// kPredicted's iteration count when none is given, chosen by measurement on
+// every shared model (BENCHMARKS.md "Predicted coefficients").
+inline constexpr int kDefaultPredictedModeIterations = 16;
 
 // The library default, chosen by measurement (README, "Coefficients").
 CoefficientCoding DefaultCoefficientCoding();
+
+// What the encoder writes instead of kPredicted when the prediction would
+// exceed the mode's pair budget (spec §10.13): the fitted coefficients, mode 3
+// at B = 16 (at most 0.01 dB from lossless on every shared model,
+// BENCHMARKS.md "Predicted coefficients").
+inline constexpr CoefficientCoding kPredictedModeFallback{CoefficientMode::kLossyAdaptive, 16, 0};
 
 // kOk, or kInvalidArgument (encoder side) / kCorrupt (decoder side, from a
 // header) naming the field when mode, bits or ppm_order are out of range for
@@ -112,12 +127,19 @@ struct CoefficientGeometry {
 // prediction, included). Other modes ignore it. If `decoded` is not null it receives exactly
 // what DecodeCoefficients will return: lambda bit for bit in the lossless
 // modes, the dequantized values in the lossy modes.
+// kPredicted ignores lambda's values (only its size counts) and needs
+// complete geometry (kInvalidArgument otherwise); it fails with
+// kLimitExceeded when the geometry has more neighbour pairs than the mode
+// allows (spec §10.13: a support too wide for the point spacing), and the
+// caller then chooses another mode. `prediction_pairs` (may be null)
+// receives the pairs of a kPredicted prediction.
 // Errors: kInvalidArgument for an odd size, N > kSpecMaxPoints, an invalid
 // `c`, or a NaN/Inf coefficient (the message names its index).
 // The returned payload is already padded with zeros to the spec §3.4 minimum
 // of ceil(N/8) bytes; the decoder accepts any further zero padding.
 Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
-                                 const CoefficientGeometry& geometry, std::vector<float>* decoded);
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded,
+                                 uint64_t* prediction_pairs = nullptr);
 
 // Decodes a COEF payload into 2N coefficients. `payload` is the whole chunk
 // payload (coded bytes followed by zero padding); `payload_offset` is its
@@ -127,7 +149,8 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
 // (spec §3.4), an impossible symbol or parameter, nonzero padding, a
 // prediction the geometry cannot support), kLimitExceeded (the prediction's
 // neighbour pairs above the budget of spec §10.12.4),
-// kTruncated (the coded data ends early), kLimitExceeded (N > kSpecMaxPoints).
+// kTruncated (the coded data ends early), kLimitExceeded (N > kSpecMaxPoints;
+// in kPredicted more than 96 neighbour pairs per coefficient, spec §10.13).
 // Never reads outside `payload`; every allocation is bounded by N, which the
 // spec §3.4 minimum ties to the payload size.
 Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32_t point_count,

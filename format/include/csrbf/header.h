@@ -36,6 +36,7 @@ enum class CoefficientMode : uint8_t {
   kLosslessZstd = 1,    // byte-plane shuffle, then zstd (fast)
   kLossyUniform = 2,    // the paper's lossy scheme: B-bit uniform quantization
   kLossyAdaptive = 3,   // B-bit quantization with context-modelled residuals
+  kPredicted = 4,       // no coefficients stored: the decoder computes them (spec §10.13)
 };
 
 // Where off-surface centers go (spec §5.3).
