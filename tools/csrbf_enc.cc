@@ -72,11 +72,20 @@ Coding:
                       per coordinate in input order, as the paper does
   --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
                       most 0.01 dB against lossless on the bunny, at 12 to
-                      14 bits per coefficient instead of 21-22) | lossless (PPM,
-                      the paper's choice; each value predicted by a short
-                      solve the decoder repeats: ~21.5 bits, but ~5 ms to
-                      decode per 1,000 coefficients) | lossless-zstd (fast) |
-                      lossy:B (the paper's uniform B-bit scheme)
+                      14 bits per coefficient instead of 21-22) | predicted
+                      (no coefficients stored: the decoder computes them by
+                      the short solve of spec §10.13, about 1 bit per point
+                      instead of 24; decoding takes ~10 ms per 1,000 points;
+                      a --beta above about 2 has too many neighbours for it
+                      and mode lossy-adaptive:16 is written instead, with a
+                      note) | lossless (PPM, the paper's choice; each value
+                      predicted by the same solve: ~21.5 bits) |
+                      lossless-zstd (fast) | lossy:B (the paper's uniform
+                      B-bit scheme)
+  --prediction-iterations K
+                      iterations of that solve for predicted and lossless
+                      coefficients, 1..32 (default 16); more cost decode
+                      time
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:
@@ -130,9 +139,11 @@ CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
   if (v == "lossless" || v == "lossless-ppm")
     return {CoefficientMode::kLosslessPpm, 0, ppm_order >= 0 ? ppm_order : kDefaultPpmOrder};
   if (v == "lossless-zstd") return {CoefficientMode::kLosslessZstd, 0, 0};
+  if (v == "predicted") return {CoefficientMode::kPredicted, 0, 0};
   if (v.rfind("lossy:", 0) == 0) return {CoefficientMode::kLossyUniform, bits_after(5), 0};
   if (v.rfind("lossy-adaptive:", 0) == 0) return {CoefficientMode::kLossyAdaptive, bits_after(14), 0};
-  args.Usage("--coef must be lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" + v + "'");
+  args.Usage("--coef must be predicted, lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" +
+             v + "'");
 }
 
 int Run(int argc, char** argv) {
@@ -142,6 +153,7 @@ int Run(int argc, char** argv) {
   double target_psnr = 0;
   uint64_t target_size = 0;
   int ppm_order = -1;
+  int iterations = -1;
   std::string coef_spec;
   // The options that choose the point count, as given: at most one may be.
   std::vector<std::string> count_options;
@@ -214,6 +226,8 @@ int Run(int argc, char** argv) {
       coef_spec = args.Value();
     } else if (a == "--ppm-order") {
       ppm_order = int(args.Integer(0, kSpecMaxPpmOrder));
+    } else if (a == "--prediction-iterations") {
+      iterations = int(args.Integer(1, 32));
     } else {
       args.Operand(a, &input, "more than one input (did you forget -o?)");
     }
@@ -230,6 +244,12 @@ int Run(int argc, char** argv) {
   }
   if (ppm_order >= 0 && opt.coefficients.mode != CoefficientMode::kLosslessPpm)
     args.Usage("--ppm-order applies to lossless PPM coefficients only");
+  if (iterations > 0) {
+    if (opt.coefficients.mode != CoefficientMode::kPredicted &&
+        opt.coefficients.mode != CoefficientMode::kLosslessPpm)
+      args.Usage("--prediction-iterations applies to predicted and lossless coefficients only");
+    opt.coefficients.prediction_iterations = iterations;
+  }
 
   // Refuse before the long work, not after it.
   OutputSet outputs(force);

@@ -186,19 +186,27 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                     "encoder: coefficient " + std::to_string(j) + " overflows float32");
   }
   std::vector<float> decoded_lambda;
-  CSRBF_ASSIGN_OR_RETURN(
-      Bytes coef,
-      EncodeCoefficients(opt.coefficients, lambda32,
-                         CoefficientGeometry(p_hat, n_hat, halvings, opt.kernel, h.sigma, h.delta),
-                         &decoded_lambda));
+  const CoefficientGeometry coef_geometry(p_hat, n_hat, halvings, opt.kernel, h.sigma, h.delta);
+  rep.coefficients = opt.coefficients;
+  Result<Bytes> coef = EncodeCoefficients(rep.coefficients, lambda32, coef_geometry,
+                                          &decoded_lambda, &rep.prediction_pairs);
+  if (!coef.ok() && coef.status().code() == ErrorCode::kLimitExceeded &&
+      rep.coefficients.mode == CoefficientMode::kPredicted) {
+    // spec §10.13: the support is too wide for the predicted mode's pair
+    // budget; the fitted coefficients are stored instead.
+    rep.coefficients = kPredictedModeFallback;
+    rep.coefficient_fallback = coef.status().message();
+    coef = EncodeCoefficients(rep.coefficients, lambda32, coef_geometry, &decoded_lambda);
+  }
+  if (!coef.ok()) return coef.status();
   rep.t_coefficients = Since(t0);
   h.kernel = opt.kernel;
   h.position_scheme = opt.position_scheme;
   h.normal_scheme = opt.normal_scheme;
   h.normal_bits = uint8_t(opt.normal_bits);
-  h.coefficient_mode = opt.coefficients.mode;
-  h.coefficient_bits = uint8_t(opt.coefficients.bits);
-  h.ppm_order = uint8_t(opt.coefficients.ppm_order);
+  h.coefficient_mode = rep.coefficients.mode;
+  h.coefficient_bits = uint8_t(rep.coefficients.bits);
+  h.ppm_order = uint8_t(rep.coefficients.ppm_order);
 
   // 6. The file.
   Bytes out;
@@ -216,7 +224,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
     CSRBF_ASSIGN_OR_RETURN(Bytes offs, EncodeHalvings(halvings));
     CSRBF_RETURN_IF_ERROR(sized(&rep.halving_bytes, kTagHalvings, offs));
   }
-  CSRBF_RETURN_IF_ERROR(sized(&rep.coefficient_bytes, kTagCoefficients, coef));
+  CSRBF_RETURN_IF_ERROR(sized(&rep.coefficient_bytes, kTagCoefficients, *coef));
   CSRBF_RETURN_IF_ERROR(w.Finish());
   rep.file_bytes = out.size();
   rep.points = n;

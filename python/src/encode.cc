@@ -38,10 +38,11 @@ Kernel KernelFromName(const std::string& name) {
 
 CoefficientMode CoefficientModeFromName(const std::string& name) {
   for (CoefficientMode m : {CoefficientMode::kLosslessPpm, CoefficientMode::kLosslessZstd,
-                            CoefficientMode::kLossyUniform, CoefficientMode::kLossyAdaptive})
+                            CoefficientMode::kLossyUniform, CoefficientMode::kLossyAdaptive,
+                            CoefficientMode::kPredicted})
     if (CoefficientModeName(m) == name) return m;
   throw py::value_error(
-      "coefficients must be 'lossy-adaptive', 'lossy-uniform', 'lossless-ppm' or "
+      "coefficients must be 'predicted', 'lossy-adaptive', 'lossy-uniform', 'lossless-ppm' or "
       "'lossless-zstd', not '" + name + "'");
 }
 
@@ -62,7 +63,8 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
                   std::optional<std::string> kernel, std::optional<int> position_bits,
                   std::optional<int> normal_bits, std::optional<std::string> scheme,
                   std::optional<std::string> coefficients, std::optional<int> coefficient_bits,
-                  std::optional<int> ppm_order, std::optional<std::string> meta,
+                  std::optional<int> ppm_order, std::optional<int> prediction_iterations,
+                  std::optional<std::string> meta,
                   bool keep_outliers, bool keep_normals, bool measure_quality, bool report) {
   EncodeOptions opt;
   Targets target;
@@ -108,9 +110,10 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
   }
   if (coefficients) {
     opt.coefficients = {CoefficientModeFromName(*coefficients), 0, 0};
-    // The default mode keeps its default bits; the other lossy mode needs them.
-    if (opt.coefficients.mode == DefaultCoefficientCoding().mode)
-      opt.coefficients.bits = DefaultCoefficientCoding().bits;
+    // lossy-adaptive keeps its default bits (csrbf-enc's 16); the paper's
+    // uniform mode needs them.
+    if (opt.coefficients.mode == CoefficientMode::kLossyAdaptive)
+      opt.coefficients.bits = kPredictedModeFallback.bits;
   } else if (ppm_order) {
     opt.coefficients = {CoefficientMode::kLosslessPpm, 0, 0};  // as csrbf-enc --ppm-order alone
   }
@@ -119,6 +122,14 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
     Require(opt.coefficients.mode == CoefficientMode::kLosslessPpm,
             "ppm_order applies to coefficients='lossless-ppm' only");
     opt.coefficients.ppm_order = *ppm_order;
+  }
+  if (prediction_iterations) {
+    Require(opt.coefficients.mode == CoefficientMode::kPredicted ||
+                opt.coefficients.mode == CoefficientMode::kLosslessPpm,
+            "prediction_iterations applies to coefficients='predicted' or 'lossless-ppm' only");
+    Require(*prediction_iterations >= 1 && *prediction_iterations <= 32,
+            "prediction_iterations must be in 1..32");
+    opt.coefficients.prediction_iterations = *prediction_iterations;
   }
   if (meta) opt.meta = *meta;
   opt.remove_outliers = !keep_outliers;
@@ -250,7 +261,8 @@ void RegisterEncode(py::module_& m) {
         py::arg("kernel") = py::none(), py::arg("position_bits") = py::none(),
         py::arg("normal_bits") = py::none(), py::arg("scheme") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("coefficient_bits") = py::none(),
-        py::arg("ppm_order") = py::none(), py::arg("meta") = py::none(),
+        py::arg("ppm_order") = py::none(), py::arg("prediction_iterations") = py::none(),
+        py::arg("meta") = py::none(),
         py::arg("keep_outliers") = false, py::arg("keep_normals") = false,
         py::arg("measure_quality") = true, py::arg("report") = false,
         R"(Encode a point set with normals into the bytes of a .csrbf file.
@@ -275,9 +287,11 @@ The options are csrbf-enc's, with its defaults when left at None:
               bits per axis (12) and per octahedral coordinate (8); giving
               either turns off the bit-depth search of the targets
   scheme      'default' | 'paper'
-  coefficients 'lossy-adaptive' (default, 16 bits) | 'lossy-uniform' |
-              'lossless-ppm' | 'lossless-zstd'; coefficient_bits for the
-              lossy modes, ppm_order (0..8) for lossless-ppm
+  coefficients 'predicted' | 'lossy-adaptive' (16 bits) | 'lossy-uniform' |
+              'lossless-ppm' | 'lossless-zstd' (csrbf-enc --coef; the
+              default is csrbf-enc's); coefficient_bits for the lossy modes,
+              ppm_order (0..8) for lossless-ppm, prediction_iterations
+              (1..32) for predicted and lossless-ppm
   meta        text stored in the file's meta chunk (key=value lines)
   keep_outliers  encode gross outliers as given instead of leaving them
               out (False; --keep-outliers; the report counts them either way)

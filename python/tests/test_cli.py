@@ -25,6 +25,8 @@ OPTION_SETS = [
     (["--points", "250", "--ppm-order", "1", "--kernel", "c6"], dict(points_kept=250, ppm_order=1, kernel="c6")),
     (["--points", "250", "--coef", "lossy-adaptive:12", "--kernel", "c0"],
      dict(points_kept=250, coefficients="lossy-adaptive", coefficient_bits=12, kernel="c0")),
+    (["--points", "250", "--coef", "predicted", "--prediction-iterations", "12"],
+     dict(points_kept=250, coefficients="predicted", prediction_iterations=12)),
     (["--min-density"], dict(min_density=True)),
     (["--target-psnr", "58"], dict(target_psnr=58.0)),
     (["--target-size", "2500", "--pos-bits", "11"], dict(target_size=2500, position_bits=11)),

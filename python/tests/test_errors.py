@@ -112,6 +112,8 @@ BAD_OPTIONS = [
     (dict(target_psnr=float("nan")), ValueError, "target_psnr"),
     (dict(epsilon=-1.0), ValueError, "epsilon"),
     (dict(coefficients="lossless-zstd", ppm_order=2), ValueError, "ppm_order"),
+    (dict(coefficients="lossless-zstd", prediction_iterations=8), ValueError, "prediction_iterations"),
+    (dict(coefficients="predicted", prediction_iterations=40), ValueError, "prediction_iterations"),
     (dict(position_bits=30), csrbf.InvalidArgumentError, "position bits"),
     (dict(normal_bits=1), csrbf.InvalidArgumentError, "normal bits"),
     (dict(beta=-1.0), csrbf.InvalidArgumentError, "beta"),

@@ -61,6 +61,27 @@ TEST_F(CliOptions, ARepeatedOptionIsAUsageErrorNamingBothValues) {
   EXPECT_EQ(flags.exit_code, 0) << flags.err;
 }
 
+// --coef predicted with --prediction-iterations writes coefficient mode 4
+// (spec §10.13); the iteration count applies to the modes that predict only.
+TEST_F(CliOptions, PredictedCoefficientsAndTheirIterationCount) {
+  CmdResult ok = Sh(Enc() + " builtin:sphere -o " + P("p.csrbf") +
+                    " --points 300 --coef predicted --prediction-iterations 12 --json");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"coefficient_mode\":\"predicted\""), std::string::npos) << ok.out;
+  CmdResult info = Sh(Info() + " " + P("p.csrbf"));
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("predicted"), std::string::npos) << info.out;
+  for (const char* coef : {"lossless-zstd", "lossy:12", "lossy-adaptive:14"}) {
+    const std::string cmd = Enc() + " builtin:sphere -o " + P("q.csrbf") + " --coef " + coef +
+                            " --prediction-iterations 8";
+    ExpectUsage(Sh(cmd), cmd, {"--prediction-iterations"});
+  }
+  const std::string zero =
+      Enc() + " builtin:sphere -o " + P("q.csrbf") + " --coef predicted --prediction-iterations 0";
+  EXPECT_EQ(Sh(zero).exit_code, 2);
+  EXPECT_FALSE(fs::exists(P("q.csrbf")));
+}
+
 TEST_F(CliOptions, RenderRefusesNamesOfOtherImageFormats) {
   for (const char* name : {"r.jpg", "r.JPEG", "r.png.gif", "dir.png/r.webp"}) {
     const std::string cmd = Dec() + " x.csrbf --render " + P(name);

@@ -34,8 +34,12 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("halved_offsurface_points", r.halved_offsurface);
   j.Field("position_bits", opt.position_bits);
   j.Field("normal_bits", opt.normal_bits);
-  j.Field("coefficient_mode", CoefficientModeName(opt.coefficients.mode));
-  j.Field("coefficient_bits", opt.coefficients.bits);
+  j.Field("coefficient_mode", CoefficientModeName(r.coefficients.mode));
+  j.Field("coefficient_bits", r.coefficients.bits);
+  if (r.coefficients.mode == CoefficientMode::kPredicted) {
+    j.Field("prediction_pairs", r.prediction_pairs);
+  }
+  if (!r.coefficient_fallback.empty()) j.Field("coefficient_fallback", r.coefficient_fallback);
   j.Field("file_bytes", r.file_bytes);
   j.Field("bits_per_point", r.points ? 8.0 * r.file_bytes / r.points : 0.0);
   j.BeginObject("streams");
@@ -98,6 +102,10 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
     std::fprintf(out, "  no count was given: the default keeps at most %u points "
                       "(--points N or --ratio R to choose)\n",
                  r.kept_points);
+  if (!r.coefficient_fallback.empty())
+    std::fprintf(out, "  coefficients stored as %s:%d instead of predicted: %s\n",
+                 CoefficientModeName(r.coefficients.mode).data(), r.coefficients.bits,
+                 r.coefficient_fallback.c_str());
   if (r.merged_points)
     std::fprintf(out, "  %u points shared a quantization cell with another and were merged\n",
                  r.merged_points);

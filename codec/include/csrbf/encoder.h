@@ -116,6 +116,9 @@ struct EncodeOptions {
   int position_bits = 12;
   NormalScheme normal_scheme = NormalScheme::kPredicted;
   int normal_bits = 8;
+  // kPredicted falls back to kPredictedModeFallback when the support has
+  // more neighbour pairs than the mode allows (spec §10.13; a beta far above
+  // the default); EncodeReport::coefficients says what was written.
   CoefficientCoding coefficients = DefaultCoefficientCoding();
   // EncodeToTarget only: also try one position bit and two normal bits less
   // than the above, and keep whichever meets the goal best.
@@ -169,6 +172,12 @@ struct EncodeReport {
   uint32_t smoothed_points = 0;    // kept points moved onto the MPU surface (smooth_centers)
   uint64_t file_bytes = 0;
   uint64_t position_bytes = 0, normal_bytes = 0, halving_bytes = 0, coefficient_bytes = 0;
+  // The coefficient coding written (EncodeOptions::coefficients, or
+  // kPredictedModeFallback with coefficient_fallback saying why), and the
+  // neighbour pairs of a kPredicted prediction (0 otherwise).
+  CoefficientCoding coefficients;
+  std::string coefficient_fallback;
+  uint64_t prediction_pairs = 0;
   // Quality of the decoded function against the input points (spec'd in
   // fit/implicit/psnr.h), outliers left out when removed; the peak is the
   // bounding-box diagonal of the points that are not outliers.
