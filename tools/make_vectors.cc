@@ -4,6 +4,7 @@
 //
 //   cmake --build build/release --target csrbf-make-vectors
 //   build/release/tools/csrbf-make-vectors spec/vectors
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -185,6 +186,21 @@ int main(int argc, char** argv) {
               "the crack of 004 (halved off-surface points), lossless PPM coefficients "
               "predicted by 32 iterations",
               Crack(), crack_predicted);
+  // spec §10.13: coefficient mode 4, lambda computed by the decoder.
+  EncodeOptions predicted_mode;
+  predicted_mode.target_points = 300;
+  predicted_mode.coefficients = {CoefficientMode::kPredicted, 0, 0, 16};
+  ok &= Valid(v, "010-torus-predicted",
+              "300 torus points, coefficient mode 4: no coefficients stored, lambda = the "
+              "16-iteration prediction of spec 10.12",
+              FromBuiltin("torus"), predicted_mode);
+  EncodeOptions crack_predicted_mode;
+  crack_predicted_mode.kernel = Kernel::kC4;
+  crack_predicted_mode.coefficients = {CoefficientMode::kPredicted, 0, 0, 7};
+  ok &= Valid(v, "011-crack-c4-predicted",
+              "the crack of 004 (halved off-surface points), Wendland C4, coefficient mode 4 "
+              "with 7 iterations",
+              Crack(), crack_predicted_mode);
   if (!ok) return 1;
   {
     std::ifstream crack_in(v / "004-crack-halvings.csrbf", std::ios::binary);
@@ -237,6 +253,40 @@ int main(int argc, char** argv) {
   b[kPreambleSize + kChunkHeaderSize + 16] = 9;  // kernel 9
   FixCrc(&b, kPreambleSize);
   Invalid(iv, "109-unknown-kernel", "kernel byte 9", b, ErrorCode::kUnsupportedFeature);
+  // Must-fail vectors in coefficient mode 4, derived from 010 (spec §10.13.1).
+  {
+    std::ifstream p_in(v / "010-torus-predicted.csrbf", std::ios::binary);
+    const Bytes predicted_base((std::istreambuf_iterator<char>(p_in)), {});
+    const ContainerSummary chunks = ListChunks(predicted_base);
+    size_t coef_at = 0;
+    for (const ChunkInfo& c : chunks.chunks)
+      if (c.tag == kTagCoefficients) coef_at = size_t(c.offset);
+    const size_t payload = coef_at + kChunkHeaderSize;
+    b = predicted_base;
+    b[payload] = 0;
+    FixCrc(&b, coef_at);
+    Invalid(iv, "110-predicted-zero-iterations", "010 with K = 0 in its COEF payload", b,
+            ErrorCode::kCorrupt);
+    b = predicted_base;
+    b[payload] = 33;
+    FixCrc(&b, coef_at);
+    Invalid(iv, "111-predicted-33-iterations", "010 with K = 33 in its COEF payload", b,
+            ErrorCode::kCorrupt);
+    b = predicted_base;
+    b[payload + 7] = 1;
+    FixCrc(&b, coef_at);
+    Invalid(iv, "112-predicted-nonzero-padding", "010 with a nonzero COEF padding byte", b,
+            ErrorCode::kCorrupt);
+    b = predicted_base;
+    const double wide_sigma = 1000.0;  // the torus spans about 2.7: every center a neighbour
+    const uint64_t sigma_bits = std::bit_cast<uint64_t>(wide_sigma);
+    for (int k = 0; k < 8; ++k)
+      b[kPreambleSize + kChunkHeaderSize + 32 + k] = uint8_t(sigma_bits >> (8 * k));
+    FixCrc(&b, kPreambleSize);
+    Invalid(iv, "113-predicted-sigma-spans-model",
+            "010 with sigma = 1000: 2N^2 pairs, above the 96 x 2N of spec 10.13.2", b,
+            ErrorCode::kLimitExceeded);
+  }
   std::printf("vectors written to %s\n", root.string().c_str());
   return 0;
 }

@@ -73,13 +73,16 @@ Result<std::vector<float>> DecodePredictedMode(ByteView payload, uint64_t offset
                   offset);
   }
   auto p = PredictCoefficients(g, n, iterations, PredictedModePairBudget(n));
-  if (!p.ok()) {
-    return Status(p.status().code(),
-                  p.status().message() + " (predicted mode: at most " +
+  if (!p.ok() && p.status().code() == ErrorCode::kLimitExceeded) {
+    return Status(ErrorCode::kLimitExceeded,
+                  "COEF payload: the prediction needs more than " +
+                      std::to_string(PredictedModePairBudget(n)) + " neighbour pairs (" +
                       std::to_string(kPredictedModePairsPerCoefficient) +
-                      " pairs per coefficient, spec §10.13)",
+                      " per coefficient, the budget of spec §10.13.2): sigma is too wide "
+                      "for the point spacing",
                   offset);
   }
+  if (!p.ok()) return Status(p.status().code(), p.status().message(), offset);
   return ToArrayOrder(*p, n);
 }
 

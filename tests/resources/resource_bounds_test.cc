@@ -49,6 +49,8 @@ constexpr bool kSanitized = false;
 // spec §11.3.
 constexpr double kBytesPerInputByte = 2048;
 constexpr double kConstantBytes = 16.0 * 1024 * 1024;
+// spec §11.3, §10.13.2: what a coefficient-mode-4 file may add per point.
+constexpr double kPredictedModeBytesPerPoint = 3072;
 // No adversarial decode may take longer than this (a spin would be caught
 // here). Release decodes of the largest inputs below take well under a second.
 constexpr double kWatchdogSeconds = kSanitized ? 240 : 30;
@@ -92,10 +94,13 @@ Outcome MeasureDecode(const Bytes& file) {
   return fut.get();
 }
 
-void ExpectWithinBound(const Bytes& file, const std::string& what) {
+// `predicted_points`: N of a file in coefficient mode 4 (0 otherwise), whose
+// prediction the bound also allows (spec §11.3).
+void ExpectWithinBound(const Bytes& file, const std::string& what, uint32_t predicted_points = 0) {
   SCOPED_TRACE(what);
   const Outcome o = MeasureDecode(file);
-  const double bound = kBytesPerInputByte * double(file.size()) + kConstantBytes;
+  const double bound = kBytesPerInputByte * double(file.size()) + kConstantBytes +
+                       kPredictedModeBytesPerPoint * double(predicted_points);
   std::printf("%-48s %9zu B in  %11zu B peak heap (%6.1f B/B)  %7.3f s  %s\n", what.c_str(),
               file.size(), o.peak_bytes, double(o.peak_bytes) / double(file.size()), o.seconds,
               o.ok ? "decoded" : o.error.substr(0, 60).c_str());
@@ -192,6 +197,9 @@ Bytes MaximalClaim(const Claim& c, std::mt19937* rng) {
     Bytes payload(len, c.fill);
     if (rng)
       for (uint8_t& b : payload) b = uint8_t((*rng)());
+    // Mode 4: the largest valid iteration count, so that the prediction runs
+    // (spec §10.13.1).
+    if (t == kTagCoefficients && c.coefficients == CoefficientMode::kPredicted) payload[0] = 32;
     EXPECT_TRUE(w.WriteChunk(t, payload).ok());
   }
   EXPECT_TRUE(w.Finish().ok());
@@ -233,12 +241,22 @@ TEST(ResourceBounds, LargestClaimsStayWithinMemoryAndTime) {
       claims.push_back({1u << 16, PositionScheme::kSet, s, m, OffSurfaceRule::kHalvings, 0, true});
   claims.push_back({1u << 19, PositionScheme::kSet, NormalScheme::kPredicted,
                     CoefficientMode::kLossyAdaptive, OffSurfaceRule::kHalvings, 0, true});
+  // Mode 4 behind valid positions: sigma = 1 on the unit sphere makes far
+  // more pairs than the budget, which the search reaches and stops at
+  // (spec §10.13.2), as well as zero normals in the paper scheme.
+  for (NormalScheme s : {NormalScheme::kPaper, NormalScheme::kPredicted})
+    for (uint32_t n : {1u << 12, 1u << 16})
+      claims.push_back({n, PositionScheme::kSet, s, CoefficientMode::kPredicted,
+                        OffSurfaceRule::kHalvings, 0, true});
+  claims.push_back({1u << 20, PositionScheme::kSet, NormalScheme::kPredicted,
+                    CoefficientMode::kPredicted});
   for (const Claim& c : claims) {
-    ExpectWithinBound(MaximalClaim(c, nullptr), Describe(c, "zeros"));
+    const uint32_t predicted = c.coefficients == CoefficientMode::kPredicted ? c.n : 0;
+    ExpectWithinBound(MaximalClaim(c, nullptr), Describe(c, "zeros"), predicted);
     Claim ff = c;
     ff.fill = 0xFF;
-    ExpectWithinBound(MaximalClaim(ff, nullptr), Describe(c, "0xFF"));
-    ExpectWithinBound(MaximalClaim(c, &rng), Describe(c, "random"));
+    ExpectWithinBound(MaximalClaim(ff, nullptr), Describe(c, "0xFF"), predicted);
+    ExpectWithinBound(MaximalClaim(c, &rng), Describe(c, "random"), predicted);
   }
 }
 
