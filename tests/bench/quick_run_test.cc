@@ -61,6 +61,7 @@ TEST(QuickRun, WritesEveryArtefact) {
     const std::string md = Slurp(dir + "/BENCHMARKS.md");
     for (const char* h : {"Figure 1", "Figure 3", "Figure 4", "Figure 6", "Timings",
                           "Coefficient coders", "Reconstructions", "Scaling", "Encoder defaults",
+                          "Predicted coefficients",
                           "csrbf-bench --quick"})
       EXPECT_NE(md.find(h), std::string::npos) << h;
     EXPECT_FALSE(std::filesystem::exists(dir + "/scratch"));

@@ -46,6 +46,10 @@ Status RunScaling(const BenchConfig& c, Report* r);
 // Not per model: every model spec in one table (encoder_defaults.cc).
 Status RunEncoderDefaults(const std::vector<std::string>& specs, const BenchConfig& c,
                           Report* r);
+// Not per model either: stored (mode 3) against predicted (mode 4)
+// coefficients at three counts of every model (predicted_coefficients.cc).
+Status RunPredictedCoefficients(const std::vector<std::string>& specs, const BenchConfig& c,
+                                Report* r);
 
 // The hidden child mode of the scaling section: encodes a generated noisy
 // torus of n points to `count` ("1%", "10%", a point count, or "default")
