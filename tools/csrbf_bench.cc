@@ -31,7 +31,7 @@ using namespace csrbf::bench;
 constexpr char kTool[] = "csrbf-bench";
 const char* const kSections[] = {"kernels",  "cost",         "subsamplers", "rate",
                                  "timings",  "coefficients", "renders",     "scaling",
-                                 "defaults", "corpus",       "rd"};
+                                 "defaults", "predicted",    "corpus",      "rd"};
 
 void Help() {
   std::printf(
@@ -44,12 +44,13 @@ void Help() {
       "  -o DIR              output directory (created)\n"
       "  --quick             a reduced run on a small generated model (< 1 minute)\n"
       "  --only LIST         comma-separated sections: kernels, cost, subsamplers,\n"
-      "                      rate, timings, coefficients, renders, scaling and\n"
-      "                      defaults (the encoder's defaults and input screening,\n"
-      "                      one table over every MODEL) run on the MODEL\n"
-      "                      arguments; corpus and rd on the corpus: every PLY in\n"
-      "                      --data plus the generated shapes adaptive, thin, cad,\n"
-      "                      noisy, open, far\n"
+      "                      rate, timings, coefficients, renders, scaling,\n"
+      "                      defaults (the encoder's defaults and input screening\n"
+      "                      over every MODEL in one table) and predicted (stored\n"
+      "                      against decoder-computed coefficients) run on the\n"
+      "                      MODEL arguments; corpus and rd on the corpus: every\n"
+      "                      PLY in --data plus the generated shapes adaptive,\n"
+      "                      thin, cad, noisy, open, far\n"
       "  --data DIR          the corpus's PLY folder (default $CSRBF_SHARED_DATA_DIR,\n"
       "                      else ../shared/data)\n"
       "  --models LIST       comma-separated corpus model names (default: all)\n"
@@ -249,6 +250,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> specs;
     for (const Input& in : inputs) specs.push_back(in.spec);
     check(RunEncoderDefaults(specs, cfg, &report));
+  }
+  if (want("predicted")) {
+    std::fprintf(stderr, "%s: predicted\n", kTool);
+    std::vector<std::string> specs;
+    for (const Input& in : inputs) specs.push_back(in.spec);
+    check(RunPredictedCoefficients(specs, cfg, &report));
   }
   if (want("corpus") || want("rd")) {
     std::fprintf(stderr, "%s: corpus\n", kTool);

@@ -73,13 +73,22 @@ Coding:
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
-  --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
-                      most 0.01 dB against lossless on the bunny, at 12 to
-                      14 bits per coefficient instead of 21-22) | lossless (PPM,
-                      the paper's choice; each value predicted by a short
-                      solve the decoder repeats: ~21.5 bits, but ~5 ms to
-                      decode per 1,000 coefficients) | lossless-zstd (fast) |
-                      lossy:B (the paper's uniform B-bit scheme)
+  --coef MODE         predicted (default: no coefficients are stored, the
+                      decoder computes them by the short solve of spec
+                      §10.13; within 0.04 dB of the stored ones on every
+                      shared model in files 33-50% smaller, but decoding
+                      takes 8-19 ms of CPU per 1,000 points instead of ~2;
+                      a --beta above about 2 has too many neighbours for it
+                      and lossy-adaptive:16 is written instead, with a
+                      note) | lossy-adaptive:B (the former default at B =
+                      16: stores the fit at 12 to 14 bits per coefficient,
+                      within 0.01 dB of lossless) | lossless (PPM, the
+                      paper's choice; each value predicted by the same
+                      solve: ~21.5 bits) | lossless-zstd (fast) | lossy:B
+                      (the paper's uniform B-bit scheme)
+  --prediction-iterations K
+                      iterations of that solve, 1..32 (default 16); more
+                      cost decode time
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:
@@ -133,9 +142,11 @@ CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {
   if (v == "lossless" || v == "lossless-ppm")
     return {CoefficientMode::kLosslessPpm, 0, ppm_order >= 0 ? ppm_order : kDefaultPpmOrder};
   if (v == "lossless-zstd") return {CoefficientMode::kLosslessZstd, 0, 0};
+  if (v == "predicted") return {CoefficientMode::kPredicted, 0, 0};
   if (v.rfind("lossy:", 0) == 0) return {CoefficientMode::kLossyUniform, bits_after(5), 0};
   if (v.rfind("lossy-adaptive:", 0) == 0) return {CoefficientMode::kLossyAdaptive, bits_after(14), 0};
-  args.Usage("--coef must be lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" + v + "'");
+  args.Usage("--coef must be predicted, lossless, lossless-zstd, lossy:B or lossy-adaptive:B, not '" +
+             v + "'");
 }
 
 int Run(int argc, char** argv) {
@@ -145,6 +156,7 @@ int Run(int argc, char** argv) {
   double target_psnr = 0;
   uint64_t target_size = 0;
   int ppm_order = -1;
+  int iterations = -1;
   std::string coef_spec;
   // The options that choose the point count, as given: at most one may be.
   std::vector<std::string> count_options;
@@ -217,6 +229,8 @@ int Run(int argc, char** argv) {
       coef_spec = args.Value();
     } else if (a == "--ppm-order") {
       ppm_order = int(args.Integer(0, kSpecMaxPpmOrder));
+    } else if (a == "--prediction-iterations") {
+      iterations = int(args.Integer(1, 32));
     } else {
       args.Operand(a, &input, "more than one input (did you forget -o?)");
     }
@@ -233,6 +247,12 @@ int Run(int argc, char** argv) {
   }
   if (ppm_order >= 0 && opt.coefficients.mode != CoefficientMode::kLosslessPpm)
     args.Usage("--ppm-order applies to lossless PPM coefficients only");
+  if (iterations > 0) {
+    if (opt.coefficients.mode != CoefficientMode::kPredicted &&
+        opt.coefficients.mode != CoefficientMode::kLosslessPpm)
+      args.Usage("--prediction-iterations applies to predicted and lossless coefficients only");
+    opt.coefficients.prediction_iterations = iterations;
+  }
 
   // Refuse before the long work, not after it.
   OutputSet outputs(force);

@@ -12,10 +12,12 @@
 namespace csrbf {
 
 CoefficientCoding DefaultCoefficientCoding() {
-  // Chosen by measurement (README "Coefficients", coef_bench, spec §10.2):
-  // on the bunny at N = 2,000 / 5,000 / 10,000, B = 16 costs at most 0.003 dB
-  // of PSNR for 11.1-11.5 bits per coefficient, against 24.9-25.9 lossless.
-  return CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0};
+  // Chosen by measurement (BENCHMARKS.md "Predicted coefficients", csrbf-bench
+  // --only predicted): on all seven shared models at three counts each, the
+  // decoder-computed coefficients (spec §10.13) are within 0.04 dB of exact
+  // forward PSNR of the stored mode 3 at B = 16, in files 33-50% smaller;
+  // decoding costs 8-19 ms of CPU per 1,000 points instead of about 2.
+  return CoefficientCoding{CoefficientMode::kPredicted, 0, 0, -1};
 }
 
 // spec §10.2: which (mode, B, k) combinations exist.
@@ -34,6 +36,16 @@ Status ValidateCoefficientCoding(const CoefficientCoding& c, ErrorCode code) {
     case CoefficientMode::kLosslessZstd:
       if (c.bits != 0) return Status(code, "COEF: coefficient_bits must be 0 in lossless modes");
       if (c.ppm_order != 0) return Status(code, "COEF: ppm_order must be 0 outside lossless-ppm");
+      return Status::Ok();
+    case CoefficientMode::kPredicted:
+      if (c.bits != 0) return Status(code, "COEF: coefficient_bits must be 0 in the predicted mode");
+      if (c.ppm_order != 0) return Status(code, "COEF: ppm_order must be 0 outside lossless-ppm");
+      if (c.prediction_iterations == 0 || c.prediction_iterations < -1 ||
+          c.prediction_iterations > kMaxPredictionIterations) {
+        return Status(code, "COEF: prediction_iterations " +
+                                std::to_string(c.prediction_iterations) +
+                                " outside 1..32 in the predicted mode");
+      }
       return Status::Ok();
     case CoefficientMode::kLossyUniform:
     case CoefficientMode::kLossyAdaptive:
@@ -63,7 +75,8 @@ int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error) {
 }
 
 Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
-                                 const CoefficientGeometry& geometry, std::vector<float>* decoded) {
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded,
+                                 uint64_t* prediction_pairs) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c));
   if (lambda.size() % 2 != 0) {
     return Status(ErrorCode::kInvalidArgument,
@@ -96,6 +109,12 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
     case CoefficientMode::kLossyAdaptive:
       out = EncodeLossyAdaptive(lambda, c.bits, decoded);
       break;
+    case CoefficientMode::kPredicted: {
+      CSRBF_ASSIGN_OR_RETURN(out, EncodePredictedMode(uint32_t(lambda.size() / 2),
+                                                      c.prediction_iterations, geometry, decoded,
+                                                      prediction_pairs));
+      break;
+    }
   }
   if (decoded && (c.mode == CoefficientMode::kLosslessPpm ||
                   c.mode == CoefficientMode::kLosslessZstd)) {
@@ -131,6 +150,8 @@ Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32
       return DecodeLossyUniform(payload, payload_offset, point_count, c.bits);
     case CoefficientMode::kLossyAdaptive:
       return DecodeLossyAdaptive(payload, payload_offset, point_count, c.bits);
+    case CoefficientMode::kPredicted:
+      return DecodePredictedMode(payload, payload_offset, point_count, geometry);
   }
   return Status(ErrorCode::kCorrupt, "COEF: unknown coefficient_mode", payload_offset);
 }

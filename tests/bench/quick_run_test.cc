@@ -61,8 +61,9 @@ TEST(QuickRun, WritesEveryArtefact) {
     const std::string md = Slurp(dir + "/BENCHMARKS.md");
     for (const char* h : {"Figure 1", "Figure 3", "Figure 4", "Figure 6", "Timings",
                           "Coefficient coders", "Reconstructions", "Scaling", "Encoder defaults",
-                          "csrbf-bench --quick", "Corpus: our defaults",
-                          "Rate-distortion against the Draco-mesh frontier"})
+                           "Predicted coefficients",
+                           "csrbf-bench --quick", "Corpus: our defaults",
+                           "Rate-distortion against the Draco-mesh frontier"})
       EXPECT_NE(md.find(h), std::string::npos) << h;
     EXPECT_FALSE(std::filesystem::exists(dir + "/scratch"));
   }

@@ -53,6 +53,11 @@ Status RunEncoderDefaults(const std::vector<std::string>& specs, const BenchConf
 Status RunCorpusSections(const BenchConfig& c, const CorpusConfig& cc, bool corpus, bool rd,
                          Report* r, std::string* inputs);
 
+// Not per model either: stored (mode 3) against predicted (mode 4)
+// coefficients at three counts of every model (predicted_coefficients.cc).
+Status RunPredictedCoefficients(const std::vector<std::string>& specs, const BenchConfig& c,
+                                Report* r);
+
 // The hidden child mode of the scaling section: encodes a generated noisy
 // torus of n points to `count` ("1%", "10%", a point count, or "default")
 // and prints one line of figures on stdout. Returns the exit code.
