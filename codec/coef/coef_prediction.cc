@@ -202,7 +202,7 @@ SortedCenters SortCenters(const std::vector<Vec3>& c, double sigma, bool allow_d
 }
 
 Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeometry& g,
-                             uint64_t max_pairs, bool allow_dense) {
+                             uint64_t max_pairs, bool allow_dense, uint64_t* tests_out) {
   const size_t m = c.size();
   const SortedCenters s = SortCenters(c, g.sigma, allow_dense);
 
@@ -210,7 +210,9 @@ Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeomet
   const double reject = g.sigma * g.sigma * (1.0 + 1.0 / 4096.0);
   const uint64_t max_tests =
       max_pairs >= (uint64_t{1} << 50) ? ~uint64_t{0} : 64 * max_pairs + 64 * uint64_t(m);
-  uint64_t tests = 0;
+  uint64_t local_tests = 0;
+  uint64_t& tests = tests_out ? *tests_out : local_tests;
+  tests = 0;
   SparseRows rows;
   rows.diagonal = PredictionKernel(g.kernel, 0.0);
   rows.start.assign(m + 1, 0);
@@ -430,11 +432,12 @@ double PredictionKernel(Kernel kernel, double rho) {
 
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,
-                                               uint64_t* pairs, bool dense_grid) {
+                                               uint64_t* pairs, bool dense_grid,
+                                               uint64_t* candidate_tests) {
   std::vector<Vec3> c;
   std::vector<double> d;
   CentersAndTargets(g, n, &c, &d);
-  CSRBF_ASSIGN_OR_RETURN(SparseRows a, BuildRows(c, g, max_pairs, dense_grid));
+  CSRBF_ASSIGN_OR_RETURN(SparseRows a, BuildRows(c, g, max_pairs, dense_grid, candidate_tests));
   if (pairs) *pairs = a.col.size();
   const size_t m = c.size();
   std::vector<double> x(m, 0.0), r = d, z(m), w(m), p(m), q(m), acc(m);

@@ -42,9 +42,13 @@ double PredictionKernel(Kernel kernel, double rho);
 // all stored). `pairs` (may be null) receives the number of pairs.
 // `dense_grid` = false forces the sorted-array neighbour search that sparse
 // sets use; it finds the same pairs (tests compare the two).
+// `candidate_tests` (may be null) receives the candidates the pair search
+// tested, also when it fails: at most 64 x (max_pairs + 2N) plus one grid
+// column (spec §10.12.4), whatever the geometry.
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,
-                                               uint64_t* pairs = nullptr, bool dense_grid = true);
+                                               uint64_t* pairs = nullptr, bool dense_grid = true,
+                                               uint64_t* candidate_tests = nullptr);
 
 }  // namespace csrbf
 

@@ -15,7 +15,9 @@ namespace csrbf::geom {
 
 class KnnBest {
  public:
-  static constexpr int kMaxK = 32;
+  // k + 1 for the largest row length (the kd-tree asks for the k + 1 best
+  // of the whole set and drops the query point itself).
+  static constexpr int kMaxK = 33;
   // Slots start as (+inf, kNoNeighbour): every real candidate beats them.
   KnnBest(int k, uint32_t self) : k_(k), self_(self) {
     for (int r = 0; r < k; ++r) {
@@ -25,8 +27,14 @@ class KnnBest {
   }
   // +infinity until k candidates are held.
   double Worst() const { return d_[k_ - 1]; }
-  void Consider(uint32_t j, double d) {
-    if (j == self_ || !Less(d, j, d_[k_ - 1], j_[k_ - 1])) return;
+  // The index of the k-th best: kNoNeighbour (above every index) until k
+  // candidates are held.
+  uint32_t WorstIndex() const { return j_[k_ - 1]; }
+  // Takes (j, d) if it is among the k best so far; false when it is not
+  // (so no (j', d) with j' > j is either) or j is the query point.
+  bool Consider(uint32_t j, double d) {
+    if (j == self_) return true;
+    if (!Less(d, j, d_[k_ - 1], j_[k_ - 1])) return false;
     int p = k_ - 1;
     for (; p > 0 && Less(d, j, d_[p - 1], j_[p - 1]); --p) {
       d_[p] = d_[p - 1];
@@ -34,6 +42,7 @@ class KnnBest {
     }
     d_[p] = d;
     j_[p] = j;
+    return true;
   }
   // Writes the k entries best first, padded with kNoNeighbour.
   void Write(uint32_t* row) const {

@@ -59,7 +59,8 @@ double CellCount(const double e[3], double inv) {
 }  // namespace
 
 bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
-                    std::vector<uint32_t>* unresolved) {
+                    std::vector<uint32_t>* unresolved, uint64_t* work) {
+  uint64_t counted = 0;  // distances and cells, added to *work at the end
   const size_t n = positions.size();
   double lo[3], hi[3], e[3];
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = positions[0][a];
@@ -109,9 +110,13 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
     ++start[cell_of[i] + 1];
   }
   for (size_t c = 0; c < cells; ++c) {
-    if (start[c + 1] > kMaxGridCellPoints) return false;
+    if (start[c + 1] > kMaxGridCellPoints) {
+      if (work) *work += cells;
+      return false;
+    }
     start[c + 1] += start[c];
   }
+  counted += cells;
   std::vector<GridPoint> pts(n);
   {
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
@@ -154,6 +159,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
     }
     const size_t m = bj.size();
+    counted += 27 + m * (start[cell + 1] - start[cell]);
     for (uint32_t t = start[cell]; t < start[cell + 1]; ++t) {
       const GridPoint& q = pts[t];
       const double qx = q.c[0], qy = q.c[1], qz = q.c[2];
@@ -185,6 +191,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
       // Points [b, end) of the sorted array (rings beyond the block).
       auto scan = [&](size_t b, size_t end) {
+        counted += 1 + (end - b);
         for (size_t s = b; s < end; ++s) {
           const GridPoint& p = pts[s];
           const double dx = qx - p.c[0], dy = qy - p.c[1], dz = qz - p.c[2];
@@ -236,6 +243,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
     }
   }
   std::sort(unresolved->begin(), unresolved->end());
+  if (work) *work += counted;
   return true;
 }
 

@@ -14,14 +14,24 @@
 //   more than kMaxGridCellPoints points, or whose box is degenerate or not
 //   finite, goes to the kd-tree whole. So grid work is O(N) with a constant
 //   bound per query.
-// - a kd-tree (median splits, buckets of up to 16 points) that prunes a
-//   subtree only when the rounded squared distance to its box is strictly
-//   greater than the current k-th best. Pruning never drops a candidate in
-//   either search: rounding is monotone, so a rounded coordinate difference
-//   is at least the rounded gap, and so are the squares and their sums.
-// Cost: O(N log N) at worst; for distinct points (every decoded set is) a
-// kd-tree query touches a few buckets. Many coincident points make queries
-// linear. Precondition: every coordinate finite (callers check).
+// - a kd-tree over the distinct positions (median splits, buckets of up to
+//   16), each with its points: one search per distinct position finds the
+//   k + 1 best points of the whole set, and each point there takes that
+//   list without itself. A subtree is pruned when the rounded squared
+//   distance to its box is strictly greater than the current k-th best d,
+//   or equal to it while every index in it is greater than the k-th best's.
+// Pruning never drops a candidate in either search: rounding is monotone,
+// so a rounded coordinate difference is at least the rounded gap, and so
+// are the squares and their sums.
+// Cost: the grid's work is O(N) (a constant bound per query); the tree's is
+// that of a kd-tree on distinct points, plus, for ties (coincident
+// positions, or equal rounded distances: distinct cells can dequantize to
+// one position, and squares can underflow to 0), only the paths to the k
+// winners' buckets: coincident points are one site, and a subtree tied at
+// the k-th best distance is skipped unless it holds a smaller index. So
+// every input costs O(N log N) plus the kd-tree's geometric cost, with no
+// quadratic case for ties. Precondition: every coordinate finite (callers
+// check).
 #ifndef CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 #define CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 
@@ -39,18 +49,21 @@ inline constexpr uint32_t kMaxGridCellPoints = 64;
 
 // Row i (k entries, from index i * k) lists the k nearest neighbours of point
 // i best first; rows of sets with fewer than k + 1 points end in kNoNeighbour.
-// 1 <= k <= 32.
-std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k);
+// 1 <= k <= 32. `work` (may be null) is increased by the distances computed
+// and the grid cells and tree nodes visited (for the resource tests).
+std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k,
+                                        uint64_t* work = nullptr);
 
 // The same rows by the kd-tree alone (for tests).
-std::vector<uint32_t> NearestNeighboursKdTree(std::span<const Vec3> positions, int k);
+std::vector<uint32_t> NearestNeighboursKdTree(std::span<const Vec3> positions, int k,
+                                              uint64_t* work = nullptr);
 
 // The grid search: false (nothing written) when the grid does not fit the
 // set; otherwise writes every row to out (N * k entries) except those of the
 // points listed in *unresolved (ascending), which the caller must fill.
-// positions.size() >= 2.
+// positions.size() >= 2. `work` as above.
 bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
-                    std::vector<uint32_t>* unresolved);
+                    std::vector<uint32_t>* unresolved, uint64_t* work = nullptr);
 
 }  // namespace csrbf::geom
 

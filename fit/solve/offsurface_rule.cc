@@ -8,6 +8,7 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/offsurface.h"
 #include "fit/io/kd_tree.h"
+#include "format/position_order.h"
 
 namespace csrbf {
 
@@ -62,17 +63,7 @@ std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
 }
 
 std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions) {
-  std::vector<uint32_t> order(positions.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<uint32_t>(i);
-  auto less = [&](uint32_t a, uint32_t b) {
-    const Vec3& p = positions[a];
-    const Vec3& q = positions[b];
-    if (p.x != q.x) return p.x < q.x;
-    if (p.y != q.y) return p.y < q.y;
-    if (p.z != q.z) return p.z < q.z;
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
+  const std::vector<uint32_t> order = PositionOrder(positions);
   std::vector<uint32_t> keep;
   keep.reserve(order.size());
   for (size_t k = 0; k < order.size(); ++k) {

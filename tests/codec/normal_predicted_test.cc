@@ -107,6 +107,55 @@ TEST(NormalNeighboursTest, GridExitsEqualBruteForce) {
   }
 }
 
+// Issue 14: ties. Coincident positions (a zero bbox extent; distinct cells
+// that dequantize to one double next to a huge bbox_min), clusters of them,
+// and distinct positions whose squared distances underflow to 0 give the
+// rows of spec §9.4.1 (smallest index first among equal d), and cost work
+// near linear, not the n^2 of the kd-tree scanning every tie.
+std::vector<std::vector<Vec3>> TiedSets(size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> pick(0, 5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<std::vector<Vec3>> sets(5);
+  for (size_t i = 0; i < n; ++i) {
+    sets[0].push_back({0.25, -3.0, 7.0});                      // all coincident
+    sets[1].push_back({double(pick(rng)), 0.0, double(pick(rng) % 2)});  // 12 clusters
+    sets[2].push_back({1e-300 * u(rng), 1e-300 * u(rng), 0.0});  // d underflows to 0
+    // bbox_min 2^60 with a unit extent: cells collapse to a few doubles.
+    sets[3].push_back({0x1p60 + 256.0 * pick(rng), 0x1p60, -0x1p60 + 512.0 * (i % 3)});
+    // A cluster of coincident points inside an ordinary surface.
+    sets[4].push_back(i % 2 ? Vec3{0.5, 0.5, 0.5} : Vec3{u(rng), u(rng), u(rng)});
+  }
+  return sets;
+}
+
+TEST(NormalNeighboursTest, TiesEqualBruteForce) {
+  for (size_t n : {2, 9, 10, 40, 700}) {
+    const auto sets = TiedSets(n, testing::TestSeed() + n);
+    for (size_t c = 0; c < sets.size(); ++c) {
+      for (int k : {1, 8}) {
+        ASSERT_EQ(geom::NearestNeighbours(sets[c], k), BruteRows(sets[c], k)) << n << " " << c;
+        ASSERT_EQ(geom::NearestNeighboursKdTree(sets[c], k), BruteRows(sets[c], k)) << n << " " << c;
+      }
+    }
+  }
+}
+
+TEST(NormalNeighboursTest, TiesCostNearLinearWork) {
+  for (size_t n : {size_t{4000}, size_t{32000}}) {
+    const auto sets = TiedSets(n, testing::TestSeed());
+    for (size_t c = 0; c < sets.size(); ++c) {
+      uint64_t work = 0;
+      (void)geom::NearestNeighbours(sets[c], 8, &work);
+      // At most a few dozen operations per point and level of the tree; the
+      // quadratic search did n / 2 per point (16,000 at n = 32,000).
+      EXPECT_LE(double(work), 64.0 * double(n) * std::log2(double(n))) << n << " set " << c;
+      EXPECT_GE(work, 8u * n);  // every row is written: the count is not vacuous
+      std::printf("n %zu set %zu: %.1f operations per point\n", n, c, double(work) / double(n));
+    }
+  }
+}
+
 // A large scanned-like set: the grid (the decoder's path) equals the kd-tree.
 TEST(NormalNeighboursTest, GridEqualsKdTreeOnALargeSurface) {
   const testing::Oriented o = testing::Torus(20000, testing::TestSeed());

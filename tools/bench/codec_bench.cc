@@ -398,12 +398,12 @@ void BM_DecodeNormals(benchmark::State& state) {
 BENCHMARK(BM_DecodeNormals)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // The grid search the decoder uses, and the kd-tree it falls back to.
-template <std::vector<uint32_t> (*Rows)(std::span<const Vec3>, int)>
+template <std::vector<uint32_t> (*Rows)(std::span<const Vec3>, int, uint64_t*)>
 void NeighbourRowsWith(benchmark::State& state) {
   if (!Bunny()) return state.SkipWithError("no bunny");
   const Subsampled& s = BunnyAt(state.range(0));
   const OursResult o = EncodeOurs(s, 8);
-  for (auto _ : state) benchmark::DoNotOptimize(Rows(o.decoded_positions, 8));
+  for (auto _ : state) benchmark::DoNotOptimize(Rows(o.decoded_positions, 8, nullptr));
   state.SetItemsProcessed(state.iterations() * o.n);
 }
 void BM_NeighbourRows(benchmark::State& state) { NeighbourRowsWith<geom::NearestNeighbours>(state); }
