@@ -5,6 +5,7 @@
 #include <string>
 
 #include "csrbf/crc32c.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
@@ -65,6 +66,18 @@ Status ContainerWriter::Emit(ChunkTag tag, ByteView payload) {
 }
 
 Status ContainerWriter::WriteHeader(const Header& header) {
+  return GuardApi("ContainerWriter::WriteHeader", [&] { return WriteHeaderUnguarded(header); });
+}
+
+Status ContainerWriter::WriteChunk(ChunkTag tag, ByteView payload) {
+  return GuardApi("ContainerWriter::WriteChunk", [&] { return WriteChunkUnguarded(tag, payload); });
+}
+
+Status ContainerWriter::Finish() {
+  return GuardApi("ContainerWriter::Finish", [&] { return FinishUnguarded(); });
+}
+
+Status ContainerWriter::WriteHeaderUnguarded(const Header& header) {
   if (have_header_) return Status(ErrorCode::kInvalidArgument, "container: header written twice");
   CSRBF_RETURN_IF_ERROR(ValidateHeader(header, Limits()).WithContext("container writer"));
   uint8_t pre[kPreambleSize];
@@ -81,7 +94,7 @@ Status ContainerWriter::WriteHeader(const Header& header) {
   return Emit(kTagHead, payload);
 }
 
-Status ContainerWriter::WriteChunk(ChunkTag tag, ByteView payload) {
+Status ContainerWriter::WriteChunkUnguarded(ChunkTag tag, ByteView payload) {
   if (!have_header_ || done_)
     return Status(ErrorCode::kInvalidArgument,
                   "container: chunk " + TagName(tag) + (done_ ? " after DONE" : " before HEAD"));
@@ -99,7 +112,7 @@ Status ContainerWriter::WriteChunk(ChunkTag tag, ByteView payload) {
   return Emit(tag, padded);
 }
 
-Status ContainerWriter::Finish() {
+Status ContainerWriter::FinishUnguarded() {
   if (!have_header_ || done_)
     return Status(ErrorCode::kInvalidArgument, "container: Finish without header or twice");
   std::vector<ChunkTag> order = StreamOrder(header_);
@@ -114,13 +127,18 @@ Status ContainerWriter::Finish() {
 
 void ContainerReader::Push(ByteView data) {
   if (state_ == State::kFailed) return;
-  // Drop parsed bytes first so the buffer holds at most one chunk plus input.
-  if (consumed_ > 0) {
-    buffer_.erase(buffer_.begin(), buffer_.begin() + consumed_);
-    base_ += consumed_;
-    consumed_ = 0;
-  }
-  buffer_.insert(buffer_.end(), data.begin(), data.end());
+  // An allocation failure is reported by the next Next(), like any error.
+  Status s = GuardApi("ContainerReader::Push", [&] {
+    // Drop parsed bytes first so the buffer holds at most one chunk plus input.
+    if (consumed_ > 0) {
+      buffer_.erase(buffer_.begin(), buffer_.begin() + consumed_);
+      base_ += consumed_;
+      consumed_ = 0;
+    }
+    buffer_.insert(buffer_.end(), data.begin(), data.end());
+    return Status::Ok();
+  });
+  if (!s.ok()) (void)Fail(s);
 }
 
 Status ContainerReader::Fail(Status s) {
@@ -142,6 +160,12 @@ ChunkTag ContainerReader::ExpectedStream() const {
 
 Result<ContainerEvent> ContainerReader::Next() {
   if (state_ == State::kFailed) return error_;
+  auto event = GuardApi("ContainerReader::Next", [&] { return NextUnguarded(); });
+  if (!event.ok() && state_ != State::kFailed) (void)Fail(event.status());
+  return event;
+}
+
+Result<ContainerEvent> ContainerReader::NextUnguarded() {
   size_t avail = buffer_.size() - consumed_;
   const uint8_t* p = buffer_.data() + consumed_;
   uint64_t at = base_ + consumed_;
@@ -167,7 +191,7 @@ Result<ContainerEvent> ContainerReader::Next() {
                          at + 8));
     consumed_ += kPreambleSize;
     state_ = State::kHead;
-    return Next();
+    return NextUnguarded();
   }
 
   // spec §3.1: chunk framing.
@@ -240,11 +264,13 @@ Result<ContainerEvent> ContainerReader::Next() {
 
 // ---------------------------------------------------------------- listing
 
-ContainerSummary ListChunks(ByteView file, size_t max_chunks) {
-  ContainerSummary s;
+namespace {
+
+void ListChunksUnguarded(ByteView file, size_t max_chunks, ContainerSummary* summary) {
+  ContainerSummary& s = *summary;
   if (file.size() < kPreambleSize || std::memcmp(file.data(), kMagic.data(), kMagic.size()) != 0) {
     s.problem = Status(ErrorCode::kBadMagic, "not a .csrbf file (bad magic)", 0);
-    return s;
+    return;
   }
   s.format_major = uint16_t(file[8] | file[9] << 8);
   s.format_minor = uint16_t(file[10] | file[11] << 8);
@@ -252,7 +278,7 @@ ContainerSummary ListChunks(ByteView file, size_t max_chunks) {
   while (s.chunks.size() < max_chunks) {
     if (file.size() - pos < kChunkHeaderSize) {
       s.problem = Status(ErrorCode::kTruncated, "file ends before DONE", pos);
-      return s;
+      return;
     }
     ChunkInfo c;
     c.tag = LoadLE32(file.data() + pos);
@@ -261,7 +287,7 @@ ContainerSummary ListChunks(ByteView file, size_t max_chunks) {
     if (uint64_t{c.payload_bytes} + kChunkTrailerSize > file.size() - pos - kChunkHeaderSize) {
       s.problem = Status(ErrorCode::kTruncated,
                          "chunk " + TagName(c.tag) + " runs past the end of the file", pos);
-      return s;
+      return;
     }
     ByteView payload(file.data() + pos + kChunkHeaderSize, c.payload_bytes);
     c.crc_ok = LoadLE32(payload.data() + payload.size()) == ChunkCrc(file.data() + pos, payload);
@@ -273,10 +299,24 @@ ContainerSummary ListChunks(ByteView file, size_t max_chunks) {
     if (c.tag == kTagDone) {
       if (pos != file.size() && s.problem.ok())
         s.problem = Status(ErrorCode::kCorrupt, "trailing data after the DONE chunk", pos);
-      return s;
+      return;
     }
   }
-  if (s.problem.ok()) s.problem = Status(ErrorCode::kLimitExceeded, "too many chunks to list", pos);
+  if (s.problem.ok())
+    s.problem = Status(ErrorCode::kLimitExceeded,
+                       "more than " + std::to_string(max_chunks) + " chunks; the listing stops here",
+                       pos);
+}
+
+}  // namespace
+
+ContainerSummary ListChunks(ByteView file, size_t max_chunks) {
+  ContainerSummary s;
+  const Status guard = GuardApi("ListChunks", [&] {
+    ListChunksUnguarded(file, max_chunks, &s);
+    return Status::Ok();
+  });
+  if (!guard.ok()) s.problem = guard;
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "csrbf/header.h"
+#include "format/api_guard.h"
 
 #include <cmath>
 #include <string>
@@ -168,7 +169,9 @@ Bytes SerializeHeader(const Header& h) {
 }
 
 // spec §4.1
-Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits& limits,
+namespace {
+
+Result<Header> ParseHeaderUnguarded(ByteView payload, uint16_t format_minor, const Limits& limits,
                            uint64_t payload_offset) {
   if (payload.size() < kHeaderPayloadSizeV1)
     return Status(ErrorCode::kCorrupt,
@@ -206,6 +209,13 @@ Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits
   for (int a = 0; a < 3; ++a) h.bbox_extent[a] = *r.ReadF64();
   CSRBF_RETURN_IF_ERROR(ValidateHeader(h, limits, payload_offset));
   return h;
+}
+
+}  // namespace
+
+Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits& limits,
+                           uint64_t payload_offset) {
+  return GuardApi("ParseHeader", [&] { return ParseHeaderUnguarded(payload, format_minor, limits, payload_offset); });
 }
 
 }  // namespace csrbf

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "format/api_guard.h"
+
 namespace csrbf {
 
 std::string_view ErrorCodeName(ErrorCode code) {
@@ -19,6 +21,7 @@ std::string_view ErrorCodeName(ErrorCode code) {
     case ErrorCode::kOutOfMemory: return "out of memory";
     case ErrorCode::kIoError: return "i/o error";
     case ErrorCode::kNumericalFailure: return "numerical failure";
+    case ErrorCode::kInternal: return "internal error";
   }
   return "unknown error";
 }
@@ -42,6 +45,27 @@ Status Status::WithContext(std::string_view context) const {
   m += ": ";
   m += message_;
   return Status(code_, std::move(m), offset_);
+}
+
+Status OutOfMemoryStatus(std::string_view where) noexcept {
+  try {
+    std::string m(where);
+    m += ": out of memory";
+    return Status(ErrorCode::kOutOfMemory, std::move(m));
+  } catch (...) {
+    return Status(ErrorCode::kOutOfMemory, "out of memory");  // fits in the string itself
+  }
+}
+
+Status InternalErrorStatus(std::string_view where, const char* what) noexcept {
+  try {
+    std::string m(where);
+    m += ": internal error (please report): ";
+    m += what;
+    return Status(ErrorCode::kInternal, std::move(m));
+  } catch (...) {
+    return Status(ErrorCode::kInternal, "internal");
+  }
 }
 
 }  // namespace csrbf

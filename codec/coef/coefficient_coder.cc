@@ -8,6 +8,7 @@
 #include "codec/coef/coef_internal.h"
 #include "codec/coef/coef_prediction.h"
 #include "csrbf/limits.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
@@ -62,7 +63,9 @@ int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error) {
   return kSpecMaxCoefficientBits;
 }
 
-Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
+namespace {
+
+Result<Bytes> EncodeCoefficientsUnguarded(const CoefficientCoding& c, std::span<const float> lambda,
                                  const CoefficientGeometry& geometry, std::vector<float>* decoded) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c));
   if (lambda.size() % 2 != 0) {
@@ -107,7 +110,16 @@ Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const flo
   return out;
 }
 
-Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32_t point_count,
+}  // namespace
+
+Result<Bytes> EncodeCoefficients(const CoefficientCoding& c, std::span<const float> lambda,
+                                 const CoefficientGeometry& geometry, std::vector<float>* decoded) {
+  return GuardApi("EncodeCoefficients", [&] { return EncodeCoefficientsUnguarded(c, lambda, geometry, decoded); });
+}
+
+namespace {
+
+Result<std::vector<float>> DecodeCoefficientsUnguarded(const CoefficientCoding& c, uint32_t point_count,
                                               const CoefficientGeometry& geometry,
                                               ByteView payload, uint64_t payload_offset) {
   CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(c, ErrorCode::kCorrupt));
@@ -133,6 +145,14 @@ Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32
       return DecodeLossyAdaptive(payload, payload_offset, point_count, c.bits);
   }
   return Status(ErrorCode::kCorrupt, "COEF: unknown coefficient_mode", payload_offset);
+}
+
+}  // namespace
+
+Result<std::vector<float>> DecodeCoefficients(const CoefficientCoding& c, uint32_t point_count,
+                                              const CoefficientGeometry& geometry,
+                                              ByteView payload, uint64_t payload_offset) {
+  return GuardApi("DecodeCoefficients", [&] { return DecodeCoefficientsUnguarded(c, point_count, geometry, payload, payload_offset); });
 }
 
 }  // namespace csrbf

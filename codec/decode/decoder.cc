@@ -8,6 +8,7 @@
 #include "csrbf/offsurface.h"
 #include "csrbf/offsurface_coder.h"
 #include "csrbf/position_coder.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
@@ -16,19 +17,28 @@ StreamDecoder::StreamDecoder(const DecodeOptions& options)
 
 Status StreamDecoder::Push(ByteView data) {
   if (!error_.ok()) return error_;
-  file_.file_bytes += data.size();
-  reader_.Push(data);
-  return Drain();
+  // A failure (out of memory included) is sticky, like every decoder error.
+  Status s = GuardApi("StreamDecoder::Push", [&] {
+    file_.file_bytes += data.size();
+    reader_.Push(data);
+    return Drain();
+  });
+  if (!s.ok()) error_ = s;
+  return s;
 }
 
 Status StreamDecoder::Finish() {
   if (!error_.ok()) return error_;
-  reader_.Close();
-  CSRBF_RETURN_IF_ERROR(Drain());
-  if (!done_) {  // Drain after Close reports truncation; this is a safeguard.
-    error_ = Status(ErrorCode::kTruncated, "file ends before the DONE chunk", file_.file_bytes);
-  }
-  return error_;
+  Status s = GuardApi("StreamDecoder::Finish", [&] {
+    reader_.Close();
+    CSRBF_RETURN_IF_ERROR(Drain());
+    if (!done_) {  // Drain after Close reports truncation; this is a safeguard.
+      return Status(ErrorCode::kTruncated, "file ends before the DONE chunk", file_.file_bytes);
+    }
+    return Status::Ok();
+  });
+  error_ = s;
+  return s;
 }
 
 Status StreamDecoder::Drain() {
@@ -128,14 +138,19 @@ Status StreamDecoder::DecodeStream(const ChunkView& c) {
 }
 
 Result<Implicit> DecodedFile::MakeImplicit() const {
-  return Implicit::Create(header.kernel, header.sigma, centers, coefficients);
+  // The copies of the centers and coefficients may fail too.
+  return GuardApi("MakeImplicit", [&] {
+    return Implicit::Create(header.kernel, header.sigma, centers, coefficients);
+  });
 }
 
 Result<DecodedFile> DecodeFile(ByteView file, const DecodeOptions& options) {
-  StreamDecoder d(options);
-  CSRBF_RETURN_IF_ERROR(d.Push(file));
-  CSRBF_RETURN_IF_ERROR(d.Finish());
-  return d.TakeResult();
+  return GuardApi("DecodeFile", [&]() -> Result<DecodedFile> {
+    StreamDecoder d(options);
+    CSRBF_RETURN_IF_ERROR(d.Push(file));
+    CSRBF_RETURN_IF_ERROR(d.Finish());
+    return d.TakeResult();
+  });
 }
 
 }  // namespace csrbf

@@ -21,6 +21,7 @@
 #include "csrbf/psnr.h"
 #include "csrbf/subsample.h"
 #include "csrbf/support_size.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -338,7 +339,9 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
 
 }  // namespace encode_internal
 
-Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+namespace {
+
+Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const Vec3> normals,
                      const EncodeOptions& opt, EncodeReport* report_out) {
   using namespace encode_internal;
   const auto t_start = Clock::now();
@@ -364,10 +367,17 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
   return out;
 }
 
+}  // namespace
+
+Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                     const EncodeOptions& opt, EncodeReport* report_out) {
+  return GuardApi("Encode", [&] { return EncodeUnguarded(positions, normals, opt, report_out); });
+}
+
 Status Encode(std::span<const Vec3> positions, std::span<const Vec3> normals,
               const EncodeOptions& opt, const ByteSink& sink, EncodeReport* report) {
   CSRBF_ASSIGN_OR_RETURN(Bytes file, Encode(positions, normals, opt, report));
-  return sink(file);
+  return GuardApi("Encode", [&] { return sink(file); });
 }
 
 }  // namespace csrbf

@@ -15,6 +15,7 @@
 
 #include "codec/encode/pipeline.h"
 #include "csrbf/encoder.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -124,9 +125,7 @@ Result<Probe> SearchCount(SearchContext& ctx, const EncodeOptions& opt) {
   return std::move(*good);
 }
 
-}  // namespace
-
-Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
+Result<Bytes> EncodeToTargetUnguarded(std::span<const Vec3> positions, std::span<const Vec3> normals,
                              const EncodeOptions& options, double target_psnr_db,
                              uint64_t target_bytes, EncodeReport* report, std::string* choice) {
   using namespace encode_internal;
@@ -194,6 +193,14 @@ Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Ve
   if (report) *report = best->rep;
   if (ctx.progress) ctx.progress("done", 1.0);
   return std::move(best->file);
+}
+
+}  // namespace
+
+Result<Bytes> EncodeToTarget(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                             const EncodeOptions& options, double target_psnr_db,
+                             uint64_t target_bytes, EncodeReport* report, std::string* choice) {
+  return GuardApi("EncodeToTarget", [&] { return EncodeToTargetUnguarded(positions, normals, options, target_psnr_db, target_bytes, report, choice); });
 }
 
 }  // namespace csrbf

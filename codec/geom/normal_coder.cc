@@ -11,6 +11,7 @@
 #include "codec/geom/normal_neighbours.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -293,7 +294,9 @@ double PredictedErrorBound(int bits, int fine) {
   return std::sqrt(2.0) / static_cast<double>(PredictedGridSize(bits, fine));
 }
 
-Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
+namespace {
+
+Result<Bytes> EncodeNormalsUnguarded(NormalScheme s, int bits, std::span<const Vec3> positions,
                             std::span<const Vec3> normals, std::vector<Vec3>* decoded, int fine) {
   CSRBF_RETURN_IF_ERROR(CheckArgs(bits, normals.size()));
   if (fine < 0 || fine > kMaxNormalFine || (fine != 0 && s != NormalScheme::kPredicted)) {
@@ -349,7 +352,16 @@ Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> posi
   return bytes;
 }
 
-Result<std::vector<Vec3>> DecodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
+}  // namespace
+
+Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
+                            std::span<const Vec3> normals, std::vector<Vec3>* decoded, int fine) {
+  return GuardApi("EncodeNormals", [&] { return EncodeNormalsUnguarded(s, bits, positions, normals, decoded, fine); });
+}
+
+namespace {
+
+Result<std::vector<Vec3>> DecodeNormalsUnguarded(NormalScheme s, int bits, std::span<const Vec3> positions,
                                         ByteView payload, uint64_t payload_offset) {
   CSRBF_RETURN_IF_ERROR(CheckArgs(bits, positions.size()));
   CSRBF_RETURN_IF_ERROR(CheckPositions(positions));
@@ -395,6 +407,13 @@ Result<std::vector<Vec3>> DecodeNormals(NormalScheme s, int bits, std::span<cons
   }
   CSRBF_RETURN_IF_ERROR(dec.Finish());
   return out;
+}
+
+}  // namespace
+
+Result<std::vector<Vec3>> DecodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
+                                        ByteView payload, uint64_t payload_offset) {
+  return GuardApi("DecodeNormals", [&] { return DecodeNormalsUnguarded(s, bits, positions, payload, payload_offset); });
 }
 
 }  // namespace csrbf

@@ -6,12 +6,15 @@
 #include "codec/entropy/range_coder.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
 // spec §7: four frequency models over {0,1,2,3} (default increment and
 // limit), the one used for h_i chosen by h_{i-1} (h_{-1} = 0).
-Result<Bytes> EncodeHalvings(std::span<const uint8_t> h) {
+namespace {
+
+Result<Bytes> EncodeHalvingsUnguarded(std::span<const uint8_t> h) {
   if (h.empty() || h.size() > kSpecMaxPoints) {
     return Status(ErrorCode::kInvalidArgument, "EncodeHalvings: need 1..2^24 values");
   }
@@ -30,7 +33,15 @@ Result<Bytes> EncodeHalvings(std::span<const uint8_t> h) {
   return out;
 }
 
-Result<std::vector<uint8_t>> DecodeHalvings(uint32_t count, ByteView payload,
+}  // namespace
+
+Result<Bytes> EncodeHalvings(std::span<const uint8_t> h) {
+  return GuardApi("EncodeHalvings", [&] { return EncodeHalvingsUnguarded(h); });
+}
+
+namespace {
+
+Result<std::vector<uint8_t>> DecodeHalvingsUnguarded(uint32_t count, ByteView payload,
                                             uint64_t payload_offset) {
   if (count < 1 || count > kSpecMaxPoints) {
     return Status(ErrorCode::kInvalidArgument, "DecodeHalvings: count not in 1..2^24");
@@ -46,6 +57,13 @@ Result<std::vector<uint8_t>> DecodeHalvings(uint32_t count, ByteView payload,
   }
   CSRBF_RETURN_IF_ERROR(dec.Finish());
   return h;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> DecodeHalvings(uint32_t count, ByteView payload,
+                                            uint64_t payload_offset) {
+  return GuardApi("DecodeHalvings", [&] { return DecodeHalvingsUnguarded(count, payload, payload_offset); });
 }
 
 }  // namespace csrbf

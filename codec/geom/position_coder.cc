@@ -6,6 +6,7 @@
 #include "codec/geom/position_schemes.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -18,9 +19,7 @@ Status CheckBits(int bits) {
   return Status::Ok();
 }
 
-}  // namespace
-
-Result<Bytes> EncodePositions(PositionScheme s, int bits, std::span<const Cell> cells,
+Result<Bytes> EncodePositionsUnguarded(PositionScheme s, int bits, std::span<const Cell> cells,
                               std::vector<uint32_t>* order) {
   CSRBF_RETURN_IF_ERROR(CheckBits(bits));
   if (cells.empty() || cells.size() > kSpecMaxPoints) {
@@ -60,7 +59,16 @@ Result<Bytes> EncodePositions(PositionScheme s, int bits, std::span<const Cell> 
   return out;
 }
 
-Result<std::vector<Cell>> DecodePositions(PositionScheme s, int bits, uint32_t count,
+}  // namespace
+
+Result<Bytes> EncodePositions(PositionScheme s, int bits, std::span<const Cell> cells,
+                              std::vector<uint32_t>* order) {
+  return GuardApi("EncodePositions", [&] { return EncodePositionsUnguarded(s, bits, cells, order); });
+}
+
+namespace {
+
+Result<std::vector<Cell>> DecodePositionsUnguarded(PositionScheme s, int bits, uint32_t count,
                                           ByteView payload, uint64_t payload_offset) {
   CSRBF_RETURN_IF_ERROR(CheckBits(bits));
   if (count < 1 || count > kSpecMaxPoints) {
@@ -95,6 +103,13 @@ Result<std::vector<Cell>> DecodePositions(PositionScheme s, int bits, uint32_t c
     }
   }
   return cells;
+}
+
+}  // namespace
+
+Result<std::vector<Cell>> DecodePositions(PositionScheme s, int bits, uint32_t count,
+                                          ByteView payload, uint64_t payload_offset) {
+  return GuardApi("DecodePositions", [&] { return DecodePositionsUnguarded(s, bits, count, payload, payload_offset); });
 }
 
 }  // namespace csrbf

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -17,6 +16,8 @@
 #include "csrbf/curvature.h"
 #include "fit/curvature/mpu_local_fit.h"
 #include "fit/io/kd_tree.h"
+#include "format/api_guard.h"
+#include "format/parallel.h"
 
 namespace csrbf {
 
@@ -62,7 +63,7 @@ MpuImplicit::~MpuImplicit() = default;
 size_t MpuImplicit::leaf_count() const { return impl_->leaves.size(); }
 size_t MpuImplicit::cell_count() const { return impl_->nodes.size(); }
 
-Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
+Result<MpuImplicit> MpuImplicit::BuildUnguarded(std::span<const Vec3> points,
                                        std::span<const Vec3> normals,
                                        const MpuOptions& options) {
   if (points.size() != normals.size()) {
@@ -222,6 +223,12 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
   return MpuImplicit(std::move(impl));
 }
 
+Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
+                                       std::span<const Vec3> normals,
+                                       const MpuOptions& options) {
+  return GuardApi("MpuImplicit::Build", [&] { return BuildUnguarded(points, normals, options); });
+}
+
 ImplicitJet MpuImplicit::Evaluate(const Vec3& x_in) const {
   const Impl& m = *impl_;
   const double inv_scale = 1.0 / m.scale;
@@ -307,18 +314,16 @@ std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& mpu,
     return out;
   }
   // Each point is independent and Evaluate is const: plain static split.
-  std::vector<std::thread> pool;
   const size_t chunk = (points.size() + threads - 1) / threads;
-  for (size_t t = 1; t < threads; ++t) {
-    pool.emplace_back(work, std::min(points.size(), t * chunk),
-                      std::min(points.size(), (t + 1) * chunk));
-  }
-  work(0, std::min(points.size(), chunk));
-  for (std::thread& th : pool) th.join();
+  RunParts(static_cast<int>(threads), [&](int t) {
+    work(std::min(points.size(), size_t(t) * chunk), std::min(points.size(), size_t(t + 1) * chunk));
+  });
   return out;
 }
 
-Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
+namespace {
+
+Result<std::vector<PrincipalCurvatures>> EstimateCurvaturesUnguarded(std::span<const Vec3> points,
                                                             std::span<const Vec3> normals,
                                                             const MpuOptions& options) {
   if (options.threads < 1 || options.threads > 256) {
@@ -326,6 +331,14 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
   }
   CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(points, normals, options));
   return CurvaturesOf(mpu, points, options.threads);
+}
+
+}  // namespace
+
+Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
+                                                            std::span<const Vec3> normals,
+                                                            const MpuOptions& options) {
+  return GuardApi("EstimateCurvatures", [&] { return EstimateCurvaturesUnguarded(points, normals, options); });
 }
 
 }  // namespace csrbf

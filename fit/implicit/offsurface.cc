@@ -1,4 +1,5 @@
 #include "csrbf/offsurface.h"
+#include "format/api_guard.h"
 
 #include <cmath>
 #include <string>
@@ -32,7 +33,9 @@ double OffSurfaceDistance(double delta, uint8_t halvings) {
 }
 
 // spec §5.3
-Result<std::vector<Vec3>> BuildCenters(std::span<const Vec3> positions,
+namespace {
+
+Result<std::vector<Vec3>> BuildCentersUnguarded(std::span<const Vec3> positions,
                                        std::span<const Vec3> normals, double delta,
                                        std::span<const uint8_t> halvings) {
   const size_t n = positions.size();
@@ -56,7 +59,17 @@ Result<std::vector<Vec3>> BuildCenters(std::span<const Vec3> positions,
   return centers;
 }
 
-Result<std::vector<double>> BuildTargets(size_t point_count, double delta,
+}  // namespace
+
+Result<std::vector<Vec3>> BuildCenters(std::span<const Vec3> positions,
+                                       std::span<const Vec3> normals, double delta,
+                                       std::span<const uint8_t> halvings) {
+  return GuardApi("BuildCenters", [&] { return BuildCentersUnguarded(positions, normals, delta, halvings); });
+}
+
+namespace {
+
+Result<std::vector<double>> BuildTargetsUnguarded(size_t point_count, double delta,
                                          std::span<const uint8_t> halvings) {
   CSRBF_RETURN_IF_ERROR(CheckArguments(point_count, delta, halvings));
   std::vector<double> targets(2 * point_count, 0.0);
@@ -64,6 +77,13 @@ Result<std::vector<double>> BuildTargets(size_t point_count, double delta,
     targets[point_count + i] = OffSurfaceDistance(delta, halvings.empty() ? 0 : halvings[i]);
   }
   return targets;
+}
+
+}  // namespace
+
+Result<std::vector<double>> BuildTargets(size_t point_count, double delta,
+                                         std::span<const uint8_t> halvings) {
+  return GuardApi("BuildTargets", [&] { return BuildTargetsUnguarded(point_count, delta, halvings); });
 }
 
 }  // namespace csrbf

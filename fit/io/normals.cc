@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "fit/io/kd_tree.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -84,9 +85,7 @@ void OrientByMst(std::span<const Vec3> positions, const std::vector<uint32_t>& s
   }
 }
 
-}  // namespace
-
-Result<std::vector<Vec3>> FaceNormals(std::span<const Vec3> positions,
+Result<std::vector<Vec3>> FaceNormalsUnguarded(std::span<const Vec3> positions,
                                       std::span<const std::array<uint32_t, 3>> triangles,
                                       std::vector<uint8_t>* missing) {
   std::vector<Vec3> acc(positions.size(), Vec3{0, 0, 0});
@@ -113,6 +112,14 @@ Result<std::vector<Vec3>> FaceNormals(std::span<const Vec3> positions,
   return acc;
 }
 
+}  // namespace
+
+Result<std::vector<Vec3>> FaceNormals(std::span<const Vec3> positions,
+                                      std::span<const std::array<uint32_t, 3>> triangles,
+                                      std::vector<uint8_t>* missing) {
+  return GuardApi("FaceNormals", [&] { return FaceNormalsUnguarded(positions, triangles, missing); });
+}
+
 double SignedVolume(std::span<const Vec3> positions,
                     std::span<const std::array<uint32_t, 3>> triangles) {
   // Relative to the first vertex of the first triangle: the same volume, with
@@ -127,7 +134,9 @@ double SignedVolume(std::span<const Vec3> positions,
   return v / 6.0;
 }
 
-Result<std::vector<Vec3>> EstimateNormals(std::span<const Vec3> positions, int k) {
+namespace {
+
+Result<std::vector<Vec3>> EstimateNormalsUnguarded(std::span<const Vec3> positions, int k) {
   const size_t n = positions.size();
   if (n < 3) return Status(ErrorCode::kInvalidArgument, "EstimateNormals: needs >= 3 points");
   for (const Vec3& p : positions) {
@@ -158,6 +167,12 @@ Result<std::vector<Vec3>> EstimateNormals(std::span<const Vec3> positions, int k
   }
   OrientByMst(positions, all, adjacency, local_of, normals);
   return normals;
+}
+
+}  // namespace
+
+Result<std::vector<Vec3>> EstimateNormals(std::span<const Vec3> positions, int k) {
+  return GuardApi("EstimateNormals", [&] { return EstimateNormalsUnguarded(positions, k); });
 }
 
 size_t PatchMissingNormals(std::span<const Vec3> positions, std::span<const uint8_t> missing,

@@ -18,6 +18,7 @@
 #include "csrbf/normals.h"
 #include "csrbf/ply.h"
 #include "fit/io/ply_header.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
@@ -207,9 +208,7 @@ bool IsIndexList(const PlyPropertyDecl& p) {
   return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index") && IsInteger(p.type);
 }
 
-}  // namespace
-
-Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
+Result<PointCloud> ReadPlyUnguarded(ByteView data, const PlyReadOptions& options) {
   CSRBF_ASSIGN_OR_RETURN(PlyHeader header, ParsePlyHeader(data, options.max_header_bytes));
   const bool ascii = header.format == PlyFormat::kAscii;
 
@@ -402,7 +401,15 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
   return cloud;
 }
 
-Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
+}  // namespace
+
+Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
+  return GuardApi("ReadPly", [&] { return ReadPlyUnguarded(data, options); });
+}
+
+namespace {
+
+Result<PointCloud> ReadPlyFileUnguarded(const std::string& path, const PlyReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status(ErrorCode::kIoError, "cannot open " + path);
   in.seekg(0, std::ios::end);
@@ -416,6 +423,12 @@ Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& op
   auto r = ReadPly(bytes, options);
   if (!r.ok()) return r.status().WithContext(path);
   return r;
+}
+
+}  // namespace
+
+Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
+  return GuardApi("ReadPlyFile", [&] { return ReadPlyFileUnguarded(path, options); });
 }
 
 }  // namespace csrbf

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "csrbf/ply.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -77,9 +78,7 @@ void AppendValue(Bytes* out, PlyFormat format, PlyScalarType t, double v) {
   }
 }
 
-}  // namespace
-
-Result<Bytes> WritePly(const PointCloud& cloud, const PlyWriteOptions& options) {
+Result<Bytes> WritePlyUnguarded(const PointCloud& cloud, const PlyWriteOptions& options) {
   const size_t n = cloud.positions.size();
   const bool normals = options.write_normals && !cloud.normals.empty();
   if (normals && cloud.normals.size() != n) {
@@ -190,7 +189,15 @@ Result<Bytes> WritePly(const PointCloud& cloud, const PlyWriteOptions& options) 
   return out;
 }
 
-Status WritePlyFile(const std::string& path, const PointCloud& cloud,
+}  // namespace
+
+Result<Bytes> WritePly(const PointCloud& cloud, const PlyWriteOptions& options) {
+  return GuardApi("WritePly", [&] { return WritePlyUnguarded(cloud, options); });
+}
+
+namespace {
+
+Status WritePlyFileUnguarded(const std::string& path, const PointCloud& cloud,
                     const PlyWriteOptions& options) {
   CSRBF_ASSIGN_OR_RETURN(Bytes bytes, WritePly(cloud, options));
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
@@ -198,6 +205,13 @@ Status WritePlyFile(const std::string& path, const PointCloud& cloud,
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (!f) return Status(ErrorCode::kIoError, "cannot write " + path);
   return Status::Ok();
+}
+
+}  // namespace
+
+Status WritePlyFile(const std::string& path, const PointCloud& cloud,
+                    const PlyWriteOptions& options) {
+  return GuardApi("WritePlyFile", [&] { return WritePlyFileUnguarded(path, cloud, options); });
 }
 
 }  // namespace csrbf

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "csrbf/mesh.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -24,9 +25,7 @@ uint32_t Root(std::vector<uint32_t>& parent, uint32_t x) {
   return x;
 }
 
-}  // namespace
-
-Result<MeshTopology> AnalyzeMesh(const TriangleMesh& mesh) {
+Result<MeshTopology> AnalyzeMeshUnguarded(const TriangleMesh& mesh) {
   MeshTopology t;
   const size_t nv = mesh.vertices.size();
   t.triangles = mesh.triangles.size();
@@ -79,6 +78,12 @@ Result<MeshTopology> AnalyzeMesh(const TriangleMesh& mesh) {
   t.euler_characteristic = int64_t(t.vertices) - int64_t(t.edges) +
                            int64_t(t.triangles - t.degenerate_triangles);
   return t;
+}
+
+}  // namespace
+
+Result<MeshTopology> AnalyzeMesh(const TriangleMesh& mesh) {
+  return GuardApi("AnalyzeMesh", [&] { return AnalyzeMeshUnguarded(mesh); });
 }
 
 }  // namespace csrbf

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "csrbf/mesh.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -34,9 +35,7 @@ void AppendLe(Bytes& out, T v) {
   for (size_t i = 0; i < sizeof(T); ++i) out.push_back(uint8_t(bits >> (8 * i)));
 }
 
-}  // namespace
-
-Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
+Result<Bytes> WriteMeshObjUnguarded(const TriangleMesh& mesh) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   Bytes out;
   out.reserve(mesh.vertices.size() * 40 + mesh.triangles.size() * 24);
@@ -61,7 +60,15 @@ Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
   return out;
 }
 
-Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
+}  // namespace
+
+Result<Bytes> WriteMeshObj(const TriangleMesh& mesh) {
+  return GuardApi("WriteMeshObj", [&] { return WriteMeshObjUnguarded(mesh); });
+}
+
+namespace {
+
+Result<Bytes> WriteMeshPlyUnguarded(const TriangleMesh& mesh, bool ascii,
                            std::span<const std::string> comments) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   for (const std::string& c : comments)
@@ -107,6 +114,13 @@ Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
     }
   }
   return out;
+}
+
+}  // namespace
+
+Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
+                           std::span<const std::string> comments) {
+  return GuardApi("WriteMeshPly", [&] { return WriteMeshPlyUnguarded(mesh, ascii, comments); });
 }
 
 }  // namespace csrbf

@@ -35,6 +35,7 @@
 #include "fit/solve/assemble.h"
 #include "fit/solve/parallel.h"
 #include "fit/solve/pcg.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -95,9 +96,7 @@ double RelativeResidualSym(const SpMat& lower_or_full, bool full, const Eigen::V
   return bn > 0 ? rn / bn : rn;
 }
 
-}  // namespace
-
-Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
+Result<std::vector<double>> SolveCsrbfUnguarded(std::span<const Vec3> centers,
                                        std::span<const double> targets,
                                        const FitOptions& options, FitReport* report) {
   const auto t0 = Clock::now();
@@ -233,6 +232,14 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
   std::vector<double> lambda(m);
   for (size_t k = 0; k < m; ++k) lambda[original(k)] = x[static_cast<Eigen::Index>(k)];
   return lambda;
+}
+
+}  // namespace
+
+Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
+                                       std::span<const double> targets,
+                                       const FitOptions& options, FitReport* report) {
+  return GuardApi("SolveCsrbf", [&] { return SolveCsrbfUnguarded(centers, targets, options, report); });
 }
 
 }  // namespace csrbf

@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "format/parallel.h"
+
 namespace csrbf {
 
 // Rows per block of a reduction. Fixed: it defines the summation order.
@@ -29,21 +31,15 @@ inline int EffectiveThreads(int requested, size_t n) {
 // Calls fn(part, block_begin, block_end) for part = 0 .. threads-1 over
 // [0, blocks) split into `threads` contiguous ranges (some may be empty); the
 // calling thread takes part 0.
+// (format/parallel.h: a thread that cannot start leaves its range to the
+// calling thread, and exceptions come back to the caller.)
 template <typename Fn>
 void ParallelBlocks(size_t blocks, int threads, Fn&& fn) {
   const size_t t = static_cast<size_t>(std::max(threads, 1));
-  if (t == 1) {
-    fn(size_t{0}, size_t{0}, blocks);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(t - 1);
-  for (size_t k = 1; k < t; ++k) {
-    const size_t b = blocks * k / t, e = blocks * (k + 1) / t;
-    pool.emplace_back([&fn, k, b, e] { fn(k, b, e); });
-  }
-  fn(size_t{0}, size_t{0}, blocks / t);
-  for (std::thread& th : pool) th.join();
+  RunParts(static_cast<int>(t), [&](int part) {
+    const size_t k = static_cast<size_t>(part);
+    fn(k, blocks * k / t, blocks * (k + 1) / t);
+  });
 }
 
 }  // namespace csrbf

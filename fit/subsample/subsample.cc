@@ -25,6 +25,7 @@
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/wendland_c2.h"
 #include "fit/subsample/winner_tree.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -74,10 +75,6 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
   }
   return Status::Ok();
 }
-
-}  // namespace
-
-namespace {
 
 // Estimated bytes of stored neighbour lists at this radius.
 double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neighbours) {
@@ -247,9 +244,7 @@ constexpr double kAutoAlphaMin = 0.5, kAutoAlphaMax = 4.0;
 // Two levels above this alpha (subsample.h, SubsampleOptions::two_level).
 constexpr double kTwoLevelAlpha = 2.0;
 
-}  // namespace
-
-Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
                                   std::span<const double> max_abs_curvature,
                                   const SubsampleOptions& options) {
   CSRBF_RETURN_IF_ERROR(CheckInput(points, max_abs_curvature, options));
@@ -342,6 +337,14 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
   result.stop_reason = second.stop_reason;
   result.median_initial_count = base->median_initial_count;
   return result;
+}
+
+}  // namespace
+
+Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+                                  std::span<const double> max_abs_curvature,
+                                  const SubsampleOptions& options) {
+  return GuardApi("Subsample", [&] { return SubsampleUnguarded(points, max_abs_curvature, options); });
 }
 
 }  // namespace csrbf

@@ -16,6 +16,7 @@
 
 #include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -140,9 +141,7 @@ double KdTreeSum(std::span<const Vec3> points, size_t stride) {
   return sum;
 }
 
-}  // namespace
-
-Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
+Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
   if (points.size() < kK) {
     return Status(ErrorCode::kInvalidArgument,
                   "support size: need at least " + std::to_string(kK) + " points, got " +
@@ -169,6 +168,12 @@ Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
     return Status(ErrorCode::kInvalidArgument, "support size: points coincide, sigma_rec = 0");
   }
   return sigma;
+}
+
+}  // namespace
+
+Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
+  return GuardApi("RecommendedSupportSize", [&] { return RecommendedSupportSizeUnguarded(points); });
 }
 
 }  // namespace csrbf

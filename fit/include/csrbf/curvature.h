@@ -91,6 +91,9 @@ class MpuImplicit {
   size_t cell_count() const;
 
  private:
+  static Result<MpuImplicit> BuildUnguarded(std::span<const Vec3> points,
+                                            std::span<const Vec3> normals,
+                                            const MpuOptions& options);
   struct Impl;
   explicit MpuImplicit(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

@@ -83,6 +83,9 @@ class ContainerWriter {
   uint64_t bytes_written() const { return written_; }
 
  private:
+  Status WriteHeaderUnguarded(const Header& header);
+  Status WriteChunkUnguarded(ChunkTag tag, ByteView payload);
+  Status FinishUnguarded();
   Status Emit(ChunkTag tag, ByteView payload);
 
   ByteSink sink_;
@@ -116,7 +119,8 @@ class ContainerReader {
  public:
   explicit ContainerReader(const Limits& limits = Limits()) : limits_(limits) {}
 
-  // Appends input. Bytes after DONE are an error reported by Next().
+  // Appends input. Bytes after DONE, and running out of memory while
+  // buffering, are errors reported by Next().
   void Push(ByteView data);
   // Declares the end of input: Next() then reports kTruncated instead of
   // kNeedMoreInput when the file is incomplete.
@@ -135,6 +139,7 @@ class ContainerReader {
 
  private:
   enum class State { kPreamble, kHead, kChunks, kDone, kFailed };
+  Result<ContainerEvent> NextUnguarded();
   Status Fail(Status s);
   Result<ContainerEvent> NeedMore(const char* what);
   // The next mandatory stream tag the header calls for, or kTagDone.

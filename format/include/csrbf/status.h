@@ -1,7 +1,12 @@
 // The one error type of libcsrbfcodec.
 //
 // Every fallible function returns a `Status` or a `Result<T>`; nothing is thrown
-// across the public API and the library never prints or exits. The innermost
+// across the public API and the library never prints or exits. Running out
+// of memory is kOutOfMemory, like any other error. (The exceptions: the few
+// functions that return a plain container or string, such as CanonicalDump
+// or SerializeHeader, and the copy of a result object, can throw
+// std::bad_alloc as the standard containers do; and Status's own message
+// functions.) The innermost
 // check picks the code and writes the message, so that a user sees what went
 // wrong and where ("POSN payload: arithmetic decoder ran past the end at byte
 // 412"), not a generic "decode failed".
@@ -35,6 +40,7 @@ enum class ErrorCode : int {
   kOutOfMemory = 10,
   kIoError = 11,            // a file or stream operation failed
   kNumericalFailure = 12,   // e.g. a singular or non-SPD system in the fitter
+  kInternal = 13,           // a bug in the library (an unexpected exception)
 };
 
 // Human-readable name of a code, e.g. "checksum mismatch".
