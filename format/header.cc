@@ -129,6 +129,8 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
                "unknown offsurface_rule " + std::to_string(int(h.offsurface_rule)));
   if (!std::isfinite(h.sigma) || !(h.sigma > 0))
     return Bad(ErrorCode::kCorrupt, base, kOffSigma, "sigma " + Str(h.sigma) + " is not finite and > 0");
+  if (!(h.sigma <= kSpecMaxMagnitude))
+    return Bad(ErrorCode::kCorrupt, base, kOffSigma, "sigma " + Str(h.sigma) + " exceeds 2^64");
   if (!std::isfinite(h.delta) || !(h.delta > 0) || !(h.delta < h.sigma))
     return Bad(ErrorCode::kCorrupt, base, kOffDelta,
                "delta " + Str(h.delta) + " is not finite with 0 < delta < sigma");
@@ -139,6 +141,13 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
       return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_extent is not finite and >= 0");
     if (!std::isfinite(h.bbox_min[a] + h.bbox_extent[a]))
       return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_min + bbox_extent overflows");
+    if (!(std::fabs(h.bbox_min[a]) <= kSpecMaxMagnitude))
+      return Bad(ErrorCode::kCorrupt, base, kOffBboxMin + 8 * a,
+                 "bbox_min " + Str(h.bbox_min[a]) + " exceeds 2^64 in magnitude");
+    if (!(std::fabs(h.bbox_min[a] + h.bbox_extent[a]) <= kSpecMaxMagnitude))
+      return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a,
+                 "bbox_min + bbox_extent " + Str(h.bbox_min[a] + h.bbox_extent[a]) +
+                     " exceeds 2^64 in magnitude");
   }
   return Status::Ok();
 }

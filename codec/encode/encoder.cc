@@ -214,6 +214,14 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   }
   Header h;
   BoundingBox(kept_pos, &h.bbox_min, &h.bbox_extent);
+  // spec §4.3: a decoder refuses coordinates beyond 2^64 (model units).
+  for (int a = 0; a < 3; ++a) {
+    if (!(std::fabs(h.bbox_min[a]) <= kSpecMaxMagnitude &&
+          std::fabs(h.bbox_min[a] + h.bbox_extent[a]) <= kSpecMaxMagnitude))
+      return Status(ErrorCode::kInvalidArgument,
+                    "encoder: a kept point lies beyond 2^64 (1.8e19) on one axis, the format's "
+                    "limit (spec §4.3); move or scale the model");
+  }
   h.position_bits = uint8_t(opt.position_bits);
   QuantizationGrid grid{h.bbox_min, h.bbox_extent, opt.position_bits};
   MergedCells merged = QuantizeAndMerge(kept_pos, grid);
@@ -248,12 +256,20 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   // 4. Support, off-surface centers and the fit, all on the decoded geometry.
   t0 = Clock::now();
   auto sigma_rec = RecommendedSupportSize(p_hat);
+  // kInvalidArgument: too few or coincident points, handled below; anything
+  // else (out of memory) is the encoder's failure too.
+  if (!sigma_rec.ok() && sigma_rec.status().code() != ErrorCode::kInvalidArgument)
+    return sigma_rec.status();
   h.sigma = sigma_rec.ok() ? opt.beta * *sigma_rec : 0.0;
   if (!(h.sigma > 0) || !std::isfinite(h.sigma)) {
     // One point, or all points in one spot: any positive support will do.
     double diag = Norm(h.bbox_extent);
     h.sigma = diag > 0 ? diag : 1.0;
   }
+  if (!(h.sigma <= kSpecMaxMagnitude))
+    return Status(ErrorCode::kInvalidArgument,
+                  "encoder: the support sigma exceeds 2^64, the format's limit (spec §4.3); "
+                  "scale the model down or lower beta");
   h.delta = DefaultDelta(p_hat, h.sigma);
   std::vector<uint8_t> halvings = ChooseHalvings(p_hat, n_hat, h.delta);
   rep.halved_offsurface = uint32_t(std::count_if(halvings.begin(), halvings.end(),

@@ -76,9 +76,21 @@ Result<Implicit> Implicit::Build(Kernel kernel, double sigma, std::vector<Vec3> 
       }
     }
   }
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(hi[a] - lo[a])) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "Implicit: the centers span more than the largest double on one axis");
+    }
+  }
   f.origin_ = lo;
   // Cell edge: sigma, grown until the grid fits the cell budget (degenerate
-  // inputs: a few centers spread over a huge box).
+  // inputs: a few centers spread over a huge box). The spans are finite, so
+  // every count is finite or +inf, never NaN, and the loop ends once the cell
+  // reaches span / 15 (at most 16 cells per axis, 4,096 in all): after at most
+  // about 6,500 steps even from the smallest sigma, and with a finite cell,
+  // since span / 15 is far below the largest double. (A subnormal cell of a
+  // few units in the last place rounds a 1.25 step back to itself; it then
+  // grows by one unit.)
   const double budget = std::max<double>(4.0 * static_cast<double>(m), 4096.0);
   double cell = sigma;
   double dims[3];
@@ -88,8 +100,9 @@ Result<Implicit> Implicit::Build(Kernel kernel, double sigma, std::vector<Vec3> 
       dims[a] = std::floor((hi[a] - lo[a]) / cell) + 1.0;
       total *= dims[a];
     }
-    if (total <= budget && std::isfinite(total)) break;
-    cell *= 1.25;
+    if (total <= budget) break;
+    const double grown = cell * 1.25;
+    cell = grown > cell ? grown : std::nextafter(cell, std::numeric_limits<double>::infinity());
   }
   f.cell_ = cell;
   f.nx_ = static_cast<int>(dims[0]);
@@ -185,7 +198,9 @@ double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad) const {
     g = g + w * d;
   });
   const double inv_s2 = 1.0 / (sigma_ * sigma_);
-  *grad = inv_s2 * g;
+  // A sigma whose square underflows has no center in reach: keep grad 0
+  // instead of 0 * inf.
+  *grad = (g.x == 0 && g.y == 0 && g.z == 0) ? g : inv_s2 * g;
   return f;
 }
 
@@ -220,10 +235,12 @@ double Implicit::ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) 
     }
   });
   const double inv_s2 = 1.0 / (sigma_ * sigma_);
-  *grad = inv_s2 * g;
+  // A sigma whose square underflows has no center in reach: keep grad and
+  // Hessian 0 instead of 0 * inf.
+  *grad = (g.x == 0 && g.y == 0 && g.z == 0) ? g : inv_s2 * g;
   for (int a = 0; a < 3; ++a) {
     for (int b = a; b < 3; ++b) {
-      h[a][b] *= inv_s2;
+      if (h[a][b] != 0) h[a][b] *= inv_s2;
       h[b][a] = h[a][b];
     }
   }

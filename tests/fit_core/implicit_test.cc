@@ -167,6 +167,41 @@ TEST(ImplicitTest, DegenerateSpreadKeepsGridSmall) {
   EXPECT_DOUBLE_EQ(f->NearestCenterDistance({1e6, 1e6, 1e6 + 3}), 3.0);
 }
 
+// Issue 14: the cell-size loop spun forever when the centers' span
+// overflowed (centers from a header with bbox_min = -1.7e308, extent
+// 1.7e308, sigma 1.7e308, delta 1.6e308, or a unit box with sigma 1.7e308,
+// delta 1e308). Such spans are refused; every finite span terminates.
+TEST(ImplicitTest, HugeFiniteInputsTerminate) {
+  const double big = 1.7e308;
+  auto overflow = Implicit::Create(Kernel::kC2, big, {{-big, 0, 0}, {big, 0, 0}},
+                                   std::vector<double>{1, -1});
+  ASSERT_FALSE(overflow.ok());
+  EXPECT_EQ(overflow.status().code(), ErrorCode::kInvalidArgument);
+  auto partner = Implicit::Create(Kernel::kC2, big, {{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5 - 1e308}},
+                                  std::vector<double>{1, -1});
+  ASSERT_TRUE(partner.ok());
+  EXPECT_TRUE(std::isfinite(partner->Value({0.5, 0.5, 0.5})));
+  EXPECT_FALSE(std::isnan(partner->NearestCenterDistance({0, 0, 1e308})));  // inf: d^2 overflows
+  // The widest finite span, a huge sigma, and the smallest sigmas over it
+  // (1.25 times 1 or 2 units of the smallest subnormal rounds back to
+  // itself: that loop spun too, also for a valid header with sigma 1e-323).
+  for (double sigma : {big, 1.0, 5e-324, 1e-323}) {
+    auto f = Implicit::Create(Kernel::kC2, sigma, {{-0.8e308, 0, 0}, {0.8e308, 1, -1}, {0, 0, 0}},
+                              std::vector<double>{1, 2, 3});
+    ASSERT_TRUE(f.ok()) << sigma;
+    Vec3 g;
+    for (const Vec3& x : {Vec3{0, 0, 0}, Vec3{0.8e308, 1, -1}, Vec3{-big, big, 0}}) {
+      EXPECT_FALSE(std::isnan(f->ValueAndGradient(x, &g))) << sigma;
+      EXPECT_FALSE(std::isnan(g.x) || std::isnan(g.y) || std::isnan(g.z)) << sigma;
+      Mat3 h;
+      (void)f->ValueGradientHessian(x, &g, &h);
+      for (const auto& row : h)
+        for (double e : row) EXPECT_FALSE(std::isnan(e)) << sigma;
+      EXPECT_FALSE(std::isnan(f->NearestCenterDistance(x))) << sigma;
+    }
+  }
+}
+
 TEST(ImplicitTest, EvaluateManyThreadedMatchesSerial) {
   const Random r = MakeRandom(2000, 17);
   auto f = Implicit::Create(Kernel::kC2, 0.2, r.centers, r.lambda);

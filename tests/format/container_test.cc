@@ -146,6 +146,12 @@ TEST(Header, RejectsEveryOutOfRangeField) {
       {"bbox NaN", [](Header& h) { h.bbox_min.y = std::nan(""); }, ErrorCode::kCorrupt},
       {"extent negative", [](Header& h) { h.bbox_extent.z = -1; }, ErrorCode::kCorrupt},
       {"extent overflow", [](Header& h) { h.bbox_min.x = 1.7e308; h.bbox_extent.x = 1.7e308; }, ErrorCode::kCorrupt},
+      // spec §4.3 magnitudes (issue 14: each of these hung the evaluator).
+      {"sigma 1.7e308", [](Header& h) { h.sigma = 1.7e308; h.delta = 1e308; }, ErrorCode::kCorrupt},
+      {"sigma above 2^64", [](Header& h) { h.sigma = 0x1.0000000000001p64; }, ErrorCode::kCorrupt},
+      {"huge box", [](Header& h) { h.bbox_min = {-1.7e308, -1.7e308, -1.7e308}; h.bbox_extent = {1.7e308, 1.7e308, 1.7e308}; h.sigma = 1.7e308; h.delta = 1.6e308; }, ErrorCode::kCorrupt},
+      {"bbox_min below -2^64", [](Header& h) { h.bbox_min.y = -0x1.0000000000001p64; }, ErrorCode::kCorrupt},
+      {"box end above 2^64", [](Header& h) { h.bbox_min.z = 0x1p63; h.bbox_extent.z = 0x1.0000000000002p63; }, ErrorCode::kCorrupt},
       {"required feature", [](Header& h) { h.required_features = 1; }, ErrorCode::kUnsupportedFeature},
   };
   for (const Case& c : cases) {
@@ -157,6 +163,21 @@ TEST(Header, RejectsEveryOutOfRangeField) {
     EXPECT_TRUE(r.status().has_offset()) << c.name;
     EXPECT_GE(r.status().offset(), 100u) << c.name;
   }
+}
+
+// spec §4.3: the magnitude bound is inclusive, and a zero extent (every
+// point in one place) stays valid.
+TEST(Header, MagnitudesUpTo2To64AreValid) {
+  Header h = SampleHeader();
+  h.bbox_min = {-0x1p64, 0x1p64, -0x1p63};
+  h.bbox_extent = {0x1p65, 0, 0x1p64 + 0x1p63};
+  h.sigma = 0x1p64;
+  h.delta = 0x1p63;
+  auto r = ParseHeader(SerializeHeader(h), 0, Limits());
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  h.sigma = 1e-300;  // no lower bound: a tiny support costs nothing
+  h.delta = 1e-301;
+  EXPECT_TRUE(ParseHeader(SerializeHeader(h), 0, Limits()).ok());
 }
 
 TEST(Header, OptionalFeatureBitsAreIgnored) {

@@ -170,6 +170,31 @@ TEST(Pipeline, EncoderRejectsBadInputClearly) {
             ErrorCode::kInvalidArgument);
 }
 
+// spec §4.3: coordinates and sigma stay within 2^64 (1.8e19), so the encoder
+// refuses a model beyond it instead of writing a file no decoder accepts.
+TEST(Pipeline, EncoderRefusesMagnitudesBeyond2To64) {
+  auto cube = [](double center, double half) {
+    std::vector<Vec3> p, n;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 s{c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0};
+      p.push_back(Vec3{center, center, center} + half * s);
+      n.push_back((1 / std::sqrt(3.0)) * s);
+    }
+    return std::make_pair(p, n);
+  };
+  for (auto [center, half] : {std::pair{2e19, 1e15}, std::pair{0.0, 1e19}}) {
+    auto [p, n] = cube(center, half);
+    auto r = Encode(p, n, {}, nullptr);
+    ASSERT_FALSE(r.ok()) << center << " " << half;
+    EXPECT_EQ(r.status().code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(r.status().message().find("2^64"), std::string::npos) << r.status().message();
+  }
+  auto [p, n] = cube(1e18, 1e15);  // within the bound: encodes and decodes
+  auto r = Encode(p, n, {}, nullptr);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(DecodeFile(*r).ok());
+}
+
 TEST(Pipeline, TinyAndDegenerateInputsEncodeAndDecode) {
   struct Case {
     const char* name;

@@ -15,6 +15,11 @@ inline constexpr int kSpecMinPositionBits = 1, kSpecMaxPositionBits = 24;
 inline constexpr int kSpecMinNormalBits = 2, kSpecMaxNormalBits = 16;
 inline constexpr int kSpecMinCoefficientBits = 2, kSpecMaxCoefficientBits = 24;
 inline constexpr int kSpecMaxPpmOrder = 8;
+// spec §4.3: the largest magnitude of sigma and of each coordinate of
+// bbox_min and bbox_min + bbox_extent. Positions and centers then stay below
+// 2^66 in magnitude and squared distances below 2^136, so no difference,
+// square or sum a decoder derives from them overflows binary64.
+inline constexpr double kSpecMaxMagnitude = 0x1p64;
 
 struct Limits {
   // Reject files with more surface points than this (<= kSpecMaxPoints).

@@ -43,9 +43,11 @@ class Implicit {
  public:
   // Takes ownership of the centers and coefficients (one per center).
   // kInvalidArgument when: the kernel is not one of the four; sigma is not
-  // finite and > 0; the sizes differ; there are more than 2 * kSpecMaxPoints
-  // centers; a center or coefficient is not finite. An empty center set is
-  // allowed (f = 0 everywhere).
+  // finite and > 0; the sizes differ; a center or coefficient is not finite;
+  // the centers' coordinates on one axis differ by more than the largest
+  // double (a decoded file's stay below 2^67, spec §4.3).
+  // kLimitExceeded: more than 2 * kSpecMaxPoints centers. An empty center
+  // set is allowed (f = 0 everywhere).
   static Result<Implicit> Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
                                  std::vector<float> lambda);
   // The same with binary64 coefficients (the encoder's solution before it
