@@ -8,13 +8,15 @@
 #include "csrbf/implicit.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
-#include <thread>
 
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
+#include "format/api_guard.h"
+#include "format/parallel.h"
 
 namespace csrbf {
 namespace {
@@ -25,13 +27,16 @@ bool Finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 Result<Implicit> Implicit::Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
                                   std::vector<float> lambda) {
-  std::vector<double> wide(lambda.begin(), lambda.end());  // exact widening
-  return Build(kernel, sigma, std::move(centers), std::move(wide));
+  return GuardApi("Implicit::Create", [&] {
+    std::vector<double> wide(lambda.begin(), lambda.end());  // exact widening
+    return Build(kernel, sigma, std::move(centers), std::move(wide));
+  });
 }
 
 Result<Implicit> Implicit::Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
                                   std::vector<double> lambda) {
-  return Build(kernel, sigma, std::move(centers), std::move(lambda));
+  return GuardApi("Implicit::Create",
+                  [&] { return Build(kernel, sigma, std::move(centers), std::move(lambda)); });
 }
 
 Result<Implicit> Implicit::Build(Kernel kernel, double sigma, std::vector<Vec3> centers,
@@ -148,20 +153,22 @@ bool Implicit::AxisRange(double v, double origin, int cells, double reach, int* 
 }
 
 template <typename Visit>
-void Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
-  if (packed_.empty()) return;
+uint64_t Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
+  if (packed_.empty()) return 0;
   int i0, i1, j0, j1, k0, k1;
   if (!AxisRange(x.x, origin_.x, nx_, sigma_, &i0, &i1) ||
       !AxisRange(x.y, origin_.y, ny_, sigma_, &j0, &j1) ||
       !AxisRange(x.z, origin_.z, nz_, sigma_, &k0, &k1)) {
-    return;
+    return 0;
   }
   const double s2 = sigma_ * sigma_;
+  uint64_t tested = 0;
   for (int k = k0; k <= k1; ++k) {
     for (int j = j0; j <= j1; ++j) {
       const size_t row = (static_cast<size_t>(k) * ny_ + j) * nx_;
       const uint32_t begin = cell_start_[row + i0];
       const uint32_t end = cell_start_[row + i1 + 1];
+      tested += end - begin;
       for (uint32_t q = begin; q < end; ++q) {
         const Packed& p = packed_[q];
         const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
@@ -170,18 +177,20 @@ void Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
       }
     }
   }
+  return tested;
 }
 
-double Implicit::Value(const Vec3& x) const {
+double Implicit::Value(const Vec3& x, uint64_t* center_tests) const {
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
   double f = 0.0;
-  ForEachNear(x, [&](const Packed& p, const Vec3&, double d2) {
+  const uint64_t tested = ForEachNear(x, [&](const Packed& p, const Vec3&, double d2) {
     f += p.lambda * KernelValue(kernel_, std::sqrt(d2) / sigma_);
   });
+  if (center_tests) *center_tests += tested;
   return f;
 }
 
-double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad) const {
+double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests) const {
   if (!Finite(x)) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     *grad = {nan, nan, nan};
@@ -189,7 +198,7 @@ double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad) const {
   }
   double f = 0.0;
   Vec3 g{0, 0, 0};
-  ForEachNear(x, [&](const Packed& p, const Vec3& d, double d2) {
+  const uint64_t tested = ForEachNear(x, [&](const Packed& p, const Vec3& d, double d2) {
     const double r = std::sqrt(d2) / sigma_;
     double phi, psi;
     KernelValueAndPsi(kernel_, r, &phi, &psi);
@@ -197,6 +206,7 @@ double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad) const {
     const double w = p.lambda * psi;
     g = g + w * d;
   });
+  if (center_tests) *center_tests += tested;
   const double inv_s2 = 1.0 / (sigma_ * sigma_);
   // A sigma whose square underflows has no center in reach: keep grad 0
   // instead of 0 * inf.
@@ -255,7 +265,7 @@ size_t Implicit::CountCentersInSupport(const Vec3& x) const {
   return count;
 }
 
-double Implicit::NearestCenterDistance(const Vec3& x) const {
+double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
   if (packed_.empty()) return std::numeric_limits<double>::infinity();
   const int n[3] = {nx_, ny_, nz_};
@@ -266,26 +276,48 @@ double Implicit::NearestCenterDistance(const Vec3& x) const {
   }
   const int max_ring = std::max({nx_, ny_, nz_});
   double best2 = std::numeric_limits<double>::infinity();
+  uint64_t visited = 0;
+  auto scan_cell = [&](int i, int j, int k) {
+    const size_t c = (static_cast<size_t>(k) * ny_ + j) * nx_ + i;
+    visited += 1 + (cell_start_[c + 1] - cell_start_[c]);
+    for (uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
+      const Packed& p = packed_[q];
+      const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
+      best2 = std::min(best2, Dot(d, d));
+    }
+  };
   for (int ring = 0; ring <= max_ring; ++ring) {
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::max(base[a] - ring, 0);
       hi[a] = std::min(base[a] + ring, n[a] - 1);
     }
-    for (int k = lo[2]; k <= hi[2]; ++k) {
-      for (int j = lo[1]; j <= hi[1]; ++j) {
-        for (int i = lo[0]; i <= hi[0]; ++i) {
-          const int cheb = std::max({std::abs(i - base[0]), std::abs(j - base[1]),
-                                     std::abs(k - base[2])});
-          if (cheb != ring) continue;
-          const size_t c = (static_cast<size_t>(k) * ny_ + j) * nx_ + i;
-          for (uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
-            const Packed& p = packed_[q];
-            const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
-            best2 = std::min(best2, Dot(d, d));
-          }
-        }
+    // Only the cells at Chebyshev distance `ring` (the shell of the box), as
+    // its two z faces, then its two y faces without their z edges, then its
+    // two x faces without either: no loop runs over cells seen in an
+    // earlier ring, so a query costs at most one visit per cell and per
+    // center in all, whatever the grid's shape.
+    auto faces = [&](int a, auto&& visit) {
+      if (base[a] - ring >= 0) visit(base[a] - ring);
+      if (ring > 0 && base[a] + ring < n[a]) visit(base[a] + ring);
+    };
+    const int k_in0 = std::max(lo[2], base[2] - ring + 1), k_in1 = std::min(hi[2], base[2] + ring - 1);
+    const int j_in0 = std::max(lo[1], base[1] - ring + 1), j_in1 = std::min(hi[1], base[1] + ring - 1);
+    faces(2, [&](int k) {
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) scan_cell(i, j, k);
+    });
+    auto has_face = [&](int a) { return base[a] - ring >= 0 || (ring > 0 && base[a] + ring < n[a]); };
+    if (has_face(1)) {
+      for (int k = k_in0; k <= k_in1; ++k) {
+        faces(1, [&](int j) {
+          for (int i = lo[0]; i <= hi[0]; ++i) scan_cell(i, j, k);
+        });
       }
+    }
+    if (has_face(0)) {
+      for (int k = k_in0; k <= k_in1; ++k)
+        for (int j = j_in0; j <= j_in1; ++j) faces(0, [&](int i) { scan_cell(i, j, k); });
     }
     // Every unvisited cell lies beyond one face of the visited box; the
     // nearest such face bounds the distance of everything not yet seen.
@@ -302,38 +334,56 @@ double Implicit::NearestCenterDistance(const Vec3& x) const {
     }
     if (best2 <= bound * bound) break;
   }
+  if (work) *work += visited;
   return std::sqrt(best2);
 }
 
 Status Implicit::EvaluateMany(std::span<const Vec3> points, std::span<double> values,
-                              std::span<Vec3> gradients, int threads) const {
+                              std::span<Vec3> gradients, int threads,
+                              uint64_t max_center_tests, uint64_t* center_tests) const {
   if (values.size() != points.size() || (!gradients.empty() && gradients.size() != points.size())) {
     return Status(ErrorCode::kInvalidArgument, "EvaluateMany: output sizes differ from input");
   }
+  // Work shared by all threads. A thread stops once the total passes the
+  // limit; the thread whose addition passes it sees that, so the outcome
+  // (OK or kLimitExceeded) depends only on the total work, never on the
+  // thread count or timing.
+  std::atomic<uint64_t> used{0};
+  std::atomic<bool> over{false};
+  const uint64_t limit = max_center_tests ? max_center_tests : ~uint64_t{0};
   auto run = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
+      uint64_t tests = 0;
       if (gradients.empty()) {
-        values[i] = Value(points[i]);
+        values[i] = Value(points[i], &tests);
       } else {
-        values[i] = ValueAndGradient(points[i], &gradients[i]);
+        values[i] = ValueAndGradient(points[i], &gradients[i], &tests);
       }
+      if (used.fetch_add(tests, std::memory_order_relaxed) + tests > limit) {
+        over.store(true, std::memory_order_relaxed);
+        return;
+      }
+      if (over.load(std::memory_order_relaxed)) return;
     }
   };
   const size_t n = points.size();
-  const size_t t = static_cast<size_t>(std::clamp(threads, 1, 64));
-  if (t == 1 || n < 1024) {
-    run(0, n);
+  const int t = (threads <= 1 || n < 1024) ? 1 : std::min(threads, 64);
+  CSRBF_RETURN_IF_ERROR(GuardApi("Implicit::EvaluateMany", [&] {
+    RunParts(t, [&](int k) {
+      run(n * static_cast<size_t>(k) / static_cast<size_t>(t),
+          n * static_cast<size_t>(k + 1) / static_cast<size_t>(t));
+    });
     return Status::Ok();
+  }));
+  if (center_tests) *center_tests += used.load();
+  if (over.load()) {
+    return Status(ErrorCode::kLimitExceeded,
+                  "evaluation: more than " + std::to_string(max_center_tests) +
+                      " center tests for " + std::to_string(n) +
+                      " points (a query near the centers tests up to all " +
+                      std::to_string(packed_.size()) +
+                      " of them when sigma spans the model); raise the limit to evaluate this file");
   }
-  std::vector<std::thread> pool;
-  pool.reserve(t - 1);
-  const size_t chunk = (n + t - 1) / t;
-  for (size_t w = 1; w < t; ++w) {
-    const size_t b = std::min(n, w * chunk), e = std::min(n, (w + 1) * chunk);
-    pool.emplace_back(run, b, e);
-  }
-  run(0, std::min(n, chunk));
-  for (auto& th : pool) th.join();
   return Status::Ok();
 }
 

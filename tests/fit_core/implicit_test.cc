@@ -202,6 +202,61 @@ TEST(ImplicitTest, HugeFiniteInputsTerminate) {
   }
 }
 
+// Work is counted per query, and EvaluateMany stops at its limit with the
+// same outcome for any thread count.
+TEST(ImplicitTest, CenterTestsAreCountedAndBounded) {
+  const Random r = MakeRandom(2000, 19);
+  auto wide = Implicit::Create(Kernel::kC2, 10.0, r.centers, r.lambda);  // sigma spans it all
+  ASSERT_TRUE(wide.ok());
+  uint64_t tests = 0;
+  (void)wide->Value({0, 0, 0}, &tests);
+  EXPECT_EQ(tests, 2000u);
+  std::vector<Vec3> q = MakeRandom(3000, 20).centers;
+  std::vector<double> v(q.size());
+  std::vector<Vec3> g(q.size());
+  uint64_t spent = 0;
+  ASSERT_TRUE(wide->EvaluateMany(q, v, g, 1, 3000 * 2000, &spent).ok());
+  EXPECT_EQ(spent, 3000u * 2000u);
+  for (int threads : {1, 2, 4}) {
+    uint64_t partial = 0;
+    const Status s = wide->EvaluateMany(q, v, g, threads, 3000 * 2000 - 1, &partial);
+    EXPECT_EQ(s.code(), ErrorCode::kLimitExceeded) << threads;
+    EXPECT_NE(s.message().find("center tests"), std::string::npos) << s.message();
+    EXPECT_LE(partial, 3000u * 2000u);
+  }
+  // NearestCenterDistance visits each cell and center at most once.
+  auto narrow = Implicit::Create(Kernel::kC2, 1e-3, {{0, 0, 0}, {1000, 1000, 1000}},
+                                 std::vector<double>{1, 1});
+  ASSERT_TRUE(narrow.ok());
+  uint64_t work = 0;
+  EXPECT_NEAR(narrow->NearestCenterDistance({500, 500, 480}, &work),
+              std::sqrt(500.0 * 500 * 2 + 480.0 * 480), 1e-6);
+  EXPECT_LE(work, 4096u + 2u);
+}
+
+// The nearest-center search is exact and visits each grid cell and center
+// at most once on any grid shape: a line, a slab, a cube, with the centers
+// clustered in one corner and the query at the far end.
+TEST(ImplicitTest, NearestCenterSearchIsBoundedOnEveryGridShape) {
+  for (const Vec3 axis_scale : {Vec3{0, 0, 1}, Vec3{1, 0, 1}, Vec3{1, 1, 0}, Vec3{1, 1, 1}}) {
+    std::vector<Vec3> c;
+    for (int i = 0; i < 400; ++i) {
+      const double t = i / 400.0;
+      c.push_back(Vec3{axis_scale.x * t, axis_scale.y * t * t, axis_scale.z * (1 - t) * t});
+    }
+    c.push_back(1000.0 * axis_scale);  // stretches the grid
+    auto f = Implicit::Create(Kernel::kC2, 1e-4, c, std::vector<double>(c.size(), 1.0));
+    ASSERT_TRUE(f.ok());
+    for (const Vec3 x : {Vec3{500, 500, 500}, Vec3{-3, 2, 999}, Vec3{0.5, 0.1, 0.2}}) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const Vec3& p : c) best = std::min(best, Norm(x - p));
+      uint64_t work = 0;
+      EXPECT_DOUBLE_EQ(f->NearestCenterDistance(x, &work), best);
+      EXPECT_LE(work, std::max<uint64_t>(4 * c.size(), 4096) + c.size());
+    }
+  }
+}
+
 TEST(ImplicitTest, EvaluateManyThreadedMatchesSerial) {
   const Random r = MakeRandom(2000, 17);
   auto f = Implicit::Create(Kernel::kC2, 0.2, r.centers, r.lambda);

@@ -22,6 +22,12 @@
 // Memory: about 48 bytes per center plus 4 bytes per grid cell; the grid has at
 // most max(4 * M, 4096) cells (the cell edge grows beyond sigma when the
 // centers' bounding box would need more).
+//
+// Work: a query tests the centers of the grid cells within sigma of it, its
+// "center tests": a few times the centers in its support, and all M when
+// sigma spans the centers (a file chooses sigma). Callers that must bound
+// what a file can make them do count the tests (the optional `center_tests`
+// arguments add to a counter) or give EvaluateMany a limit.
 #ifndef CSRBF_IMPLICIT_H_
 #define CSRBF_IMPLICIT_H_
 
@@ -60,10 +66,11 @@ class Implicit {
   Implicit(const Implicit&) = default;
   Implicit& operator=(const Implicit&) = default;
 
-  // f(x). Non-finite x gives NaN.
-  double Value(const Vec3& x) const;
+  // f(x). Non-finite x gives NaN. Adds the query's center tests to
+  // *center_tests when it is not null.
+  double Value(const Vec3& x, uint64_t* center_tests = nullptr) const;
   // f(x) and grad f(x) (written to *grad, which must not be null).
-  double ValueAndGradient(const Vec3& x, Vec3* grad) const;
+  double ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests = nullptr) const;
   // f, grad f and the Hessian of f. For kernel C0 the Hessian is a
   // distribution at the centers and the value returned there uses phi'' = 2
   // and psi(0) = 0 (see kernel.h).
@@ -72,14 +79,23 @@ class Implicit {
   // Number of centers with |x - c| < sigma (those that contribute to f(x)).
   size_t CountCentersInSupport(const Vec3& x) const;
   // Distance from x to the nearest center (any distance, not only < sigma);
-  // +infinity when there are no centers, NaN for non-finite x.
-  double NearestCenterDistance(const Vec3& x) const;
+  // +infinity when there are no centers, NaN for non-finite x. Searches
+  // rings of grid cells outwards, so it costs at most one visit per grid
+  // cell and per center; adds the cells and centers it visited to *work
+  // when that is not null.
+  double NearestCenterDistance(const Vec3& x, uint64_t* work = nullptr) const;
 
   // Batch evaluation: values[i] = f(points[i]) and, when `gradients` is not
   // empty, gradients[i] = grad f(points[i]). Sizes must match (else
-  // kInvalidArgument). `threads` > 1 splits the batch over that many threads.
+  // kInvalidArgument). `threads` > 1 splits the batch over that many threads
+  // (the values do not depend on it). `max_center_tests` > 0 bounds the work:
+  // kLimitExceeded, with the outputs partly written, when the batch needs
+  // more center tests than that in all (the outcome depends only on the
+  // total, not on the threads). The tests spent are added to *center_tests
+  // when it is not null. kOutOfMemory if the system runs out of memory.
   Status EvaluateMany(std::span<const Vec3> points, std::span<double> values,
-                      std::span<Vec3> gradients = {}, int threads = 1) const;
+                      std::span<Vec3> gradients = {}, int threads = 1,
+                      uint64_t max_center_tests = 0, uint64_t* center_tests = nullptr) const;
 
   Kernel kernel() const { return kernel_; }
   double sigma() const { return sigma_; }
@@ -98,8 +114,10 @@ class Implicit {
   // Inclusive cell range on one axis covering [v - reach, v + reach];
   // false when it misses the grid.
   bool AxisRange(double v, double origin, int cells, double reach, int* lo, int* hi) const;
+  // Calls visit for every center within sigma of x; returns the number of
+  // centers tested.
   template <typename Visit>
-  void ForEachNear(const Vec3& x, Visit&& visit) const;
+  uint64_t ForEachNear(const Vec3& x, Visit&& visit) const;
 
   Kernel kernel_ = Kernel::kC2;
   double sigma_ = 1;
