@@ -1,17 +1,21 @@
 // csrbf-info: what a .csrbf file holds, and how good its surface is.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
+#include "csrbf/exact_error.h"
 #include "csrbf/psnr.h"
-#include "csrbf/support_size.h"
 #include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
+#include "tools/common/exact_report.h"
+#include "tools/common/file_info.h"
 #include "tools/common/json_writer.h"
 #include "tools/common/ply_input.h"
+#include "tools/common/report_fields.h"
 #include "tools/common/version.h"
 
 namespace csrbf::tools {
@@ -21,7 +25,9 @@ constexpr char kHelp[] = R"(Usage: csrbf-info FILE.csrbf [options]
 
 Prints what a .csrbf file holds: format version, kernel, counts, sigma, delta,
 bounding box, quantization, every chunk with its size and checksum status, and
-bits per point per stream. FILE may be - for standard input.
+bits per point per stream. FILE may be - for standard input; any input is
+read as a stream and checked as it arrives (a file that is not a .csrbf stops
+at its first byte).
 
 Options:
   --psnr ORIGINAL.ply  also measure the decoded surface against the original
@@ -33,28 +39,30 @@ Options:
                        this figure can sit below the encoder's, which knows
                        exactly which points it kept), and MPEG's D1
                        (point-to-point) and D2 (point-to-plane) PSNR between
-                       the original points and the decoded surface points
+                       the original points and the decoded surface points;
+                       and the exact distances between the decoded surface
+                       (its mesh at resolution 256 and f = 0 itself) and
+                       the original: forward (the original points to the
+                       surface, at most 100,000 of them, evenly spread) and
+                       reverse (100,000 area-uniform surface samples to the
+                       original's faces, or to its points and normals), each
+                       as RMS, mean, p99 and max distance and as PSNR from
+                       the mean (the paper's form) and from the RMS, plus the
+                       symmetric figure (the worse RMS) and the Hausdorff
+                       distance (a few seconds: about 4 s of CPU and 250 MB
+                       for the bunny; the caps above bound it for larger
+                       inputs)
   --json               print one JSON object (a stable interface, see README)
   -h, --help           this help
   --version            print the version
 
-Exit status: 0 on success, 1 if the file is damaged or unreadable, 2 on a
-usage error.
+Exit status: 0 on success, 1 if the file is damaged or unreadable or standard
+output cannot be written (a full disk, a closed pipe), 2 on a usage error.
 
 Examples:
   csrbf-info bunny.csrbf
   csrbf-info bunny.csrbf --psnr bunny.ply --json
 )";
-
-const char* StreamKey(ChunkTag t) {
-  if (t == kTagPositions) return "positions";
-  if (t == kTagNormals) return "normals";
-  if (t == kTagHalvings) return "halvings";
-  if (t == kTagCoefficients) return "coefficients";
-  if (t == kTagHead) return "header";
-  if (t == kTagMeta) return "meta";
-  return nullptr;
-}
 
 // Which original points became centers: those within half a quantization
 // cell of a decoded surface point (the file does not say which input points
@@ -96,10 +104,9 @@ int Run(int argc, char** argv) {
   }
   if (input.empty()) args.Usage("no input file");
 
-  auto bytes = ReadInput(input);
-  if (!bytes.ok()) return Fail("csrbf-info", bytes.status());
-  ContainerSummary listing = ListChunks(*bytes);
-  auto decoded = DecodeFile(*bytes);
+  Bytes bytes;  // as far as it was read: up to the first error
+  auto decoded = DecodeInput(input, &bytes);
+  ContainerSummary listing = ListChunks(bytes);
   if (!decoded.ok()) {
     // Still show the chunk listing: it says where the damage is.
     if (!json) {
@@ -107,19 +114,17 @@ int Run(int argc, char** argv) {
         std::fprintf(stderr, "  chunk %s at %llu: %u bytes, crc %s\n", TagName(c.tag).c_str(),
                      (unsigned long long)c.offset, c.payload_bytes, c.crc_ok ? "ok" : "BAD");
     }
-    return Fail("csrbf-info", decoded.status().WithContext(input));
+    return Fail("csrbf-info", decoded.status());
   }
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
   const double n = h.point_count;
-  // The density rule sigma is scaled from (fit/include/csrbf/support_size.h),
-  // on the decoded points: sigma / sigma_rec is the encoder's beta.
-  auto sigma_rec = RecommendedSupportSize(f.positions);
-  const double rec = sigma_rec.ok() ? *sigma_rec : 0.0;
 
   QualityReport q;
   PointToSurfaceReport pq;
   bool have_quality = false;
+  Result<ExactErrorReport> exact = Status(ErrorCode::kInvalidArgument, "not asked for");
+  double exact_seconds = 0;
   if (!original.empty()) {
     auto cloud = LoadPointCloud(original);
     if (!cloud.ok()) return Fail("csrbf-info", cloud.status());
@@ -129,57 +134,40 @@ int Run(int argc, char** argv) {
     q = MeasureQuality(*fx, cloud->positions, peak, KeptInputPoints(cloud->positions, f));
     pq = MeasurePointToSurface(cloud->positions, f.positions, f.normals, peak, cloud->normals);
     have_quality = true;
+    const auto t0 = std::chrono::steady_clock::now();
+    exact = MeasureExactError(*fx, f.positions,
+                              {cloud->positions, cloud->normals, cloud->triangles});
+    exact_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!exact.ok() && !json)
+      std::fprintf(stderr, "csrbf-info: exact error not measured: %s\n",
+                   exact.status().ToString().c_str());
   }
 
   if (json) {
     JsonWriter j;
-    j.Field("format_version", std::to_string(kFormatMajor) + "." + std::to_string(f.format_minor));
-    j.Field("kernel", KernelName(h.kernel));
-    j.Field("points", h.point_count);
-    j.Field("centers", h.center_count);
-    j.Field("sigma", h.sigma);
-    j.Field("delta", h.delta);
-    j.Field("recommended_support", rec);
-    j.Field("beta", rec > 0 ? h.sigma / rec : 0.0);
-    j.Field("position_bits", int(h.position_bits));
-    j.Field("normal_bits", int(h.normal_bits));
-    j.Field("position_scheme", h.position_scheme == PositionScheme::kSet ? "set" : "paper");
-    j.Field("normal_scheme", h.normal_scheme == NormalScheme::kPaper ? "paper"
-                             : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral"
-                                                                            : "predicted");
-    j.Field("coefficient_mode", CoefficientModeName(h.coefficient_mode));
-    j.Field("coefficient_bits", int(h.coefficient_bits));
-    j.Field("ppm_order", int(h.ppm_order));
-    j.Field("offsurface_rule", h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
-    j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
-    j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
-    j.Field("file_bytes", uint64_t(bytes->size()));
-    j.Field("bits_per_point", 8.0 * bytes->size() / n);
-    j.BeginObject("streams");
-    for (const ChunkInfo& c : listing.chunks) {
-      const char* key = StreamKey(c.tag);
-      if (!key) continue;
-      j.BeginObject(key);
-      j.Field("bytes", uint64_t(c.payload_bytes));
-      j.Field("bits_per_point", 8.0 * c.payload_bytes / n);
-      j.Field("crc_ok", c.crc_ok);
-      j.EndObject();
-    }
-    j.EndObject();
+    WriteFileInfoFields(j, f, listing);
     if (have_quality) {
       j.Field("psnr_db", q.psnr_db);
       j.Field("psnr_between_centers_db", q.psnr_between_centers_db);
       j.Field("holes", uint64_t(q.holes));
       j.Field("d1_psnr_db", pq.d1_psnr_db);
       j.Field("d2_psnr_db", pq.d2_psnr_db);
+      if (exact.ok()) {
+        WriteExactErrorJson(j, *exact);
+        j.Field("exact_seconds", exact_seconds);
+      } else {
+        j.Field("exact_error_status", exact.status().ToString());
+      }
     }
     std::string out = j.Finish();
     std::fputs(out.c_str(), stdout);
     return 0;
   }
 
+  // sigma / the decoded points' recommended support is the encoder's beta.
+  const double rec = DecodedRecommendedSupport(f);
   std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
-              (unsigned long long)bytes->size());
+              (unsigned long long)bytes.size());
   std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
               KernelName(h.kernel).data(), h.sigma, h.delta,
               h.offsurface_rule == OffSurfaceRule::kUniform ? "uniform" : "halvings");
@@ -190,14 +178,12 @@ int Run(int argc, char** argv) {
   std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
               h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
   std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",
-              h.position_bits, h.position_scheme == PositionScheme::kSet ? "set" : "paper",
-              h.normal_bits,
-              h.normal_scheme == NormalScheme::kPaper ? "paper"
-              : h.normal_scheme == NormalScheme::kOctahedral ? "octahedral" : "predicted");
+              h.position_bits, PositionSchemeName(h.position_scheme), h.normal_bits,
+              NormalSchemeName(h.normal_scheme));
   std::printf("  coefficients    %s", CoefficientModeName(h.coefficient_mode).data());
   if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
   if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);
-  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes->size() / n);
+  std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes.size() / n);
   std::printf("  chunks:\n");
   for (const ChunkInfo& c : listing.chunks)
     std::printf("    %-4s at %8llu  %9u bytes  %7.2f bits/point  crc %s\n", TagName(c.tag).c_str(),
@@ -211,6 +197,7 @@ int Run(int argc, char** argv) {
                 (unsigned long long)q.holes, (unsigned long long)q.evaluated);
     std::printf("    D1 PSNR (point to point)         %.2f dB\n", pq.d1_psnr_db);
     std::printf("    D2 PSNR (point to plane)         %.2f dB\n", pq.d2_psnr_db);
+    if (exact.ok()) PrintExactError(stdout, *exact, "    ");
   }
   return 0;
 }
@@ -218,4 +205,6 @@ int Run(int argc, char** argv) {
 }  // namespace
 }  // namespace csrbf::tools
 
-int main(int argc, char** argv) { return csrbf::tools::Run(argc, argv); }
+int main(int argc, char** argv) {
+  return csrbf::tools::RunTool("csrbf-info", csrbf::tools::Run, argc, argv);
+}
