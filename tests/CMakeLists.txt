@@ -48,9 +48,9 @@ csrbf_add_test_suite(conformance_tests DIR conformance
   LINK PkgConfig::ZSTD)
 
 # The decoder's memory and work bounds (spec §11.3), measured with a counting
-# operator new: decoder-side modules only.
+# operator new and work counters: decoder-side modules only (mesh included).
 csrbf_add_test_suite(resource_tests DIR resources
-  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode
+  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode csrbf_mesh
   LINK PkgConfig::ZSTD)
 
 # End to end through the whole library (and the tools' input helpers).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace csrbf {
@@ -22,20 +23,30 @@ double BoundingBoxDiagonal(std::span<const Vec3> points) {
 }
 
 QualityReport MeasureQuality(const Implicit& f, std::span<const Vec3> original_points,
-                             double peak, std::span<const uint8_t> is_center, int threads) {
+                             double peak, std::span<const uint8_t> is_center, int threads,
+                             uint64_t max_center_tests) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   QualityReport q;
   q.peak = peak;
   q.points = original_points.size();
   const size_t n = original_points.size();
-  if (!is_center.empty() && is_center.size() != n) {
+  auto all_nan = [&q, nan] {
     q.psnr_db = q.psnr_between_centers_db = q.psnr_with_penalty_db = nan;
     q.mean_taubin = q.mean_taubin_between_centers = q.mean_with_penalty = nan;
+    q.max_taubin = nan;
+  };
+  if (!is_center.empty() && is_center.size() != n) {
+    all_nan();
     return q;
   }
   std::vector<double> values(n);
   std::vector<Vec3> grads(n);
-  (void)f.EvaluateMany(original_points, values, grads, threads);  // sizes match
+  q.status = f.EvaluateMany(original_points, values, grads, threads, max_center_tests,
+                            &q.center_tests);
+  if (!q.status.ok()) {
+    all_nan();
+    return q;
+  }
 
   // Sums in index order so the figure is the same for any thread count.
   double sum = 0, sum_between = 0, sum_penalty = 0;
@@ -49,7 +60,15 @@ QualityReport MeasureQuality(const Implicit& f, std::span<const Vec3> original_p
       } else {
         ++q.skipped_zero_gradient;
       }
-      sum_penalty += f.NearestCenterDistance(original_points[i]);
+      sum_penalty += f.NearestCenterDistance(original_points[i], &q.center_tests);
+      if (max_center_tests && q.center_tests > max_center_tests) {
+        q.status = Status(ErrorCode::kLimitExceeded,
+                          "quality: more than " + std::to_string(max_center_tests) +
+                              " center tests for " + std::to_string(n) +
+                              " points (the points far from every center need long searches)");
+        all_nan();
+        return q;
+      }
       continue;
     }
     ++q.evaluated;

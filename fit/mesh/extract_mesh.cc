@@ -16,6 +16,7 @@
 
 #include "csrbf/mesh.h"
 #include "fit/mesh/flat_hash.h"
+#include "format/api_guard.h"
 #include "fit/mesh/tet_table.h"
 
 namespace csrbf {
@@ -36,21 +37,54 @@ constexpr double kMinT = 1e-3;
 // grid points and 19 edges.
 // Regula falsi steps per edge vertex: enough for ~1e-6 of a cell on smooth f.
 constexpr int kRootIterations = 12;
-constexpr uint64_t kMaxCellsCap = uint64_t{1} << 27;
+
+uint64_t DerivedLimit(uint64_t given, uint64_t per_square, int resolution, uint64_t cap) {
+  if (given) return given;
+  const uint64_t r = uint64_t(resolution);
+  return std::min(cap, per_square * r * r);
+}
 
 class Mesher {
  public:
-  Mesher(const Implicit& f, const MeshOptions& o) : f_(f), options_(o) {}
+  Mesher(const Implicit& f, const MeshOptions& o, MeshWork* work)
+      : f_(f), options_(o), limits_(MeshLimitsFor(o)), work_(work) {}
 
   Result<TriangleMesh> Run(std::span<const Vec3> points) {
     CSRBF_RETURN_IF_ERROR(SetUpGrid(points));
     CSRBF_RETURN_IF_ERROR(Seed(points));
-    for (size_t q = 0; q < queue_.size(); ++q) CSRBF_RETURN_IF_ERROR(ProcessCell(queue_[q]));
-    FinishVertices();
+    for (size_t q = 0; q < queue_.size(); ++q) {
+      CSRBF_RETURN_IF_ERROR(ProcessCell(queue_[q]));
+      CSRBF_RETURN_IF_ERROR(CheckTests());
+    }
+    CSRBF_RETURN_IF_ERROR(FinishVertices());
     return std::move(mesh_);
   }
 
  private:
+  // f at x, counted. Once the center-test limit is passed every further
+  // evaluation is skipped (NaN), so the overshoot is one evaluation; the
+  // caller's next CheckTests reports it.
+  double Value(const Vec3& x) {
+    if (work_->center_tests > limits_.center_tests) return std::numeric_limits<double>::quiet_NaN();
+    ++work_->evaluations;
+    return f_.Value(x, &work_->center_tests);
+  }
+
+  Status CheckTests() const {
+    if (work_->center_tests <= limits_.center_tests) return Status::Ok();
+    const uint64_t per = work_->center_tests / std::max<uint64_t>(work_->evaluations, 1);
+    // The limit follows the resolution as the work does, so a lower
+    // resolution does not help; what the file costs per cell is the point.
+    return Status(ErrorCode::kLimitExceeded,
+                  "mesh: more than " + std::to_string(limits_.center_tests) +
+                      " center tests at resolution " + std::to_string(options_.resolution) + " (" +
+                      std::to_string(work_->evaluations) + " evaluations of f in " +
+                      std::to_string(work_->cells) + " cells, each testing about " +
+                      std::to_string(per) + " of the " + std::to_string(f_.size()) +
+                      " centers; a sigma as large as the model tests them all): raise "
+                      "MeshOptions::max_center_tests to mesh it anyway");
+  }
+
   Status SetUpGrid(std::span<const Vec3> points) {
     const auto [lo, hi] = BoundingBox(points);
     double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, f_.sigma()});
@@ -78,12 +112,14 @@ class Mesher {
   Status Visit(int i, int j, int k) {
     if (i < 0 || j < 0 || k < 0 || i >= n_[0] || j >= n_[1] || k >= n_[2]) return Status::Ok();
     if (!visited_.FindOrInsert(CellKey(i, j, k), 0).second) return Status::Ok();
-    if (queue_.size() >= options_.max_cells)
+    if (queue_.size() >= limits_.cells)
       return Status(ErrorCode::kLimitExceeded,
-                    "mesh: more than " + std::to_string(options_.max_cells) +
+                    "mesh: more than " + std::to_string(limits_.cells) +
                         " cells near the surface at resolution " +
-                        std::to_string(options_.resolution) + "; use a lower resolution");
+                        std::to_string(options_.resolution) +
+                        "; use a lower resolution (or raise MeshOptions::max_cells)");
     queue_.push_back({i, j, k});
+    work_->cells = queue_.size();
     return Status::Ok();
   }
 
@@ -109,7 +145,7 @@ class Mesher {
   double PointValue(int i, int j, int k) {
     auto [index, inserted] = point_index_.FindOrInsert(PointKey(i, j, k), uint32_t(values_.size()));
     if (!inserted) return values_[index];
-    double v = f_.Value(PointPosition(i, j, k));
+    double v = Value(PointPosition(i, j, k));
     if (v == 0) v = std::numeric_limits<double>::quiet_NaN();
     if (i == 0 || j == 0 || k == 0 || i == n_[0] || j == n_[1] || k == n_[2]) v = std::fabs(v);
     values_.push_back(v);
@@ -140,13 +176,13 @@ class Mesher {
   // Illinois modification (superlinear, never leaves the bracket). f is far
   // from linear across a cell when sigma spans only a few cells, and linear
   // interpolation alone then gives a visibly jagged mesh.
-  double EdgeRoot(const Vec3& a, const Vec3& step, double va, double vb) const {
+  double EdgeRoot(const Vec3& a, const Vec3& step, double va, double vb) {
     double t0 = 0, t1 = 1;
     int side = 0;
     for (int it = 0; it < kRootIterations; ++it) {
       double t = (t0 * vb - t1 * va) / (vb - va);
       if (!(t > t0 && t < t1)) t = 0.5 * (t0 + t1);
-      double v = f_.Value(a + t * step);
+      double v = Value(a + t * step);
       if (std::isnan(v)) v = 0;  // no support inside the edge: outside
       if ((v < 0) == (va < 0)) {
         t0 = t, va = v;
@@ -192,11 +228,11 @@ class Mesher {
         mesh_.triangles.push_back(v);
       }
     }
-    if (mesh_.triangles.size() > options_.max_triangles)
+    if (mesh_.triangles.size() > limits_.triangles)
       return Status(ErrorCode::kLimitExceeded,
-                    "mesh: more than " + std::to_string(options_.max_triangles) +
+                    "mesh: more than " + std::to_string(limits_.triangles) +
                         " triangles at resolution " + std::to_string(options_.resolution) +
-                        "; use a lower resolution");
+                        "; use a lower resolution (or raise MeshOptions::max_triangles)");
     // The surface crosses a face iff its supported corners differ in sign;
     // the neighbour behind it holds the other half of those triangles' edges.
     for (int axis = 0; axis < 3; ++axis) {
@@ -216,13 +252,15 @@ class Mesher {
     return Status::Ok();
   }
 
-  void FinishVertices() {
-    if (!options_.compute_normals) return;
+  Status FinishVertices() {
+    if (!options_.compute_normals) return Status::Ok();
     mesh_.normals.assign(mesh_.vertices.size(), Vec3{});
     std::vector<uint8_t> from_faces(mesh_.vertices.size(), 0);
     for (size_t i = 0; i < mesh_.vertices.size(); ++i) {
       Vec3 g;
-      f_.ValueAndGradient(mesh_.vertices[i], &g);
+      ++work_->evaluations;
+      f_.ValueAndGradient(mesh_.vertices[i], &g, &work_->center_tests);
+      CSRBF_RETURN_IF_ERROR(CheckTests());
       double len = Norm(g);
       if (len > 0 && std::isfinite(len))
         mesh_.normals[i] = (1.0 / len) * g;
@@ -241,10 +279,13 @@ class Mesher {
       double len = Norm(mesh_.normals[i]);
       mesh_.normals[i] = len > 0 ? (1.0 / len) * mesh_.normals[i] : Vec3{0, 0, 1};
     }
+    return Status::Ok();
   }
 
   const Implicit& f_;
   const MeshOptions& options_;
+  const MeshLimits limits_;
+  MeshWork* work_;
   Vec3 origin_;
   double h_ = 1;
   int n_[3] = {1, 1, 1};  // cells per axis
@@ -256,23 +297,35 @@ class Mesher {
 
 }  // namespace
 
+MeshLimits MeshLimitsFor(const MeshOptions& o) {
+  return {DerivedLimit(o.max_cells, kMeshCellsPerSquare, o.resolution, kMaxMeshCells),
+          DerivedLimit(o.max_triangles, kMeshTrianglesPerSquare, o.resolution, kMaxMeshTriangles),
+          DerivedLimit(o.max_center_tests, kMeshCenterTestsPerSquare, o.resolution,
+                       kMaxMeshCenterTests)};
+}
+
 Result<TriangleMesh> ExtractMesh(const Implicit& f, std::span<const Vec3> surface_points,
-                                 const MeshOptions& options) {
+                                 const MeshOptions& options, MeshWork* work) {
+  MeshWork ignored;
+  if (!work) work = &ignored;
+  *work = MeshWork{};
   if (options.resolution < kMinMeshResolution || options.resolution > kMaxMeshResolution)
     return Status(ErrorCode::kInvalidArgument,
                   "mesh: resolution " + std::to_string(options.resolution) + " is outside [" +
                       std::to_string(kMinMeshResolution) + ", " +
                       std::to_string(kMaxMeshResolution) + "]");
-  if (options.max_cells == 0 || options.max_cells > kMaxCellsCap || options.max_triangles == 0 ||
-      options.max_triangles > kMaxCellsCap * 12)
-    return Status(ErrorCode::kInvalidArgument, "mesh: max_cells or max_triangles out of range");
+  if (options.max_cells > kMaxMeshCells || options.max_triangles > kMaxMeshTriangles ||
+      options.max_center_tests > kMaxMeshCenterTests)
+    return Status(ErrorCode::kInvalidArgument, "mesh: a work limit is above its cap");
   if (surface_points.empty()) surface_points = f.centers();
   if (surface_points.empty()) return TriangleMesh{};
   for (const Vec3& p : surface_points)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       return Status(ErrorCode::kInvalidArgument, "mesh: a surface point is not finite");
-  Mesher m(f, options);
-  return m.Run(surface_points);
+  return GuardApi("ExtractMesh", [&] {
+    Mesher m(f, options, work);
+    return m.Run(surface_points);
+  });
 }
 
 }  // namespace csrbf

@@ -7,6 +7,7 @@
 #include "csrbf/exact_error.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -360,9 +361,38 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
   // need not be root-found (which costs 4x the extraction).
   mo.refine_vertices = false;
   mo.compute_normals = false;
-  CSRBF_ASSIGN_OR_RETURN(TriangleMesh mesh, ExtractMesh(f, surface_points, mo));
-  CSRBF_ASSIGN_OR_RETURN(ExactErrorReport r, MeasureExactError(FieldOf(f), mesh, reference, o));
+  const uint64_t points =
+      o.max_forward_points > 0 ? std::min<uint64_t>(o.max_forward_points, reference.points.size())
+                               : reference.points.size();
+  const uint64_t limit = o.max_center_tests
+                             ? o.max_center_tests
+                             : MeshLimitsFor(mo).center_tests +
+                                   kExactCenterTestsPerPoint * (points + o.reverse_samples);
+  mo.max_center_tests = std::min(limit, kMaxMeshCenterTests);
+  MeshWork work;
+  CSRBF_ASSIGN_OR_RETURN(TriangleMesh mesh, ExtractMesh(f, surface_points, mo, &work));
+  // The projections share what the mesh left. Past the limit the field is
+  // undefined everywhere, so the remaining searches end at once.
+  std::atomic<uint64_t> used{work.center_tests};
+  const ScalarField counted = [&f, &used, limit](const Vec3& x, double* value, Vec3* gradient) {
+    if (used.load(std::memory_order_relaxed) > limit) return false;
+    uint64_t tests = 0;
+    *value = f.ValueAndGradient(x, gradient, &tests);
+    used.fetch_add(tests, std::memory_order_relaxed);
+    return !(*value == 0.0 && gradient->x == 0.0 && gradient->y == 0.0 && gradient->z == 0.0);
+  };
+  CSRBF_ASSIGN_OR_RETURN(ExactErrorReport r, MeasureExactError(counted, mesh, reference, o));
+  if (used.load() > limit)
+    return Status(ErrorCode::kLimitExceeded,
+                  "exact error: more than " + std::to_string(limit) +
+                      " center tests (evaluation work) for " + std::to_string(points) +
+                      " points and " + std::to_string(o.reverse_samples) +
+                      " samples; this file's sigma makes each evaluation test many of its " +
+                      std::to_string(f.size()) +
+                      " centers (raise ExactErrorOptions::max_center_tests)");
   r.mesh_resolution = o.mesh_resolution;
+  r.center_tests = used.load();
+  r.max_center_tests = limit;
   return r;
 }
 

@@ -3,6 +3,7 @@
 // orientation (outward, agreeing with grad f), and the hostile-input bounds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "csrbf/mesh.h"
@@ -148,7 +149,7 @@ TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   o.resolution = kMaxMeshResolution + 1;
   EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument);
   o.resolution = 32;
-  o.max_cells = 0;
+  o.max_cells = kMaxMeshCells + 1;
   EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument);
   o.max_cells = 500;
   EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kLimitExceeded);
@@ -157,6 +158,38 @@ TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kLimitExceeded);
   std::vector<Vec3> bad = {{0, 0, std::nan("")}};
   EXPECT_EQ(ExtractMesh(s.f, bad, {}).status().code(), ErrorCode::kInvalidArgument);
+}
+
+// The default limits follow the resolution (issue 14): R^2 times the
+// per-square constants, capped; explicit limits win; the work is reported.
+TEST(ExtractMesh, DefaultLimitsFollowTheResolution) {
+  for (int r : {8, 128, 2048}) {
+    MeshOptions o;
+    o.resolution = r;
+    const MeshLimits l = MeshLimitsFor(o);
+    const uint64_t r2 = uint64_t(r) * uint64_t(r);
+    EXPECT_EQ(l.cells, std::min(kMaxMeshCells, kMeshCellsPerSquare * r2));
+    EXPECT_EQ(l.triangles, std::min(kMaxMeshTriangles, kMeshTrianglesPerSquare * r2));
+    EXPECT_EQ(l.center_tests, std::min(kMaxMeshCenterTests, kMeshCenterTestsPerSquare * r2));
+  }
+  MeshOptions o;
+  o.max_triangles = 7;
+  EXPECT_EQ(MeshLimitsFor(o).triangles, 7u);
+  const auto& s = Sphere();
+  o.resolution = 32;
+  o.max_triangles = 0;
+  MeshWork work;
+  auto m = ExtractMesh(s.f, s.points, o, &work);
+  ASSERT_TRUE(m.ok());
+  EXPECT_GT(work.cells, 0u);
+  EXPECT_GE(work.evaluations, m->vertices.size());
+  EXPECT_GE(work.center_tests, work.evaluations);
+  o.max_center_tests = work.center_tests / 2;
+  auto stopped = ExtractMesh(s.f, s.points, o, &work);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.status().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(stopped.status().message().find("max_center_tests"), std::string::npos);
+  EXPECT_LE(work.center_tests, o.max_center_tests + s.f.size());
 }
 
 TEST(ExtractMesh, UsesCentersWhenNoPointsAreGiven) {

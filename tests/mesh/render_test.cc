@@ -66,5 +66,24 @@ TEST(Render, RejectsEmptyMeshesAndBadSizes) {
   EXPECT_EQ(tools::RenderMesh(one).status().code(), ErrorCode::kInvalidArgument);
 }
 
+// Issue 14: large triangles drawn again and again cost pixel tests without
+// end; the default bound is 64 per supersampled pixel plus 16 per triangle.
+TEST(Render, LargeOverlappingTrianglesHitThePixelBound) {
+  TriangleMesh big;
+  big.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  big.triangles.assign(300, {0, 1, 3});  // each covers half the frame
+  tools::RenderOptions ro;
+  ro.width = ro.height = 64;
+  auto capped = tools::RenderMesh(big, ro);
+  ASSERT_FALSE(capped.ok());
+  EXPECT_EQ(capped.status().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(capped.status().message().find("pixel tests"), std::string::npos);
+  EXPECT_EQ(tools::DefaultRenderPixelTests(ro, 300), 64u * 128 * 128 + 16 * 300);
+  big.triangles.resize(20);
+  EXPECT_TRUE(tools::RenderMesh(big, ro).ok());
+  ro.max_pixel_tests = 1000;  // an explicit bound wins
+  EXPECT_EQ(tools::RenderMesh(big, ro).status().code(), ErrorCode::kLimitExceeded);
+}
+
 }  // namespace
 }  // namespace csrbf

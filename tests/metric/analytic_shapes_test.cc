@@ -329,6 +329,30 @@ TEST(ExactErrorCsrbf, OffsetsFromTheZeroSetOfAFittedSphere) {
   }
 }
 
+// Issue 14: the evaluations are counted against a limit (the mesh's and the
+// projections' together), reported, and past it the measure stops with
+// kLimitExceeded instead of running as long as a file's sigma demands.
+TEST(ExactErrorCsrbf, StopsAtItsCenterTestLimit) {
+  const testing_mesh::FittedShape s = testing_mesh::FitSphere();
+  ExactErrorOptions o;
+  o.mesh_resolution = 32;
+  o.reverse_samples = 500;
+  auto r = MeasureExactError(s.f, s.points, {s.points, {}, {}}, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_GT(r->center_tests, 0u);
+  EXPECT_LE(r->center_tests, r->max_center_tests);
+  MeshOptions mo;
+  mo.resolution = 32;
+  EXPECT_EQ(r->max_center_tests,
+            MeshLimitsFor(mo).center_tests +
+                kExactCenterTestsPerPoint * (s.points.size() + o.reverse_samples));
+  o.max_center_tests = r->center_tests / 2;
+  auto stopped = MeasureExactError(s.f, s.points, {s.points, {}, {}}, o);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.status().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(stopped.status().message().find("center tests"), std::string::npos);
+}
+
 TEST(ExactErrorCsrbf, FieldOfIsUndefinedOutsideTheSupports) {
   const testing_mesh::FittedShape s = testing_mesh::FitSphere();
   const ScalarField field = FieldOf(s.f);

@@ -7,6 +7,10 @@
 //   a watchdog with a generous wall-clock limit (a hang fails the test instead
 //   of stalling CI until CTest's timeout); the times are printed so the linear
 //   growth with the input can be read off.
+// - work (issue 14): counted, not timed: the neighbour rows of the normal
+//   stream stay near linear in N for every kind of tie, the prediction's
+//   pair search is bounded by its budget on coincident centers, and mesh
+//   work by the resolution asked for.
 // Links only the decoder-side modules, like the conformance suite.
 #include <gtest/gtest.h>
 
@@ -26,7 +30,11 @@
 #include "csrbf/container.h"
 #include "csrbf/crc32c.h"
 #include "csrbf/decoder.h"
+#include "csrbf/mesh.h"
 #include "csrbf/position_coder.h"
+#include "codec/coef/coef_prediction.h"
+#include "codec/geom/normal_neighbours.h"
+#include "tests/common/forged_file.h"
 #include "tests/resources/allocation_meter.h"
 
 namespace csrbf {
@@ -270,6 +278,126 @@ TEST(ResourceBounds, CorruptionsBehindValidChecksumsStayWithinTheMemoryBound) {
     }
   }
   std::printf("%d corrupted decodes, worst peak %zu heap bytes per input byte\n", trials, worst);
+}
+
+// ---------------------------------------------------------------- work
+// Issue 14: work the positions, the header's floats and the coefficients can
+// cause, counted (not timed): neighbour rows near linear in N for every kind
+// of tie, the prediction's pair search bounded by its budget, and mesh and
+// evaluation work bounded by what the caller asked for.
+
+// Position sets that tie: coincident (a zero extent), clusters of coincident
+// points, squared distances that underflow to 0, cells that collapse next to
+// a huge bbox_min, and a coincident cluster inside a spread set.
+std::vector<Vec3> TiedPositions(int kind, size_t n, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3> p(n);
+  for (size_t i = 0; i < n; ++i) {
+    switch (kind) {
+      case 0: p[i] = {1, 2, 3}; break;
+      case 1: p[i] = {double((*rng)() % 7), 0, double((*rng)() % 3)}; break;
+      case 2: p[i] = {1e-300 * u(*rng), 1e-300 * u(*rng), 1e-300 * u(*rng)}; break;
+      case 3: p[i] = {0x1p60 + 256.0 * double(i % 5), 0x1p60, 0x1p60}; break;
+      default: p[i] = i % 2 ? Vec3{0.5, 0.5, 0.5} : Vec3{u(*rng), u(*rng), u(*rng)}; break;
+    }
+  }
+  return p;
+}
+
+TEST(WorkBounds, NeighbourRowsAreNearLinearForEveryKindOfTie) {
+  std::mt19937 rng(14);
+  for (int kind = 0; kind < 5; ++kind) {
+    double per_point_log[2] = {0, 0};
+    int at = 0;
+    for (size_t n : {size_t{1} << 14, size_t{1} << 17}) {
+      const std::vector<Vec3> p = TiedPositions(kind, n, &rng);
+      uint64_t work = 0;
+      (void)geom::NearestNeighbours(p, 8, &work);
+      per_point_log[at++] = double(work) / (double(n) * std::log2(double(n)));
+      std::printf("ties %d, N = %7zu: %8.1f operations per point\n", kind, n, double(work) / double(n));
+      // The quadratic search spent N / 2 per point: 65,536 at N = 2^17.
+      EXPECT_LE(double(work), 64.0 * double(n) * std::log2(double(n))) << kind << " " << n;
+    }
+    // Eight times the points: at most a little more per point and level.
+    EXPECT_LE(per_point_log[1], 2.0 * per_point_log[0] + 1.0) << kind;
+  }
+}
+
+// Decoding files whose positions all coincide (the NORM stream's neighbour
+// rows) stays within the memory bound and the watchdog at 2^18 points.
+TEST(WorkBounds, CoincidentPositionFilesDecodeWithinTheBounds) {
+  for (uint32_t n : {1u << 14, 1u << 18}) {
+    testing::ForgeSpec s;
+    s.header = testing::ForgeHeader({1, 2, 3}, {0, 0, 0}, 1, 0.5);
+    s.cells = testing::CubeCells(n);
+    const Bytes file = testing::ForgeFile(s);
+    ASSERT_FALSE(file.empty());
+    ExpectWithinBound(file, "zero extent, N = " + std::to_string(n));
+    EXPECT_TRUE(MeasureDecode(file).ok);
+  }
+}
+
+// spec §10.12.4: coincident centers make every candidate a pair; the pair
+// budget of the payload ends the search, with the candidate tests bounded.
+TEST(WorkBounds, PredictionOnCoincidentCentersIsBoundedByItsBudget) {
+  for (uint32_t n : {1u << 12, 1u << 16}) {
+    std::vector<Vec3> p(n, Vec3{0.25, 0.25, 0.25}), nn(n, Vec3{0, 0, 1});
+    std::vector<uint8_t> h(n, 0);
+    const CoefficientGeometry g(p, nn, h, Kernel::kC2, 1.0, 0.01);
+    const uint64_t payload = (2 * uint64_t{n} + 3) / 4;  // the smallest K >= 1 payload
+    const uint64_t budget = kPredictionPairsPerByte * payload;
+    uint64_t tests = 0;
+    auto r = PredictCoefficients(g, n, 1, budget, nullptr, true, &tests);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), ErrorCode::kLimitExceeded);
+    EXPECT_LE(tests, 64 * (budget + 2 * uint64_t{n}) + 2 * uint64_t{n}) << n;
+    std::printf("coincident centers, N = %6u: %llu candidate tests for a budget of %llu pairs\n", n,
+                (unsigned long long)tests, (unsigned long long)budget);
+  }
+}
+
+// Mesh work is bounded by the resolution asked for, whatever the file: a
+// sigma that spans the model (every evaluation tests all 2N centers) and
+// coefficients that cancel (noise everywhere in the support) stay within
+// the limits MeshLimitsFor derives from R, which grow as R^2.
+TEST(WorkBounds, MeshWorkIsBoundedByTheResolution) {
+  struct Case {
+    const char* name;
+    double sigma, delta;
+  };
+  for (const Case& c : {Case{"huge sigma", 2.5, 0.01}, Case{"cancelling", 0.3, 5e-324}}) {
+    testing::ForgeSpec s;
+    s.header = testing::ForgeHeader({-1, -1, -1}, {2, 2, 2}, c.sigma, c.delta);
+    for (uint32_t i = 0; i < 1500; ++i) {
+      const double z = 1.0 - 2.0 * (i + 0.5) / 1500, r = std::sqrt(1.0 - z * z), t = 2.39996 * i;
+      s.cells.push_back({uint32_t(2047.5 + 2000 * r * std::cos(t)), uint32_t(2047.5 + 2000 * r * std::sin(t)),
+                         uint32_t(2047.5 + 2000 * z)});
+      s.normals.push_back({r * std::cos(t), r * std::sin(t), z});
+    }
+    const Bytes file = testing::ForgeFile(s);
+    ASSERT_FALSE(file.empty());
+    auto d = DecodeFile(file);
+    ASSERT_TRUE(d.ok()) << d.status().ToString();
+    auto f = d->MakeImplicit();
+    ASSERT_TRUE(f.ok());
+    for (int r : {16, 32, 48}) {
+      MeshOptions mo;
+      mo.resolution = r;
+      const MeshLimits limits = MeshLimitsFor(mo);
+      EXPECT_EQ(limits.center_tests, kMeshCenterTestsPerSquare * uint64_t(r) * uint64_t(r));
+      MeshWork work;
+      auto mesh = ExtractMesh(*f, d->positions, mo, &work);
+      std::printf("%-10s R = %2d: %s, %8llu cells, %9llu evaluations, %11llu center tests\n", c.name, r,
+                  mesh.ok() ? "meshed" : ErrorCodeName(mesh.status().code()).data(),
+                  (unsigned long long)work.cells, (unsigned long long)work.evaluations,
+                  (unsigned long long)work.center_tests);
+      EXPECT_LE(work.cells, limits.cells);
+      EXPECT_LE(work.center_tests, limits.center_tests + f->size());
+      if (mesh.ok()) {
+        EXPECT_LE(mesh->triangles.size(), limits.triangles);
+      }
+    }
+  }
 }
 
 }  // namespace

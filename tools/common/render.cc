@@ -1,4 +1,5 @@
 #include "tools/common/render.h"
+#include "format/api_guard.h"
 
 #include <png.h>
 
@@ -62,12 +63,20 @@ void PngFlush(png_structp) {}
 
 }  // namespace
 
+uint64_t DefaultRenderPixelTests(const RenderOptions& options, size_t triangles) {
+  const uint64_t pixels = uint64_t(std::max(options.width, 0)) * uint64_t(std::max(options.height, 0)) *
+                          kSupersample * kSupersample;
+  return 64 * pixels + 16 * uint64_t(triangles);
+}
+
 std::array<uint8_t, 3> RenderBackground(int y, int height) {
   double t = height > 1 ? double(y) / (height - 1) : 0;
   return {ToByte(0.985 - 0.10 * t), ToByte(0.985 - 0.09 * t), ToByte(0.99 - 0.06 * t)};
 }
 
-Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& options) {
+namespace {
+
+Result<RgbImage> RenderMeshUnguarded(const TriangleMesh& mesh, const RenderOptions& options) {
   const int w = options.width, h = options.height;
   if (w < kMinRenderSize || h < kMinRenderSize || w > kMaxRenderSize || h > kMaxRenderSize)
     return Status(ErrorCode::kInvalidArgument,
@@ -107,6 +116,9 @@ Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& optio
   double cx = 0.5 * (lo.x + hi.x), cy = 0.5 * (lo.y + hi.y);
   for (Vec3& q : p) q = {0.5 * sw + scale * (q.x - cx), 0.5 * sh - scale * (q.y - cy), q.z};
 
+  const uint64_t max_tests = options.max_pixel_tests ? options.max_pixel_tests
+                                                     : DefaultRenderPixelTests(options, mesh.triangles.size());
+  uint64_t tests = 0;
   std::vector<double> depth(size_t(sw) * sh, -std::numeric_limits<double>::infinity());
   std::vector<Shaded> color(size_t(sw) * sh);
   std::vector<uint8_t> covered(size_t(sw) * sh, 0);
@@ -125,6 +137,12 @@ Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& optio
     int x1 = std::min(sw - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
     int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}))));
     int y1 = std::min(sh - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+    if (x1 >= x0 && y1 >= y0) tests += uint64_t(x1 - x0 + 1) * uint64_t(y1 - y0 + 1);
+    if (tests > max_tests)
+      return Status(ErrorCode::kLimitExceeded,
+                    "render: the triangles need more than " + std::to_string(max_tests) +
+                        " pixel tests (they are large and overlap); raise "
+                        "RenderOptions::max_pixel_tests");
     for (int y = y0; y <= y1; ++y) {
       double py = y + 0.5;
       for (int x = x0; x <= x1; ++x) {
@@ -169,7 +187,15 @@ Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& optio
   return image;
 }
 
-Result<Bytes> EncodePng(const RgbImage& image) {
+}  // namespace
+
+Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& options) {
+  return GuardApi("RenderMesh", [&] { return RenderMeshUnguarded(mesh, options); });
+}
+
+namespace {
+
+Result<Bytes> EncodePngUnguarded(const RgbImage& image) {
   if (image.width < 1 || image.height < 1 || image.width > kMaxRenderSize ||
       image.height > kMaxRenderSize ||
       image.rgb.size() != size_t(image.width) * image.height * 3)
@@ -200,6 +226,12 @@ Result<Bytes> EncodePng(const RgbImage& image) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+}  // namespace
+
+Result<Bytes> EncodePng(const RgbImage& image) {
+  return GuardApi("EncodePng", [&] { return EncodePngUnguarded(image); });
 }
 
 Result<Bytes> RenderMeshPng(const TriangleMesh& mesh, const RenderOptions& options) {

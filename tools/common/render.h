@@ -29,7 +29,15 @@ inline constexpr int kMaxRenderSize = 8192;
 struct RenderOptions {
   int width = 800;
   int height = 800;
+  // A bound on the rasterizer's work, in pixel tests (each triangle tests
+  // the supersampled pixels of its screen bounding box): 0, the default,
+  // allows 64 per supersampled pixel plus 16 per triangle, far above what a
+  // mesh of small triangles needs (a few per pixel); large triangles that
+  // overlap again and again hit it. Past it: kLimitExceeded.
+  uint64_t max_pixel_tests = 0;
 };
+// The default bound for a mesh of `triangles` triangles.
+uint64_t DefaultRenderPixelTests(const RenderOptions& options, size_t triangles);
 
 // 8-bit RGB, rows top to bottom, 3 bytes per pixel.
 struct RgbImage {
@@ -44,7 +52,8 @@ std::array<uint8_t, 3> RenderBackground(int y, int height);
 
 // kInvalidArgument: width or height outside [kMinRenderSize, kMaxRenderSize],
 // no triangles, a triangle indexing past the vertices, normals of the wrong
-// size, or a non-finite vertex.
+// size, or a non-finite vertex. kLimitExceeded: the pixel tests above
+// max_pixel_tests. kOutOfMemory: the system ran out of memory.
 Result<RgbImage> RenderMesh(const TriangleMesh& mesh, const RenderOptions& options = {});
 
 // PNG (8-bit RGB, no interlace) of an image. kInvalidArgument for a bad

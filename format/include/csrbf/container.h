@@ -164,7 +164,10 @@ std::vector<ChunkTag> StreamOrder(const Header& header);
 
 // For csrbf-info: every chunk of a complete file with its size and whether its
 // CRC matches, without stopping at the first bad one. Stops at DONE, at a
-// length that runs past the end, or after `max_chunks` chunks.
+// length that runs past the end, or after `max_chunks` chunks (then
+// `problem` is kLimitExceeded). By default every chunk is listed: each costs
+// at least 12 input bytes and its ChunkInfo 24 bytes, so the listing is
+// bounded by the input.
 struct ChunkInfo {
   ChunkTag tag = 0;
   uint64_t offset = 0;
@@ -176,7 +179,7 @@ struct ContainerSummary {
   std::vector<ChunkInfo> chunks;
   Status problem;  // first structural problem, if any
 };
-ContainerSummary ListChunks(ByteView file, size_t max_chunks = 1024);
+ContainerSummary ListChunks(ByteView file, size_t max_chunks = SIZE_MAX);
 
 }  // namespace csrbf
 

@@ -123,7 +123,19 @@ struct ExactErrorOptions {
   // Longest move of one projection; 0: the peak.
   double max_projection_distance = 0;
   int threads = 1;  // 1..64
+  // Implicit overload: a bound on the work a file can cause, in Implicit
+  // center tests over every evaluation of f (the mesh's and the
+  // projections'); a file whose sigma spans the model makes each
+  // evaluation test all its centers. Past it: kLimitExceeded. 0: the
+  // default mesh limit at mesh_resolution (MeshLimitsFor) plus
+  // kExactCenterTestsPerPoint for each forward point and reverse sample.
+  uint64_t max_center_tests = 0;
 };
+
+// The default evaluation work per forward point or reverse sample: about 5
+// evaluations are needed, each testing ~300 centers on the models of
+// ../shared/data (Implicit), so this is ~40 times what they use.
+inline constexpr uint64_t kExactCenterTestsPerPoint = uint64_t{1} << 16;
 
 // One direction's distances.
 struct DistanceStats {
@@ -153,6 +165,11 @@ struct ExactErrorReport {
   // "mesh", "points-with-normals" or "points": what the reverse measured to.
   const char* reverse_reference = "";
 
+  // Implicit overload: the center tests spent (mesh and projections) and
+  // the limit they ran under (ExactErrorOptions::max_center_tests).
+  uint64_t center_tests = 0;
+  uint64_t max_center_tests = 0;
+
   double symmetric_rms = 0;        // max(forward.rms, reverse.rms)
   double symmetric_psnr_db = 0;    // 20 log10(peak / symmetric_rms)
   double hausdorff = 0;            // max(forward.max, reverse.max)
@@ -173,7 +190,8 @@ Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleM
 
 // For a decoded implicit: extracts the mesh of f = 0 near `surface_points`
 // (a decoded file's positions) at options.mesh_resolution, then as above.
-// Also ExtractMesh's errors (kLimitExceeded on a runaway mesh).
+// Also ExtractMesh's errors (kLimitExceeded on a runaway mesh), and
+// kLimitExceeded past options.max_center_tests.
 Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Vec3> surface_points,
                                            const ReferenceSurface& reference,
                                            const ExactErrorOptions& options = {});

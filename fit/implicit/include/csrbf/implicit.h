@@ -42,6 +42,14 @@
 
 namespace csrbf {
 
+// The default work limit per query for callers that evaluate a file's
+// function at points of their own (csrbf-dec --eval, csrbf-info --psnr):
+// EvaluateMany's max_center_tests = this times the number of points. Near
+// the surface a query of the models of ../shared/data tests a few hundred
+// centers at the encoder's default beta (BENCHMARKS.md, "Work limits");
+// a file whose sigma spans the model makes every query test all 2N.
+inline constexpr uint64_t kDefaultCenterTestsPerQuery = uint64_t{1} << 14;
+
 // A symmetric 3x3 matrix as rows: m[r][c].
 using Mat3 = std::array<std::array<double, 3>, 3>;
 

@@ -65,12 +65,19 @@ struct TriangleMesh {
 struct MeshOptions {
   // Grid cells along the longest side of the surface points' bounding box.
   int resolution = 128;
-  // Limits on the work a (possibly hostile) file can cause: cells visited and
-  // triangles produced. Past either, ExtractMesh fails with kLimitExceeded.
-  // Memory is about 100 bytes per visited cell plus 60 per triangle.
-  // max_cells <= 2^27 and max_triangles <= 12 * 2^27 (else kInvalidArgument).
-  uint64_t max_cells = uint64_t{1} << 23;
-  uint64_t max_triangles = uint64_t{1} << 24;
+  // Limits on the work a (possibly hostile) file can cause, so that the
+  // cost is set by the resolution the caller asks for, not by the file:
+  // cells visited, triangles produced, and center tests (Implicit: each
+  // evaluation of f tests the centers near x, all 2N of them when sigma
+  // spans the model). 0, the default, takes the limit from the resolution R
+  // (MeshLimitsFor: R^2 times kMeshCellsPerSquare, kMeshTrianglesPerSquare
+  // and kMeshCenterTestsPerSquare, each capped). Past a limit ExtractMesh
+  // fails with kLimitExceeded and a message naming it. Memory is about 100
+  // bytes per visited cell plus 60 per triangle. Explicit limits above the
+  // caps (kMaxMeshCells, ...) are kInvalidArgument.
+  uint64_t max_cells = 0;
+  uint64_t max_triangles = 0;
+  uint64_t max_center_tests = 0;
   // Root-find f = 0 along each edge rather than interpolate linearly.
   bool refine_vertices = true;
   // Fill TriangleMesh::normals from grad f.
@@ -80,16 +87,47 @@ struct MeshOptions {
 inline constexpr int kMinMeshResolution = 8;
 inline constexpr int kMaxMeshResolution = 2048;
 
+// The default limits per R^2, chosen by measurement (BENCHMARKS.md, "Work
+// limits": the 7 models of ../shared/data encoded with csrbf-enc's defaults,
+// meshed at R = 128): they use at most 9.4 R^2 cells, 22 R^2 triangles and
+// 24,000 R^2 center tests (about 86 R^2 evaluations of ~270 tests); encoded
+// at beta 4, up to about 185,000 R^2 center tests. The center-test limit
+// is about 17 s of CPU at R = 128, whatever the file.
+inline constexpr uint64_t kMeshCellsPerSquare = 64;
+inline constexpr uint64_t kMeshTrianglesPerSquare = 64;
+inline constexpr uint64_t kMeshCenterTestsPerSquare = uint64_t{1} << 18;
+// The largest limits (also the caps of the defaults).
+inline constexpr uint64_t kMaxMeshCells = uint64_t{1} << 27;
+inline constexpr uint64_t kMaxMeshTriangles = 12 * kMaxMeshCells;
+inline constexpr uint64_t kMaxMeshCenterTests = uint64_t{1} << 44;
+
+// The limits ExtractMesh applies for `options` (its zeros replaced by the
+// defaults for its resolution).
+struct MeshLimits {
+  uint64_t cells = 0;
+  uint64_t triangles = 0;
+  uint64_t center_tests = 0;
+};
+MeshLimits MeshLimitsFor(const MeshOptions& options);
+
+// What an extraction cost, for reports and tests.
+struct MeshWork {
+  uint64_t cells = 0;         // cells visited
+  uint64_t evaluations = 0;   // evaluations of f (and grad f)
+  uint64_t center_tests = 0;  // centers tested by those evaluations
+};
+
 // Meshes the zero set of `f` near `surface_points` (for a decoded file, its
 // positions; when empty, f.centers() are used). An empty point set gives an
-// empty mesh.
+// empty mesh. `work` (may be null) receives what the extraction cost, also
+// when it fails.
 // kInvalidArgument: resolution outside [kMinMeshResolution,
-//   kMaxMeshResolution], a non-finite surface point, max_cells or
-//   max_triangles of 0.
-// kLimitExceeded: more than max_cells cells visited or max_triangles
-//   triangles (the message says which and suggests a lower resolution).
+//   kMaxMeshResolution], a non-finite surface point, a limit above its cap.
+// kLimitExceeded: a limit of MeshLimitsFor(options) passed (the message
+//   says which, and what to change).
+// kOutOfMemory: the system ran out of memory.
 Result<TriangleMesh> ExtractMesh(const Implicit& f, std::span<const Vec3> surface_points,
-                                 const MeshOptions& options = {});
+                                 const MeshOptions& options = {}, MeshWork* work = nullptr);
 
 // Combinatorial facts about a triangle mesh, for checks and reports.
 struct MeshTopology {

@@ -30,6 +30,7 @@
 #include <span>
 
 #include "csrbf/implicit.h"
+#include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
 namespace csrbf {
@@ -48,6 +49,10 @@ struct QualityReport {
   size_t evaluated_between_centers = 0; // points in mean_taubin_between_centers
   size_t holes = 0;                     // no center within sigma
   size_t skipped_zero_gradient = 0;     // centers in range but |grad f| == 0
+  uint64_t center_tests = 0;            // the work spent (Implicit's center tests and visits)
+  // OK, or kLimitExceeded when max_center_tests stopped the measurement
+  // (every figure is then NaN).
+  Status status;
 };
 
 // 20 log10(peak / d); +inf for d == 0, NaN when d is NaN.
@@ -57,9 +62,13 @@ double PsnrFromDistance(double peak, double mean_distance);
 // original point is one of the surface centers). `threads` as in
 // Implicit::EvaluateMany. Sizes that differ make is_center ignored and every
 // figure NaN with points = original_points.size() (a caller bug, not data).
+// `max_center_tests` > 0 bounds the work of the evaluations and of the
+// nearest-center searches for holes together (a file's sigma sets the cost
+// per point: up to all its centers, Implicit); past it `status` is
+// kLimitExceeded.
 QualityReport MeasureQuality(const Implicit& f, std::span<const Vec3> original_points,
                              double peak, std::span<const uint8_t> is_center = {},
-                             int threads = 1);
+                             int threads = 1, uint64_t max_center_tests = 0);
 
 // Bounding-box diagonal of a point set (0 for fewer than 2 points).
 double BoundingBoxDiagonal(std::span<const Vec3> points);
