@@ -16,6 +16,7 @@
 #include "tools/common/output_precision.h"
 #include "tools/common/render.h"
 #include "tools/common/version.h"
+#include "tools/common/work_limits.h"
 
 namespace csrbf::tools {
 namespace {
@@ -44,10 +45,13 @@ Outputs (at least one):
   --dump FILE.txt     the canonical text dump of every decoded value as IEEE
                       bit patterns (spec section 12.2), for conformance checks
   --mesh OUT.obj|OUT.ply
-                      a closed, consistently oriented triangle mesh of the
-                      surface f = 0 (marching tetrahedra over the cells near
-                      the decoded points), with normals from grad f; the
-                      format follows the extension (.obj or .ply);
+                      a consistently oriented triangle mesh of the surface
+                      f = 0 (marching tetrahedra over the cells near the
+                      decoded points), with normals from grad f: closed
+                      where the surface is closed and well supported, open
+                      (boundary edges) at holes of the scan and where no
+                      center reaches; the format follows the extension
+                      (.obj or .ply);
                       coordinates as float (OBJ: 9 digits), or double (OBJ:
                       17 digits) where float cannot hold a quarter of a
                       grid cell
@@ -56,6 +60,8 @@ Outputs (at least one):
   --render OUT.png    a shaded 800x800 PNG picture of the surface (of the
                       --mesh mesh, else of one extracted at --resolution);
                       a name with another extension (.jpg) is refused
+  --work-limit F      multiply every work limit below by F (1..1048576,
+                      default 1)
 
 Options:
   --ascii             write ASCII PLY (default binary_little_endian)
@@ -65,6 +71,21 @@ Options:
   --json              print a JSON summary (points, centers, sigma, bytes)
   -h, --help          this help
   --version           print the version
+
+Cost and work limits: the file chooses sigma, and each evaluation of f
+tests the centers near it: a few hundred on a real scan, all 2N when sigma
+spans the model. So the work a file can cause is bounded by what was asked:
+  --mesh, --render    at resolution R: at most 64 R^2 cells, 64 R^2
+                      triangles and 262,144 R^2 center tests (4.3e9 at the
+                      default R = 128, about 17 s of CPU); scans encoded
+                      with the defaults use at most 15%, 35% and 10% of
+                      them (BENCHMARKS.md). Time and memory grow as R^2
+                      (about 100 bytes per cell and 60 per triangle).
+  --render            also at most 64 pixel tests per supersampled pixel
+                      plus 16 per triangle
+  --eval              at most 16,384 center tests per query point
+Past a limit csrbf-dec stops with exit 1 and says which; --work-limit F
+allows F times as much.
 
 Outputs are all or nothing: each file is written to an unnamed temporary
 beside it and named only when every output is complete, never replacing a
@@ -99,6 +120,7 @@ int Run(int argc, char** argv) {
   Args args(argc, argv, "csrbf-dec", {{"-o", "--output"}});
   std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
   int resolution = 128;
+  uint64_t work_limit = 1;
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
   while (!args.Done()) {
     std::string a = args.Next();
@@ -114,6 +136,8 @@ int Run(int argc, char** argv) {
       mesh_out = args.Value();
     } else if (a == "--resolution") {
       resolution = int(args.Integer(kMinMeshResolution, kMaxMeshResolution));
+    } else if (a == "--work-limit") {
+      work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
     } else if (a == "--render") {
       render_out = args.Value();
     } else if (a == "--eval") {
@@ -183,8 +207,13 @@ int Run(int argc, char** argv) {
     const size_t q = query->positions.size();
     std::vector<double> values(q);
     std::vector<Vec3> grads(q);
-    if (Status s = fx->EvaluateMany(query->positions, values, grads, 2); !s.ok())
-      return Fail("csrbf-dec", s);
+    const uint64_t max_tests = ScaledEvaluationLimit(q, work_limit);
+    uint64_t tests = 0;
+    if (Status s = fx->EvaluateMany(query->positions, values, grads, 2, max_tests, &tests); !s.ok())
+      return Fail("csrbf-dec", WithWorkLimitHint(s.WithContext(input), work_limit));
+    if (verbose && !quiet)
+      std::fprintf(stderr, "%s: %zu query points, %llu center tests (%.3g of the limit)\n",
+                   input.c_str(), q, (unsigned long long)tests, double(tests) / double(max_tests));
     PointCloud pc;
     pc.positions = query->positions;
     pc.position_type = PlyScalarType::kFloat64;
@@ -223,10 +252,11 @@ int Run(int argc, char** argv) {
   if (!mesh_out.empty() || !render_out.empty()) {
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-dec", fx.status());
-    MeshOptions mo;
-    mo.resolution = resolution;
-    auto mesh = ExtractMesh(*fx, f.positions, mo);
-    if (!mesh.ok()) return Fail("csrbf-dec", mesh.status().WithContext(input));
+    const MeshOptions mo = ScaledMeshOptions(resolution, work_limit);
+    MeshWork work;
+    auto mesh = ExtractMesh(*fx, f.positions, mo, &work);
+    if (!mesh.ok())
+      return Fail("csrbf-dec", WithWorkLimitHint(mesh.status().WithContext(input), work_limit));
     if (!mesh_out.empty()) {
       const std::string comment = "zero set of the CSRBF surface in " + input + ", resolution " +
                                   std::to_string(resolution);
@@ -242,13 +272,20 @@ int Run(int argc, char** argv) {
       mesh_bytes = std::move(b).value();
     }
     if (!render_out.empty()) {
-      auto b = RenderMeshPng(*mesh);
-      if (!b.ok()) return Fail("csrbf-dec", b.status().WithContext(input));
+      auto b = RenderMeshPng(*mesh, ScaledRenderOptions(mesh->triangles.size(), work_limit));
+      if (!b.ok())
+        return Fail("csrbf-dec", WithWorkLimitHint(b.status().WithContext(input), work_limit));
       render_bytes = std::move(b).value();
     }
     if (verbose && !quiet)
-      std::fprintf(stderr, "%s: mesh of %zu vertices, %zu triangles at resolution %d\n",
-                   input.c_str(), mesh->vertices.size(), mesh->triangles.size(), resolution);
+      std::fprintf(stderr,
+                   "%s: mesh of %zu vertices, %zu triangles at resolution %d; work: %llu cells "
+                   "(%.3g of the limit), %llu evaluations, %llu center tests (%.3g of the "
+                   "limit)\n",
+                   input.c_str(), mesh->vertices.size(), mesh->triangles.size(), resolution,
+                   (unsigned long long)work.cells, double(work.cells) / double(mo.max_cells),
+                   (unsigned long long)work.evaluations, (unsigned long long)work.center_tests,
+                   double(work.center_tests) / double(mo.max_center_tests));
   }
   const std::string dump = dump_out.empty() ? std::string() : CanonicalDump(f);
   std::vector<ByteView> contents;  // in the order of `targets`

@@ -17,6 +17,7 @@
 #include "tools/common/ply_input.h"
 #include "tools/common/report_fields.h"
 #include "tools/common/version.h"
+#include "tools/common/work_limits.h"
 
 namespace csrbf::tools {
 namespace {
@@ -27,7 +28,9 @@ Prints what a .csrbf file holds: format version, kernel, counts, sigma, delta,
 bounding box, quantization, every chunk with its size and checksum status, and
 bits per point per stream. FILE may be - for standard input; any input is
 read as a stream and checked as it arrives (a file that is not a .csrbf stops
-at its first byte).
+at its first byte). Every chunk is listed, however many the file holds
+(--json: their count, and optional chunks of unknown tags summed under
+streams.other).
 
 Options:
   --psnr ORIGINAL.ply  also measure the decoded surface against the original
@@ -52,6 +55,16 @@ Options:
                        distance (a few seconds: about 4 s of CPU and 250 MB
                        for the bunny; the caps above bound it for larger
                        inputs)
+  --work-limit F       multiply the work limits of --psnr by F (1..1048576,
+                       default 1): the file chooses sigma, and each
+                       evaluation of f tests the centers near it, a few
+                       hundred on a real scan but all 2N when sigma spans
+                       the model, so --psnr stops (exit 1) past 16,384
+                       center tests per original point for the Taubin
+                       figures, and for the exact distances past the mesh
+                       limit of csrbf-dec at resolution 256 plus 65,536
+                       per forward point and reverse sample; real scans
+                       use a small fraction of that (BENCHMARKS.md)
   --json               print one JSON object (a stable interface, see README)
   -h, --help           this help
   --version            print the version
@@ -69,14 +82,15 @@ Examples:
 // were kept, but every unsmoothed kept point was quantized to a cell centre;
 // smoothed centers, EncodeOptions::smooth_centers, moved further and are not
 // found, so the figure then counts them as points between centers).
-std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f) {
+std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f,
+                                     std::span<const Vec3> distinct_positions) {
   const Header& h = f.header;
   double half_cell2 = 0;
   for (int a = 0; a < 3; ++a) {
     const double half = 0.5 * std::ldexp(h.bbox_extent[a], -int(h.position_bits));
     half_cell2 += half * half;
   }
-  KdTree tree(f.positions);
+  KdTree tree(distinct_positions);
   std::vector<uint8_t> kept(original.size(), 0);
   for (size_t i = 0; i < original.size(); ++i) {
     uint32_t k = 0;
@@ -90,6 +104,7 @@ int Run(int argc, char** argv) {
   Args args(argc, argv, "csrbf-info");
   std::string input, original;
   bool json = false;
+  uint64_t work_limit = 1;
   while (!args.Done()) {
     std::string a = args.Next();
     if (PrintedHelpOrVersion(a, "csrbf-info", kHelp)) {
@@ -98,6 +113,8 @@ int Run(int argc, char** argv) {
       json = true;
     } else if (a == "--psnr") {
       original = args.Value();
+    } else if (a == "--work-limit") {
+      work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
     } else {
       args.Operand(a, &input, "more than one input file");
     }
@@ -119,6 +136,11 @@ int Run(int argc, char** argv) {
   const DecodedFile& f = *decoded;
   const Header& h = f.header;
   const double n = h.point_count;
+  if (!listing.problem.ok()) {
+    // A file that decodes lists completely; say so rather than print less.
+    return Fail("csrbf-info", listing.problem.WithContext(input + ": listing the chunks"));
+  }
+  const DistinctPoints distinct = DistinctDecodedPoints(f);
 
   QualityReport q;
   PointToSurfaceReport pq;
@@ -131,12 +153,22 @@ int Run(int argc, char** argv) {
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-info", fx.status());
     const double peak = BoundingBoxDiagonal(cloud->positions);
-    q = MeasureQuality(*fx, cloud->positions, peak, KeptInputPoints(cloud->positions, f));
-    pq = MeasurePointToSurface(cloud->positions, f.positions, f.normals, peak, cloud->normals);
+    q = MeasureQuality(*fx, cloud->positions, peak,
+                       KeptInputPoints(cloud->positions, f, distinct.positions), 1,
+                       ScaledEvaluationLimit(cloud->positions.size(), work_limit));
+    if (!q.status.ok())
+      return Fail("csrbf-info", WithWorkLimitHint(q.status.WithContext(input), work_limit));
+    pq = MeasurePointToSurface(cloud->positions, distinct.positions, distinct.normals, peak,
+                               cloud->normals);
     have_quality = true;
     const auto t0 = std::chrono::steady_clock::now();
     exact = MeasureExactError(*fx, f.positions,
-                              {cloud->positions, cloud->normals, cloud->triangles});
+                              {cloud->positions, cloud->normals, cloud->triangles},
+                              ScaledExactErrorOptions(cloud->positions.size(), work_limit));
+    // Past its work limit the measurement stops the tool like the others;
+    // any other failure leaves the remaining figures to be printed.
+    if (!exact.ok() && exact.status().code() == ErrorCode::kLimitExceeded)
+      return Fail("csrbf-info", WithWorkLimitHint(exact.status().WithContext(input), work_limit));
     exact_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!exact.ok() && !json)
       std::fprintf(stderr, "csrbf-info: exact error not measured: %s\n",
@@ -150,6 +182,8 @@ int Run(int argc, char** argv) {
       j.Field("psnr_db", q.psnr_db);
       j.Field("psnr_between_centers_db", q.psnr_between_centers_db);
       j.Field("holes", uint64_t(q.holes));
+      j.Field("psnr_center_tests", q.center_tests);
+      j.Field("psnr_center_test_limit", ScaledEvaluationLimit(q.points, work_limit));
       j.Field("d1_psnr_db", pq.d1_psnr_db);
       j.Field("d2_psnr_db", pq.d2_psnr_db);
       if (exact.ok()) {
@@ -165,7 +199,7 @@ int Run(int argc, char** argv) {
   }
 
   // sigma / the decoded points' recommended support is the encoder's beta.
-  const double rec = DecodedRecommendedSupport(f);
+  const double rec = DecodedRecommendedSupport(f, distinct);
   std::printf("%s: csrbf format %d.%d, %llu bytes\n", input.c_str(), kFormatMajor, f.format_minor,
               (unsigned long long)bytes.size());
   std::printf("  kernel          Wendland %s, sigma %.9g, delta %.9g (off-surface rule: %s)\n",
@@ -175,6 +209,10 @@ int Run(int argc, char** argv) {
   if (rec > 0)
     std::printf("  support         recommended support of the points %.9g, so beta = sigma / it = %.3f\n",
                 rec, h.sigma / rec);
+  if (distinct.coincident)
+    std::printf("  coincident      %zu of the %u decoded points repeat another's position "
+                "(no support or beta figure)\n",
+                distinct.coincident, h.point_count);
   std::printf("  bounding box    min (%.9g, %.9g, %.9g) extent (%.9g, %.9g, %.9g)\n", h.bbox_min.x,
               h.bbox_min.y, h.bbox_min.z, h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
   std::printf("  quantization    positions %d bits/axis (%s), normals %d bits (%s)\n",
@@ -184,7 +222,7 @@ int Run(int argc, char** argv) {
   if (h.coefficient_bits) std::printf(", %d bits", h.coefficient_bits);
   if (h.coefficient_mode == CoefficientMode::kLosslessPpm) std::printf(", order %d", h.ppm_order);
   std::printf("\n  total           %.2f bits per point\n", 8.0 * bytes.size() / n);
-  std::printf("  chunks:\n");
+  std::printf("  chunks:         %zu\n", listing.chunks.size());
   for (const ChunkInfo& c : listing.chunks)
     std::printf("    %-4s at %8llu  %9u bytes  %7.2f bits/point  crc %s\n", TagName(c.tag).c_str(),
                 (unsigned long long)c.offset, c.payload_bytes, 8.0 * c.payload_bytes / n,

@@ -41,6 +41,8 @@ void WriteExactErrorJson(JsonWriter& j, const ExactErrorReport& r) {
   j.Field("exact_peak", r.peak);
   j.Field("exact_mesh_resolution", r.mesh_resolution);
   j.Field("exact_mesh_triangles", r.mesh_triangles);
+  j.Field("exact_center_tests", r.center_tests);
+  j.Field("exact_center_test_limit", r.max_center_tests);
 }
 
 void PrintExactError(FILE* out, const ExactErrorReport& r, const char* indent) {

@@ -19,7 +19,8 @@ namespace csrbf::tools {
 // mesh), exact_reverse_* likewise, exact_reverse_samples,
 // exact_reverse_unprojected, exact_reverse_reference, exact_symmetric_rms,
 // exact_symmetric_psnr_db, hausdorff, exact_peak, exact_mesh_resolution,
-// exact_mesh_triangles.
+// exact_mesh_triangles, exact_center_tests and exact_center_test_limit (the
+// evaluation work and its limit, ExactErrorOptions::max_center_tests).
 void WriteExactErrorJson(JsonWriter& j, const ExactErrorReport& r);
 
 // A few indented lines: each direction's PSNR (mean and RMS based) and
