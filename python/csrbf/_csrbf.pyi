@@ -106,9 +106,13 @@ class Decoded:
     def meta(self) -> str: ...
     @property
     def info(self) -> Dict[str, Any]: ...
-    def evaluate(self, queries: _Points, *, threads: int = 1) -> Tuple[_Float64Array, _Float64Array]:
+    def evaluate(
+        self, queries: _Points, *, threads: int = 1, max_center_tests: Optional[int] = None
+    ) -> Tuple[_Float64Array, _Float64Array]:
         """f and grad f at queries shaped (..., 3); releases the GIL."""
-    def values(self, queries: _Points, *, threads: int = 1) -> _Float64Array:
+    def values(
+        self, queries: _Points, *, threads: int = 1, max_center_tests: Optional[int] = None
+    ) -> _Float64Array:
         """f alone at queries shaped (..., 3); releases the GIL."""
     @overload
     def mesh(
@@ -118,6 +122,7 @@ class Decoded:
         refine: bool = True,
         max_cells: Optional[int] = None,
         max_triangles: Optional[int] = None,
+        max_center_tests: Optional[int] = None,
         normals: Literal[False] = False,
     ) -> Tuple[_Float64Array, npt.NDArray[np.uint32]]: ...
     @overload
@@ -128,6 +133,7 @@ class Decoded:
         refine: bool = True,
         max_cells: Optional[int] = None,
         max_triangles: Optional[int] = None,
+        max_center_tests: Optional[int] = None,
         normals: Literal[True],
     ) -> Tuple[_Float64Array, npt.NDArray[np.uint32], _Float64Array]: ...
     def render(self, width: int = 800, height: int = 800, *, resolution: int = 128) -> npt.NDArray[np.uint8]:

@@ -32,6 +32,7 @@ class ErrorCode(enum.IntEnum):
     OUT_OF_MEMORY = 10
     IO_ERROR = 11
     NUMERICAL_FAILURE = 12
+    INTERNAL = 13
 
 
 class Error(Exception):
@@ -119,6 +120,10 @@ class NumericalFailureError(Error):
     """A numerical method failed (e.g. the fitter's system was not solvable)."""
 
 
+class InternalError(Error):
+    """A bug in the library: an unexpected failure inside it."""
+
+
 _BY_CODE: Dict[int, Type[Error]] = {
     ErrorCode.NEED_MORE_INPUT: NeedMoreInputError,
     ErrorCode.TRUNCATED: TruncatedError,
@@ -132,6 +137,7 @@ _BY_CODE: Dict[int, Type[Error]] = {
     ErrorCode.OUT_OF_MEMORY: OutOfMemoryError,
     ErrorCode.IO_ERROR: IoError,
     ErrorCode.NUMERICAL_FAILURE: NumericalFailureError,
+    ErrorCode.INTERNAL: InternalError,
 }
 
 

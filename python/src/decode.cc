@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -78,7 +79,10 @@ int CheckedThreads(int threads) {
 }
 
 // f (and grad f) at queries shaped (..., 3); outputs shaped (...) and (..., 3).
-py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool gradients) {
+// The work limit (Implicit::EvaluateMany) is the caller's, or by default
+// kDefaultCenterTestsPerQuery per query point, as csrbf-dec --eval.
+py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool gradients,
+                    std::optional<uint64_t> max_center_tests) {
   const Vec3Array q = Vec3Array::From(queries, "queries", /*batch=*/true);
   std::vector<py::ssize_t> shape = q.batch_shape();
   py::array_t<double> values(shape);
@@ -91,7 +95,9 @@ py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool grad
   {
     py::gil_scoped_release nogil;
     bad = FirstNonFinite(q.points());
-    if (bad < 0) s = d.f().EvaluateMany(q.points(), v, g, threads);
+    const uint64_t limit = max_center_tests.value_or(
+        kDefaultCenterTestsPerQuery * std::max<uint64_t>(q.size(), 1));
+    if (bad < 0) s = d.f().EvaluateMany(q.points(), v, g, threads, limit);
   }
   if (bad >= 0) ThrowNonFinite("queries", bad);
   ThrowIfError(s);
@@ -100,12 +106,15 @@ py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool grad
 }
 
 MeshOptions MakeMeshOptions(int resolution, bool refine, std::optional<uint64_t> max_cells,
-                            std::optional<uint64_t> max_triangles, bool normals) {
+                            std::optional<uint64_t> max_triangles,
+                            std::optional<uint64_t> max_center_tests, bool normals) {
   MeshOptions mo;
   mo.resolution = resolution;
   mo.refine_vertices = refine;
+  // None (or 0): the library's default for the resolution (MeshLimitsFor).
   if (max_cells) mo.max_cells = *max_cells;
   if (max_triangles) mo.max_triangles = *max_triangles;
+  if (max_center_tests) mo.max_center_tests = *max_center_tests;
   mo.compute_normals = normals;
   return mo;
 }
@@ -120,9 +129,10 @@ TriangleMesh ExtractMeshNoGil(const Decoded& d, const MeshOptions& mo) {
 }
 
 py::tuple Mesh(const Decoded& d, int resolution, bool refine, std::optional<uint64_t> max_cells,
-               std::optional<uint64_t> max_triangles, bool normals) {
-  TriangleMesh mesh =
-      ExtractMeshNoGil(d, MakeMeshOptions(resolution, refine, max_cells, max_triangles, normals));
+               std::optional<uint64_t> max_triangles, std::optional<uint64_t> max_center_tests,
+               bool normals) {
+  TriangleMesh mesh = ExtractMeshNoGil(
+      d, MakeMeshOptions(resolution, refine, max_cells, max_triangles, max_center_tests, normals));
   py::array vertices = MoveToArray(std::move(mesh.vertices));
   py::array faces = MoveToArray(std::move(mesh.triangles));
   if (!normals) return py::make_tuple(vertices, faces);
@@ -137,7 +147,7 @@ py::array Render(const Decoded& d, int width, int height, int resolution) {
     throw py::value_error("render: width and height must be in " +
                           std::to_string(tools::kMinRenderSize) + ".." +
                           std::to_string(tools::kMaxRenderSize));
-  const TriangleMesh mesh = ExtractMeshNoGil(d, MakeMeshOptions(resolution, true, {}, {}, true));
+  const TriangleMesh mesh = ExtractMeshNoGil(d, MakeMeshOptions(resolution, true, {}, {}, {}, true));
   Result<tools::RgbImage> image = Status(ErrorCode::kInvalidArgument, "render: not run");
   {
     py::gil_scoped_release nogil;
@@ -183,29 +193,35 @@ void RegisterDecode(py::module_& m) {
             return py::module_::import("json").attr("loads")(d.InfoJson());
           }, "dict: the fields of csrbf-info --json for this file (README, \"--json\")")
       .def("evaluate",
-           [](const Decoded& d, py::handle q, int threads) {
-             return Evaluate(d, q, CheckedThreads(threads), true);
+           [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests) {
+             return Evaluate(d, q, CheckedThreads(threads), true, max_tests);
            },
            py::arg("queries"), py::kw_only(), py::arg("threads") = 1,
+           py::arg("max_center_tests") = py::none(),
            "f and grad f at queries shaped (..., 3) -> (values (...), gradients (..., 3)),\n"
            "float64. Bit-identical to the C++ evaluator (Implicit::EvaluateMany), for any\n"
            "number of threads (1..64). Releases the GIL. ValueError for a bad shape or a\n"
-           "non-finite query.")
+           "non-finite query. max_center_tests: the work limit (LimitExceededError past it;\n"
+           "default 16,384 per query, as csrbf-dec --eval: a file whose sigma spans the\n"
+           "model makes every query test all its centers).")
       .def("values",
-           [](const Decoded& d, py::handle q, int threads) {
-             return Evaluate(d, q, CheckedThreads(threads), false);
+           [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests) {
+             return Evaluate(d, q, CheckedThreads(threads), false, max_tests);
            },
            py::arg("queries"), py::kw_only(), py::arg("threads") = 1,
+           py::arg("max_center_tests") = py::none(),
            "f alone at queries shaped (..., 3) -> values (...): evaluate() without the\n"
            "gradients, and faster.")
       .def("mesh", &Mesh, py::arg("resolution") = MeshOptions{}.resolution, py::kw_only(),
            py::arg("refine") = MeshOptions{}.refine_vertices, py::arg("max_cells") = py::none(),
-           py::arg("max_triangles") = py::none(), py::arg("normals") = false,
+           py::arg("max_triangles") = py::none(), py::arg("max_center_tests") = py::none(),
+           py::arg("normals") = false,
            "A triangle mesh of the zero set (csrbf-dec --mesh): (vertices (V, 3) float64,\n"
            "faces (F, 3) uint32), counter-clockwise seen from outside, closed where the\n"
            "surface is closed and well supported. resolution: grid cells along the longest\n"
            "side (8..2048); refine: root-find each vertex rather than interpolate;\n"
-           "max_cells / max_triangles: work limits (LimitExceededError past them);\n"
+           "max_cells / max_triangles / max_center_tests: work limits (LimitExceededError\n"
+           "past them; None: the defaults for the resolution, as csrbf-dec --mesh);\n"
            "normals=True also returns unit normals from grad f: (vertices, faces, normals).\n"
            "Releases the GIL.")
       .def("render", &Render, py::arg("width") = tools::RenderOptions{}.width,

@@ -162,10 +162,31 @@ def test_evaluate_mesh_render_reject_bad_input(sphere_decoded):
         d.mesh(64, max_cells=10)
     with pytest.raises(csrbf.LimitExceededError):
         d.mesh(64, max_triangles=10)
+    with pytest.raises(csrbf.LimitExceededError, match="center tests"):
+        d.mesh(64, max_center_tests=10)
     with pytest.raises(ValueError, match="width and height"):
         d.render(8, 8)
     with pytest.raises(ValueError, match="width and height"):
         d.render(100, 9000)
+
+
+def test_evaluation_work_is_bounded(sphere_decoded):
+    # A file chooses sigma, so evaluation work is bounded by the queries: by
+    # default 16,384 center tests per query point, as csrbf-dec --eval.
+    d = sphere_decoded
+    q = np.asarray(d.points[:50])
+    values = d.values(q)  # within the default
+    with pytest.raises(csrbf.LimitExceededError, match="center tests"):
+        d.values(q, max_center_tests=10)
+    with pytest.raises(csrbf.LimitExceededError, match="center tests"):
+        d.evaluate(q, max_center_tests=10)
+    assert np.array_equal(d.values(q, max_center_tests=10**12), values)
+
+
+def test_every_library_code_has_a_class():
+    assert csrbf.ErrorCode.INTERNAL == 13
+    e = csrbf._errors._from_status(13, "internal error", "a bug", None)
+    assert isinstance(e, csrbf.InternalError) and e.code is csrbf.ErrorCode.INTERNAL
 
 
 def test_ply_errors(tmp_path):
