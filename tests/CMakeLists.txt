@@ -56,6 +56,12 @@ csrbf_add_test_suite(resource_tests DIR resources
 # End to end through the whole library (and the tools' input helpers).
 if(TARGET csrbf_tool_common)
   csrbf_add_test_suite(pipeline_tests DIR pipeline MODULES csrbf_tool_common)
+  # Allocation failures injected through the counting operator new: every
+  # public entry point reports kOutOfMemory instead of throwing.
+  csrbf_add_test_suite(oom_tests DIR oom MODULES csrbf_tool_common)
+  if(TARGET oom_tests)
+    target_sources(oom_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/resources/allocation_meter.cc)
+  endif()
 endif()
 
 # The tools, run as a user runs them.

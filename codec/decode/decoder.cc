@@ -69,6 +69,9 @@ Status StreamDecoder::Drain() {
         break;
       }
       case ContainerEvent::kDone: {
+        // The reader reports DONE again on every later call (Finish after
+        // the last Push): the file is complete once.
+        if (done_) return Status::Ok();
         file_.chunks.push_back({kTagDone, 0});
         // spec §5.3: rebuild the off-surface centers from what was decoded.
         auto centers = BuildCenters(file_.positions, file_.normals, file_.header.delta,

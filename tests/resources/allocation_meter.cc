@@ -14,6 +14,22 @@ namespace {
 
 std::atomic<size_t> g_live{0};
 std::atomic<size_t> g_peak{0};
+std::atomic<size_t> g_count{0};
+// Allocations left before the injected failure; negative: none injected.
+std::atomic<long> g_countdown{-1};
+std::atomic<bool> g_persistent{false};
+
+// True when this allocation must fail.
+bool Injected() {
+  if (g_countdown.load(std::memory_order_relaxed) < 0) return false;
+  const long left = g_countdown.fetch_sub(1, std::memory_order_relaxed);
+  if (left == 0) {
+    if (g_persistent.load()) g_countdown.store(0);  // and every later one
+    return true;
+  }
+  if (left < 0) g_countdown.store(-1);  // raced past the end: stop
+  return false;
+}
 
 void Count(void* p) {
   if (!p) return;
@@ -25,6 +41,8 @@ void Count(void* p) {
 }
 
 void* Allocate(size_t n, size_t align) {
+  g_count.fetch_add(1, std::memory_order_relaxed);
+  if (Injected()) return nullptr;
   if (n == 0) n = 1;
   void* p = align <= alignof(std::max_align_t)
                 ? std::malloc(n)
@@ -58,6 +76,13 @@ size_t ResetHeapPeak() {
 }
 
 size_t HeapPeak() { return g_peak.load(); }
+
+size_t AllocationCount() { return g_count.load(); }
+
+void FailAllocations(long n, bool persistent) {
+  g_persistent.store(persistent);
+  g_countdown.store(n);
+}
 
 }  // namespace csrbf::testing
 

@@ -23,6 +23,15 @@ size_t ResetHeapPeak();
 // The largest LiveHeapBytes() since the last ResetHeapPeak().
 size_t HeapPeak();
 
+// Allocations made through operator new since the process started.
+size_t AllocationCount();
+
+// Failure injection, for the out-of-memory tests: the allocation `n`
+// allocations from now fails (operator new throws std::bad_alloc, the
+// nothrow forms return null), and so does every later one when
+// `persistent`. FailAllocations(-1) stops failing (the default).
+void FailAllocations(long n, bool persistent = false);
+
 }  // namespace csrbf::testing
 
 #endif  // CSRBF_TESTS_RESOURCES_ALLOCATION_METER_H_
