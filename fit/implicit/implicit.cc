@@ -258,10 +258,11 @@ double Implicit::ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) 
   return f;
 }
 
-size_t Implicit::CountCentersInSupport(const Vec3& x) const {
+size_t Implicit::CountCentersInSupport(const Vec3& x, uint64_t* center_tests) const {
   if (!Finite(x)) return 0;
   size_t count = 0;
-  ForEachNear(x, [&](const Packed&, const Vec3&, double) { ++count; });
+  const uint64_t tested = ForEachNear(x, [&](const Packed&, const Vec3&, double) { ++count; });
+  if (center_tests) *center_tests += tested;
   return count;
 }
 

@@ -55,7 +55,7 @@ QualityReport MeasureQuality(const Implicit& f, std::span<const Vec3> original_p
     const double t = std::fabs(values[i]) / g;
     bool ok = g > 0.0 && std::isfinite(t);
     if (!ok) {
-      if (f.CountCentersInSupport(original_points[i]) == 0) {
+      if (f.CountCentersInSupport(original_points[i], &q.center_tests) == 0) {
         ++q.holes;
       } else {
         ++q.skipped_zero_gradient;
@@ -65,7 +65,7 @@ QualityReport MeasureQuality(const Implicit& f, std::span<const Vec3> original_p
         q.status = Status(ErrorCode::kLimitExceeded,
                           "quality: more than " + std::to_string(max_center_tests) +
                               " center tests for " + std::to_string(n) +
-                              " points (the points far from every center need long searches)");
+                              " points (the points with no surface near them need long searches)");
         all_nan();
         return q;
       }

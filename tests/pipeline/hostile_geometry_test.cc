@@ -169,6 +169,7 @@ TEST(HostileGeometry, HugeSigmaMeshStopsAtItsWorkLimit) {
   // 20,000 points: each evaluation tests 40,000 centers, some 150 times what
   // a real scan's does.
   const Bytes file = ForgeFile(SphereSpec(20000, ForgeHeader({-1, -1, -1}, {2, 2, 2}, 2.5, 0.01)));
+  MaybeWriteSeed("huge-sigma", file);
   auto d = DecodeFile(file);
   ASSERT_TRUE(d.ok()) << d.status().ToString();
   auto f = d->MakeImplicit();

@@ -85,7 +85,8 @@ class Implicit {
   double ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) const;
 
   // Number of centers with |x - c| < sigma (those that contribute to f(x)).
-  size_t CountCentersInSupport(const Vec3& x) const;
+  // Adds the centers it tested to *center_tests when that is not null.
+  size_t CountCentersInSupport(const Vec3& x, uint64_t* center_tests = nullptr) const;
   // Distance from x to the nearest center (any distance, not only < sigma);
   // +infinity when there are no centers, NaN for non-finite x. Searches
   // rings of grid cells outwards, so it costs at most one visit per grid
