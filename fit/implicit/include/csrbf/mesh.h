@@ -90,9 +90,9 @@ inline constexpr int kMaxMeshResolution = 2048;
 // The default limits per R^2, chosen by measurement (BENCHMARKS.md, "Work
 // limits": the 7 models of ../shared/data encoded with csrbf-enc's defaults,
 // meshed at R = 128): they use at most 9.4 R^2 cells, 22 R^2 triangles and
-// 24,000 R^2 center tests (about 86 R^2 evaluations of ~270 tests); encoded
-// at beta 4, up to about 185,000 R^2 center tests. The center-test limit
-// is about 17 s of CPU at R = 128, whatever the file.
+// 24,000 R^2 center tests (about 88 R^2 evaluations of 160-280 tests); encoded
+// at beta 4, up to 167,000 R^2 center tests (the bunny). The center-test limit
+// is about 20 s of CPU at R = 128 (spot at beta 4: 2.1e9 tests in 10 s).
 inline constexpr uint64_t kMeshCellsPerSquare = 64;
 inline constexpr uint64_t kMeshTrianglesPerSquare = 64;
 inline constexpr uint64_t kMeshCenterTestsPerSquare = uint64_t{1} << 18;
