@@ -77,10 +77,10 @@ tests the centers near it: a few hundred on a real scan, all 2N when sigma
 spans the model. So the work a file can cause is bounded by what was asked:
   --mesh, --render    at resolution R: at most 64 R^2 cells, 64 R^2
                       triangles and 262,144 R^2 center tests (4.3e9 at the
-                      default R = 128, about 20 s of CPU); scans encoded
-                      with the defaults use at most 15%, 35% and 10% of
-                      them (BENCHMARKS.md). Time and memory grow as R^2
-                      (about 100 bytes per cell and 60 per triangle).
+                      default R = 128, at most about 30 s of CPU); scans
+                      encoded with the defaults use at most 15%, 35% and
+                      10% of them (BENCHMARKS.md). Time and memory grow as
+                      R^2 (about 100 bytes per cell and 60 per triangle).
   --render            also at most 64 pixel tests per supersampled pixel
                       plus 16 per triangle
   --eval              at most 16,384 center tests per query point

@@ -92,7 +92,8 @@ inline constexpr int kMaxMeshResolution = 2048;
 // meshed at R = 128): they use at most 9.4 R^2 cells, 22 R^2 triangles and
 // 24,000 R^2 center tests (about 88 R^2 evaluations of 160-280 tests); encoded
 // at beta 4, up to 167,000 R^2 center tests (the bunny). The center-test limit
-// is about 20 s of CPU at R = 128 (spot at beta 4: 2.1e9 tests in 10 s).
+// is at most about 30 s of CPU at R = 128 (sigma spanning a 20,000-point
+// model: 4.3e9 tests in 29 s; spot at beta 4: 2.1e9 in 10 s).
 inline constexpr uint64_t kMeshCellsPerSquare = 64;
 inline constexpr uint64_t kMeshTrianglesPerSquare = 64;
 inline constexpr uint64_t kMeshCenterTestsPerSquare = uint64_t{1} << 18;
