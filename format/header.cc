@@ -1,4 +1,5 @@
 #include "csrbf/header.h"
+#include "format/api_guard.h"
 
 #include <cmath>
 #include <string>
@@ -131,6 +132,8 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
                "unknown offsurface_rule " + std::to_string(int(h.offsurface_rule)));
   if (!std::isfinite(h.sigma) || !(h.sigma > 0))
     return Bad(ErrorCode::kCorrupt, base, kOffSigma, "sigma " + Str(h.sigma) + " is not finite and > 0");
+  if (!(h.sigma <= kSpecMaxMagnitude))
+    return Bad(ErrorCode::kCorrupt, base, kOffSigma, "sigma " + Str(h.sigma) + " exceeds 2^64");
   if (!std::isfinite(h.delta) || !(h.delta > 0) || !(h.delta < h.sigma))
     return Bad(ErrorCode::kCorrupt, base, kOffDelta,
                "delta " + Str(h.delta) + " is not finite with 0 < delta < sigma");
@@ -141,6 +144,13 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
       return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_extent is not finite and >= 0");
     if (!std::isfinite(h.bbox_min[a] + h.bbox_extent[a]))
       return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_min + bbox_extent overflows");
+    if (!(std::fabs(h.bbox_min[a]) <= kSpecMaxMagnitude))
+      return Bad(ErrorCode::kCorrupt, base, kOffBboxMin + 8 * a,
+                 "bbox_min " + Str(h.bbox_min[a]) + " exceeds 2^64 in magnitude");
+    if (!(std::fabs(h.bbox_min[a] + h.bbox_extent[a]) <= kSpecMaxMagnitude))
+      return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a,
+                 "bbox_min + bbox_extent " + Str(h.bbox_min[a] + h.bbox_extent[a]) +
+                     " exceeds 2^64 in magnitude");
   }
   return Status::Ok();
 }
@@ -171,7 +181,9 @@ Bytes SerializeHeader(const Header& h) {
 }
 
 // spec §4.1
-Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits& limits,
+namespace {
+
+Result<Header> ParseHeaderUnguarded(ByteView payload, uint16_t format_minor, const Limits& limits,
                            uint64_t payload_offset) {
   if (payload.size() < kHeaderPayloadSizeV1)
     return Status(ErrorCode::kCorrupt,
@@ -209,6 +221,13 @@ Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits
   for (int a = 0; a < 3; ++a) h.bbox_extent[a] = *r.ReadF64();
   CSRBF_RETURN_IF_ERROR(ValidateHeader(h, limits, payload_offset));
   return h;
+}
+
+}  // namespace
+
+Result<Header> ParseHeader(ByteView payload, uint16_t format_minor, const Limits& limits,
+                           uint64_t payload_offset) {
+  return GuardApi("ParseHeader", [&] { return ParseHeaderUnguarded(payload, format_minor, limits, payload_offset); });
 }
 
 }  // namespace csrbf

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <functional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -18,6 +17,8 @@
 #include "csrbf/curvature.h"
 #include "fit/curvature/mpu_local_fit.h"
 #include "fit/io/kd_tree.h"
+#include "format/api_guard.h"
+#include "format/parallel.h"
 
 namespace csrbf {
 
@@ -63,7 +64,7 @@ MpuImplicit::~MpuImplicit() = default;
 size_t MpuImplicit::leaf_count() const { return impl_->leaves.size(); }
 size_t MpuImplicit::cell_count() const { return impl_->nodes.size(); }
 
-Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
+Result<MpuImplicit> MpuImplicit::BuildUnguarded(std::span<const Vec3> points,
                                        std::span<const Vec3> normals,
                                        const MpuOptions& options) {
   if (points.size() != normals.size()) {
@@ -235,6 +236,12 @@ Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
   return MpuImplicit(std::move(impl));
 }
 
+Result<MpuImplicit> MpuImplicit::Build(std::span<const Vec3> points,
+                                       std::span<const Vec3> normals,
+                                       const MpuOptions& options) {
+  return GuardApi("MpuImplicit::Build", [&] { return BuildUnguarded(points, normals, options); });
+}
+
 ImplicitJet MpuImplicit::Evaluate(const Vec3& x_in) const {
   const Impl& m = *impl_;
   const double inv_scale = 1.0 / m.scale;
@@ -326,18 +333,18 @@ std::vector<PrincipalCurvatures> CurvaturesOf(const MpuImplicit& mpu,
     return out;
   }
   // Each point is independent and Evaluate is const: plain static split.
-  std::vector<std::thread> pool;
   const size_t chunk = (points.size() + threads - 1) / threads;
-  for (size_t t = 1; t < threads; ++t) {
-    pool.emplace_back(work, std::min(points.size(), t * chunk),
-                      std::min(points.size(), (t + 1) * chunk), false);
-  }
-  work(0, std::min(points.size(), chunk), true);
-  for (std::thread& th : pool) th.join();
+  // RunParts runs part 0 on the calling thread: that one reports progress.
+  RunParts(static_cast<int>(threads), [&](int t) {
+    work(std::min(points.size(), size_t(t) * chunk), std::min(points.size(), size_t(t + 1) * chunk),
+         t == 0);
+  });
   return out;
 }
 
-Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
+namespace {
+
+Result<std::vector<PrincipalCurvatures>> EstimateCurvaturesUnguarded(std::span<const Vec3> points,
                                                             std::span<const Vec3> normals,
                                                             const MpuOptions& options) {
   if (options.threads < 1 || options.threads > 256) {
@@ -345,6 +352,14 @@ Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3
   }
   CSRBF_ASSIGN_OR_RETURN(MpuImplicit mpu, MpuImplicit::Build(points, normals, options));
   return CurvaturesOf(mpu, points, options.threads);
+}
+
+}  // namespace
+
+Result<std::vector<PrincipalCurvatures>> EstimateCurvatures(std::span<const Vec3> points,
+                                                            std::span<const Vec3> normals,
+                                                            const MpuOptions& options) {
+  return GuardApi("EstimateCurvatures", [&] { return EstimateCurvaturesUnguarded(points, normals, options); });
 }
 
 }  // namespace csrbf

@@ -23,6 +23,7 @@
 #include "csrbf/normals.h"
 #include "csrbf/ply.h"
 #include "fit/io/ply_header.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 
@@ -265,9 +266,7 @@ bool IsIndexList(const PlyPropertyDecl& p) {
   return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index") && IsInteger(p.type);
 }
 
-}  // namespace
-
-Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
+Result<PointCloud> ReadPlyUnguarded(ByteView data, const PlyReadOptions& options) {
   CSRBF_ASSIGN_OR_RETURN(PlyHeader header, ParsePlyHeader(data, options.max_header_bytes));
   const bool ascii = header.format == PlyFormat::kAscii;
 
@@ -462,6 +461,12 @@ Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
   return cloud;
 }
 
+}  // namespace
+
+Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
+  return GuardApi("ReadPly", [&] { return ReadPlyUnguarded(data, options); });
+}
+
 namespace {
 
 // Where a streamed PLY body must end, known from its header: a binary body
@@ -557,10 +562,12 @@ Result<PointCloud> ReadPlyFrom(std::istream& in, const std::string& name,
 
 Result<PointCloud> ReadPlyStream(std::istream& in, const std::string& name,
                                  const PlyReadOptions& options) {
-  return ReadPlyFrom(in, name, options, 0);
+  return GuardApi("ReadPlyStream", [&] { return ReadPlyFrom(in, name, options, 0); });
 }
 
-Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
+namespace {
+
+Result<PointCloud> ReadPlyFileUnguarded(const std::string& path, const PlyReadOptions& options) {
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(st)) {
@@ -580,6 +587,12 @@ Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& op
     if (!ec) hint = size;
   }
   return ReadPlyFrom(in, path, options, hint);
+}
+
+}  // namespace
+
+Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
+  return GuardApi("ReadPlyFile", [&] { return ReadPlyFileUnguarded(path, options); });
 }
 
 }  // namespace csrbf

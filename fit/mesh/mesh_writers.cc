@@ -4,6 +4,7 @@
 #include <string>
 
 #include "csrbf/mesh.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -34,9 +35,7 @@ void AppendLe(Bytes& out, T v) {
   for (size_t i = 0; i < sizeof(T); ++i) out.push_back(uint8_t(bits >> (8 * i)));
 }
 
-}  // namespace
-
-Result<Bytes> WriteMeshObj(const TriangleMesh& mesh, MeshCoordinates coordinates) {
+Result<Bytes> WriteMeshObjUnguarded(const TriangleMesh& mesh, MeshCoordinates coordinates) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   Bytes out;
   out.reserve(mesh.vertices.size() * 40 + mesh.triangles.size() * 24);
@@ -63,8 +62,17 @@ Result<Bytes> WriteMeshObj(const TriangleMesh& mesh, MeshCoordinates coordinates
   return out;
 }
 
-Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
-                           std::span<const std::string> comments, MeshCoordinates coordinates) {
+}  // namespace
+
+Result<Bytes> WriteMeshObj(const TriangleMesh& mesh, MeshCoordinates coordinates) {
+  return GuardApi("WriteMeshObj", [&] { return WriteMeshObjUnguarded(mesh, coordinates); });
+}
+
+namespace {
+
+Result<Bytes> WriteMeshPlyUnguarded(const TriangleMesh& mesh, bool ascii,
+                                    std::span<const std::string> comments,
+                                    MeshCoordinates coordinates) {
   CSRBF_RETURN_IF_ERROR(CheckMesh(mesh));
   for (const std::string& c : comments)
     if (c.find_first_of("\r\n") != std::string::npos)
@@ -120,6 +128,14 @@ Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
     }
   }
   return out;
+}
+
+}  // namespace
+
+Result<Bytes> WriteMeshPly(const TriangleMesh& mesh, bool ascii,
+                           std::span<const std::string> comments, MeshCoordinates coordinates) {
+  return GuardApi("WriteMeshPly",
+                  [&] { return WriteMeshPlyUnguarded(mesh, ascii, comments, coordinates); });
 }
 
 }  // namespace csrbf

@@ -26,6 +26,7 @@
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/wendland_c2.h"
 #include "fit/subsample/winner_tree.h"
+#include "format/api_guard.h"
 
 namespace csrbf {
 namespace {
@@ -75,10 +76,6 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
   }
   return Status::Ok();
 }
-
-}  // namespace
-
-namespace {
 
 // Estimated bytes of stored neighbour lists at this radius.
 double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neighbours) {
@@ -295,9 +292,7 @@ void Gather(std::span<const Vec3> points, std::span<const double> curvature,
   }
 }
 
-}  // namespace
-
-Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
                                   std::span<const double> max_abs_curvature,
                                   const SubsampleOptions& options) {
   CSRBF_RETURN_IF_ERROR(CheckInput(points, max_abs_curvature, options));
@@ -444,6 +439,14 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     result = run_at(alpha);
   }
   return result;
+}
+
+}  // namespace
+
+Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+                                  std::span<const double> max_abs_curvature,
+                                  const SubsampleOptions& options) {
+  return GuardApi("Subsample", [&] { return SubsampleUnguarded(points, max_abs_curvature, options); });
 }
 
 }  // namespace csrbf

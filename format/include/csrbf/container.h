@@ -83,6 +83,9 @@ class ContainerWriter {
   uint64_t bytes_written() const { return written_; }
 
  private:
+  Status WriteHeaderUnguarded(const Header& header);
+  Status WriteChunkUnguarded(ChunkTag tag, ByteView payload);
+  Status FinishUnguarded();
   Status Emit(ChunkTag tag, ByteView payload);
 
   ByteSink sink_;
@@ -116,7 +119,8 @@ class ContainerReader {
  public:
   explicit ContainerReader(const Limits& limits = Limits()) : limits_(limits) {}
 
-  // Appends input. Bytes after DONE are an error reported by Next().
+  // Appends input. Bytes after DONE, and running out of memory while
+  // buffering, are errors reported by Next().
   void Push(ByteView data);
   // Declares the end of input: Next() then reports kTruncated instead of
   // kNeedMoreInput when the file is incomplete.
@@ -135,6 +139,7 @@ class ContainerReader {
 
  private:
   enum class State { kPreamble, kHead, kChunks, kDone, kFailed };
+  Result<ContainerEvent> NextUnguarded();
   Status Fail(Status s);
   Result<ContainerEvent> NeedMore(const char* what);
   // The next mandatory stream tag the header calls for, or kTagDone.
@@ -159,7 +164,10 @@ std::vector<ChunkTag> StreamOrder(const Header& header);
 
 // For csrbf-info: every chunk of a complete file with its size and whether its
 // CRC matches, without stopping at the first bad one. Stops at DONE, at a
-// length that runs past the end, or after `max_chunks` chunks.
+// length that runs past the end, or after `max_chunks` chunks (then
+// `problem` is kLimitExceeded). By default every chunk is listed: each costs
+// at least 12 input bytes and its ChunkInfo 24 bytes, so the listing is
+// bounded by the input.
 struct ChunkInfo {
   ChunkTag tag = 0;
   uint64_t offset = 0;
@@ -171,7 +179,7 @@ struct ContainerSummary {
   std::vector<ChunkInfo> chunks;
   Status problem;  // first structural problem, if any
 };
-ContainerSummary ListChunks(ByteView file, size_t max_chunks = 1024);
+ContainerSummary ListChunks(ByteView file, size_t max_chunks = SIZE_MAX);
 
 }  // namespace csrbf
 

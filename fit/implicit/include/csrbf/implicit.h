@@ -22,6 +22,12 @@
 // Memory: about 48 bytes per center plus 4 bytes per grid cell; the grid has at
 // most max(4 * M, 4096) cells (the cell edge grows beyond sigma when the
 // centers' bounding box would need more).
+//
+// Work: a query tests the centers of the grid cells within sigma of it, its
+// "center tests": a few times the centers in its support, and all M when
+// sigma spans the centers (a file chooses sigma). Callers that must bound
+// what a file can make them do count the tests (the optional `center_tests`
+// arguments add to a counter) or give EvaluateMany a limit.
 #ifndef CSRBF_IMPLICIT_H_
 #define CSRBF_IMPLICIT_H_
 
@@ -36,6 +42,14 @@
 
 namespace csrbf {
 
+// The default work limit per query for callers that evaluate a file's
+// function at points of their own (csrbf-dec --eval, csrbf-info --psnr):
+// EvaluateMany's max_center_tests = this times the number of points. Near
+// the surface a query of the models of ../shared/data tests a few hundred
+// centers at the encoder's default beta (BENCHMARKS.md, "Work limits");
+// a file whose sigma spans the model makes every query test all 2N.
+inline constexpr uint64_t kDefaultCenterTestsPerQuery = uint64_t{1} << 14;
+
 // A symmetric 3x3 matrix as rows: m[r][c].
 using Mat3 = std::array<std::array<double, 3>, 3>;
 
@@ -43,9 +57,11 @@ class Implicit {
  public:
   // Takes ownership of the centers and coefficients (one per center).
   // kInvalidArgument when: the kernel is not one of the four; sigma is not
-  // finite and > 0; the sizes differ; there are more than 2 * kSpecMaxPoints
-  // centers; a center or coefficient is not finite. An empty center set is
-  // allowed (f = 0 everywhere).
+  // finite and > 0; the sizes differ; a center or coefficient is not finite;
+  // the centers' coordinates on one axis differ by more than the largest
+  // double (a decoded file's stay below 2^67, spec §4.3).
+  // kLimitExceeded: more than 2 * kSpecMaxPoints centers. An empty center
+  // set is allowed (f = 0 everywhere).
   static Result<Implicit> Create(Kernel kernel, double sigma, std::vector<Vec3> centers,
                                  std::vector<float> lambda);
   // The same with binary64 coefficients (the encoder's solution before it
@@ -58,26 +74,37 @@ class Implicit {
   Implicit(const Implicit&) = default;
   Implicit& operator=(const Implicit&) = default;
 
-  // f(x). Non-finite x gives NaN.
-  double Value(const Vec3& x) const;
+  // f(x). Non-finite x gives NaN. Adds the query's center tests to
+  // *center_tests when it is not null.
+  double Value(const Vec3& x, uint64_t* center_tests = nullptr) const;
   // f(x) and grad f(x) (written to *grad, which must not be null).
-  double ValueAndGradient(const Vec3& x, Vec3* grad) const;
+  double ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests = nullptr) const;
   // f, grad f and the Hessian of f. For kernel C0 the Hessian is a
   // distribution at the centers and the value returned there uses phi'' = 2
   // and psi(0) = 0 (see kernel.h).
   double ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) const;
 
   // Number of centers with |x - c| < sigma (those that contribute to f(x)).
-  size_t CountCentersInSupport(const Vec3& x) const;
+  // Adds the centers it tested to *center_tests when that is not null.
+  size_t CountCentersInSupport(const Vec3& x, uint64_t* center_tests = nullptr) const;
   // Distance from x to the nearest center (any distance, not only < sigma);
-  // +infinity when there are no centers, NaN for non-finite x.
-  double NearestCenterDistance(const Vec3& x) const;
+  // +infinity when there are no centers, NaN for non-finite x. Searches
+  // rings of grid cells outwards, so it costs at most one visit per grid
+  // cell and per center; adds the cells and centers it visited to *work
+  // when that is not null.
+  double NearestCenterDistance(const Vec3& x, uint64_t* work = nullptr) const;
 
   // Batch evaluation: values[i] = f(points[i]) and, when `gradients` is not
   // empty, gradients[i] = grad f(points[i]). Sizes must match (else
-  // kInvalidArgument). `threads` > 1 splits the batch over that many threads.
+  // kInvalidArgument). `threads` > 1 splits the batch over that many threads
+  // (the values do not depend on it). `max_center_tests` > 0 bounds the work:
+  // kLimitExceeded, with the outputs partly written, when the batch needs
+  // more center tests than that in all (the outcome depends only on the
+  // total, not on the threads). The tests spent are added to *center_tests
+  // when it is not null. kOutOfMemory if the system runs out of memory.
   Status EvaluateMany(std::span<const Vec3> points, std::span<double> values,
-                      std::span<Vec3> gradients = {}, int threads = 1) const;
+                      std::span<Vec3> gradients = {}, int threads = 1,
+                      uint64_t max_center_tests = 0, uint64_t* center_tests = nullptr) const;
 
   Kernel kernel() const { return kernel_; }
   double sigma() const { return sigma_; }
@@ -96,8 +123,10 @@ class Implicit {
   // Inclusive cell range on one axis covering [v - reach, v + reach];
   // false when it misses the grid.
   bool AxisRange(double v, double origin, int cells, double reach, int* lo, int* hi) const;
+  // Calls visit for every center within sigma of x; returns the number of
+  // centers tested.
   template <typename Visit>
-  void ForEachNear(const Vec3& x, Visit&& visit) const;
+  uint64_t ForEachNear(const Vec3& x, Visit&& visit) const;
 
   Kernel kernel_ = Kernel::kC2;
   double sigma_ = 1;
