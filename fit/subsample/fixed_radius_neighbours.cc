@@ -160,15 +160,27 @@ NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours,
   return out;
 }
 
-double EstimateMeanNeighbours(const NeighbourGrid& grid) {
+double EstimateMeanNeighbours(const NeighbourGrid& grid) { return SampleNeighbours(grid).mean; }
+
+NeighbourSample SampleNeighbours(const NeighbourGrid& grid) {
+  NeighbourSample out;
   const uint32_t n = grid.size();
-  if (n == 0) return 0;
-  uint64_t sampled = 0, sample_count = 0;
+  if (n == 0) return out;
+  std::vector<uint32_t> counts;
+  double sum = 0, sum_squares = 0;
   for (uint32_t i = 0; i < n; i += std::max<uint32_t>(1, n / 1024)) {
-    grid.ForEach(i, [&](uint32_t) { ++sampled; });
-    ++sample_count;
+    uint32_t c = 0;
+    grid.ForEach(i, [&](uint32_t) { ++c; });
+    counts.push_back(c);
+    sum += c;
+    sum_squares += static_cast<double>(c) * c;
   }
-  return static_cast<double>(sampled) / static_cast<double>(sample_count);
+  out.mean = sum / static_cast<double>(counts.size());
+  out.visit_weighted = sum > 0 ? sum_squares / sum : 0;
+  const size_t mid = counts.size() / 2;
+  std::nth_element(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(mid), counts.end());
+  out.median = counts[mid];
+  return out;
 }
 
 }  // namespace csrbf::subsample_internal

@@ -201,6 +201,18 @@ NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours,
 // Mean neighbour count (self excluded) over every ceil(n / 1024)-th point.
 double EstimateMeanNeighbours(const NeighbourGrid& grid);
 
+// The same sample's counts N (self excluded), summarized: the mean, the
+// median, and the neighbour count seen per visited neighbour,
+// sum N^2 / sum N (what one removal costs on average when the crowded
+// points go first: on a scan about the mean, on an adaptive mesh that of
+// its densest part; 0 when no sampled point has a neighbour).
+struct NeighbourSample {
+  double mean = 0;
+  uint32_t median = 0;
+  double visit_weighted = 0;
+};
+NeighbourSample SampleNeighbours(const NeighbourGrid& grid);
+
 }  // namespace csrbf::subsample_internal
 
 #endif  // CSRBF_FIT_SUBSAMPLE_FIXED_RADIUS_NEIGHBOURS_H_

@@ -93,9 +93,16 @@ double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neig
 // exact integers, so the result is the same as in input order, bit for bit.
 // `tick` (may be empty) is called after every kTickRemovals removals.
 constexpr uint64_t kTickRemovals = uint64_t{1} << 14;
-void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
-             uint64_t target, bool min_density, uint64_t max_list_bytes,
-             SubsampleResult* result, const std::function<void()>& tick) {
+// `alone` (0 = none): a point whose N_i falls to `alone` or below is kept
+// for good (the paper's minimal density is alone = 1).
+// With `crowded` > 0, first samples the neighbour counts and returns false,
+// doing nothing else but filling *crowding (may be null) with the sample,
+// when their visit-weighted mean exceeds `crowded`
+// (SubsampleOptions::crowded_neighbours); true when it ran.
+bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
+             uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
+             SubsampleResult* result, const std::function<void()>& tick,
+             subsample_internal::NeighbourSample* crowding = nullptr) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   // Neighbours (self excluded): stored lists when they fit the budget (the
   // fast path), else enumerated from the grid at each use, so memory stays
@@ -107,7 +114,12 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   const double scale = std::ldexp(1.0, frac_bits);
   const double unscale = std::ldexp(1.0, -frac_bits);
   std::optional<subsample_internal::NeighbourGrid> grid(std::in_place, points, sigma);
-  const double mean_neighbours = subsample_internal::EstimateMeanNeighbours(*grid);
+  const subsample_internal::NeighbourSample sample = subsample_internal::SampleNeighbours(*grid);
+  if (crowded > 0 && sample.visit_weighted > crowded) {
+    if (crowding) *crowding = sample;
+    return false;
+  }
+  const double mean_neighbours = sample.mean;
   const bool stored = ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
   // What a removal reads and writes of each neighbour, in one place (slot
   // order): one cache line instead of four arrays.
@@ -180,7 +192,7 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
       n,
       [&](size_t s) {
         const PointState& st = state[s];
-        if (min_density && st.count == 1) return -1.0;  // alone: never removed
+        if (st.count <= alone) return -1.0;  // alone: never removed
         return cost(st);
       },
       item.data());
@@ -219,15 +231,14 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
       }
     }
     for_each(m, [&](uint32_t t) {
-      // Not in the tree: removed, or alone for good (min_density), and a
-      // point alone has no live neighbour, so it is never reached here.
+      // Not in the tree: removed, or alone for good (count <= alone).
       if (!heap.contains(t)) return;
       PointState& st = state[t];
       // Same operands as at initialization (SquaredDistance is symmetric):
       // the exact term leaves.
       st.sum -= PhiFixed(std::sqrt(SquaredDistance(st.p, pm)) * inv_sigma, scale);
       --st.count;
-      if (min_density && st.count == 1) {
+      if (st.count <= alone) {
         heap.Erase(t);  // alone in its support: kept for good
       } else {
         heap.Decrease(t, cost(st));
@@ -239,6 +250,90 @@ void RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     if (state[s].count != 0) result->kept.push_back(item[s]);
   }
   std::sort(result->kept.begin(), result->kept.end());
+  return true;
+}
+
+// SubsampleOptions::crowded_neighbours: the decrowding levels' radii are
+// sigma / 2, sigma / 4, ... (a quarter of the neighbours each), down to the
+// first whose visit-weighted count is at most kDecrowdedNeighbours (a scan's
+// at alpha 1 is about 16); at most kMaxDecrowdLevels of them, so a
+// pathological input (everything in one spot) still ends.
+constexpr double kDecrowdedNeighbours = 24;
+constexpr int kMaxDecrowdLevels = 16;
+// A decrowding level keeps for good a point left with this many neighbours
+// (or fewer) at its radius: at twice the radius that is about 4x as many,
+// so the next level up starts with about 16 to 20 neighbours per point
+// where it was crowded, a scan's density, and points already that sparse
+// are never touched by a decrowding level.
+constexpr uint32_t kDecrowdAlone = 4;
+
+// The points (and curvatures) of `subset`, input indices.
+void Gather(std::span<const Vec3> points, std::span<const double> curvature,
+            std::span<const uint32_t> subset, std::vector<Vec3>* sub_points,
+            std::vector<double>* sub_curvature) {
+  sub_points->resize(subset.size());
+  sub_curvature->resize(subset.size());
+  for (size_t t = 0; t < subset.size(); ++t) {
+    (*sub_points)[t] = points[subset[t]];
+    (*sub_curvature)[t] = curvature[subset[t]];
+  }
+}
+
+// One run of eq. 9 at result->sigma (RunCore), decrowded first when the
+// neighbour lists at sigma are crowded (SubsampleOptions::crowded_neighbours;
+// 0 = never): then eq. 9 at the decrowding radii, smallest first, each over
+// the previous one's survivors and each to its kDecrowdAlone density, and
+// the run at sigma over the last survivors. result->removal_order holds the
+// decrowding removals first; returns how many there are (where the run at
+// sigma starts).
+size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
+                uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
+                SubsampleResult* result, const std::function<void()>& tick) {
+  subsample_internal::NeighbourSample crowding;
+  if (RunCore(points, max_abs_curvature, target, alone, max_list_bytes, crowded, result, tick,
+              &crowding)) {
+    return 0;
+  }
+  // The visit-weighted count falls about 4x per halving of the radius (the
+  // points lie on a surface): enough halvings to bring it to
+  // kDecrowdedNeighbours.
+  const double sigma = result->sigma;
+  const uint32_t median_initial_count = crowding.median + 1;  // self included
+  std::vector<double> radii;
+  for (double r = sigma / 2, c = crowding.visit_weighted / 4;; r /= 2, c /= 4) {
+    radii.push_back(r);
+    if (radii.size() >= kMaxDecrowdLevels || !(c > kDecrowdedNeighbours)) break;
+  }
+  std::vector<uint32_t> alive(points.size());  // input indices, ascending
+  for (uint32_t i = 0; i < alive.size(); ++i) alive[i] = i;
+  std::vector<Vec3> sub_points;
+  std::vector<double> sub_curvature;
+  std::vector<uint32_t> order;
+  std::vector<double> costs;
+  auto run = [&](double radius, uint64_t level_target, uint32_t level_alone) {
+    Gather(points, max_abs_curvature, alive, &sub_points, &sub_curvature);
+    SubsampleResult r;
+    r.sigma = radius;
+    r.epsilon = result->epsilon;
+    RunCore(sub_points, sub_curvature, level_target, level_alone, max_list_bytes, 0, &r, tick);
+    for (uint32_t i : r.removal_order) order.push_back(alive[i]);
+    costs.insert(costs.end(), r.removal_cost.begin(), r.removal_cost.end());
+    for (uint32_t& i : r.kept) i = alive[i];
+    alive = std::move(r.kept);
+    return r.stop_reason;
+  };
+  for (size_t k = radii.size(); k-- > 0;) {
+    if (alive.size() <= target) break;
+    run(radii[k], target, kDecrowdAlone);
+  }
+  const size_t begin = order.size();
+  result->stop_reason = SubsampleResult::StopReason::kTargetReached;
+  if (alive.size() > target) result->stop_reason = run(sigma, target, alone);
+  result->removal_order = std::move(order);
+  result->removal_cost = std::move(costs);
+  result->kept = std::move(alive);
+  result->median_initial_count = median_initial_count;
+  return begin;
 }
 
 // Auto alpha (SubsampleOptions::alpha = 0): the minimal-density count falls
@@ -283,17 +378,6 @@ std::vector<double> LevelAlphas(double alpha) {
   return a;
 }
 
-// The points (and curvatures) of `subset`, input indices.
-void Gather(std::span<const Vec3> points, std::span<const double> curvature,
-            std::span<const uint32_t> subset, std::vector<Vec3>* sub_points,
-            std::vector<double>* sub_curvature) {
-  sub_points->resize(subset.size());
-  sub_curvature->resize(subset.size());
-  for (size_t t = 0; t < subset.size(); ++t) {
-    (*sub_points)[t] = points[subset[t]];
-    (*sub_curvature)[t] = curvature[subset[t]];
-  }
-}
 
 }  // namespace
 
@@ -322,6 +406,8 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     // A flat input (median 0): any positive constant gives the same order.
     if (!(epsilon > 0)) epsilon = 1.0;
   }
+  const uint32_t alone = options.min_density ? 1 : 0;
+  const double crowded = static_cast<double>(options.crowded_neighbours);
   // SubsampleOptions::progress: removals so far against the removals to the
   // target (to about the alpha = 1 minimal density, n / 8, without one).
   uint64_t removals = 0;
@@ -345,14 +431,15 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     run.sigma = alpha * rec;
     run.epsilon = epsilon;
     if (k == 0) {
-      RunCore(points, max_abs_curvature, /*target=*/0, /*min_density=*/true,
-              options.max_neighbour_list_bytes, &run, tick);
+      RunLevel(points, max_abs_curvature, /*target=*/0, /*alone=*/1,
+               options.max_neighbour_list_bytes, crowded, &run, tick);
     } else {
       const std::vector<uint32_t>& survivors = levels[k - 1].kept;
       std::vector<Vec3> sub_points;
       std::vector<double> sub_curvature;
       Gather(points, max_abs_curvature, survivors, &sub_points, &sub_curvature);
-      RunCore(sub_points, sub_curvature, 0, true, options.max_neighbour_list_bytes, &run, tick);
+      RunLevel(sub_points, sub_curvature, 0, 1, options.max_neighbour_list_bytes, crowded, &run,
+               tick);
       for (uint32_t& i : run.kept) i = survivors[i];
       for (uint32_t& i : run.removal_order) i = survivors[i];
     }
@@ -388,9 +475,9 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
       while (below + 1 < alphas.size() && level(below, alphas[below]).kept.size() > target) ++below;
     }
     if (below == 0) {
-      RunCore(points, max_abs_curvature, target, options.min_density,
-              options.max_neighbour_list_bytes, &result, tick);
-      result.second_level_begin = result.removal_order.size();
+      const size_t decrowding = RunLevel(points, max_abs_curvature, target, alone,
+                                         options.max_neighbour_list_bytes, crowded, &result, tick);
+      result.second_level_begin = decrowding > 0 ? decrowding : result.removal_order.size();
       return result;
     }
     const std::vector<uint32_t>& survivors = levels[below - 1].kept;
@@ -400,15 +487,15 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     SubsampleResult last;
     last.sigma = result.sigma;
     last.epsilon = result.epsilon;
-    RunCore(sub_points, sub_curvature, target, options.min_density,
-            options.max_neighbour_list_bytes, &last, tick);
+    const size_t last_begin = RunLevel(sub_points, sub_curvature, target, alone,
+                                       options.max_neighbour_list_bytes, crowded, &last, tick);
     for (size_t k = 0; k < below; ++k) {
       result.removal_order.insert(result.removal_order.end(), levels[k].removal_order.begin(),
                                   levels[k].removal_order.end());
       result.removal_cost.insert(result.removal_cost.end(), levels[k].removal_cost.begin(),
                                  levels[k].removal_cost.end());
     }
-    result.second_level_begin = result.removal_order.size();
+    result.second_level_begin = result.removal_order.size() + last_begin;
     for (size_t t = 0; t < last.removal_order.size(); ++t) {
       result.removal_order.push_back(survivors[last.removal_order[t]]);
       result.removal_cost.push_back(last.removal_cost[t]);

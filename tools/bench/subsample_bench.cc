@@ -1,5 +1,6 @@
-// Throughput of MPU curvature and the prioritized subsampler on the bunny,
-// plus two measurement modes outside Google Benchmark:
+// Throughput of MPU curvature and the prioritized subsampler on the bunny
+// and on the generated adaptive blob (tools/common/adaptive_blob.h), plus
+// measurement modes outside Google Benchmark:
 //
 //   subsample_bench                  Google Benchmark cases (BM_*)
 //   subsample_bench --psnr-table     PSNR at 2k/5k/10k points: uniform random vs
@@ -10,6 +11,8 @@
 //                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
+//   subsample_bench --rate-table     removals per CPU second at the encoder's
+//                                    settings, 2k/5k/10%, bunny and blob
 //   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
 //                                    the cost bits on the bunny at several
 //                                    settings: equal before and after a
@@ -32,6 +35,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,6 +48,7 @@
 #include "csrbf/psnr.h"
 #include "csrbf/subsample.h"
 #include "csrbf/support_size.h"
+#include "tools/common/adaptive_blob.h"
 
 namespace csrbf {
 namespace {
@@ -64,6 +69,27 @@ const Model& Bunny() {
     }
     b.points = cloud->positions;
     b.normals = cloud->normals;
+    auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
+    if (!k.ok()) {
+      std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
+      return b;
+    }
+    b.kmax = MaxAbsCurvatures(*k);
+    b.ok = true;
+    return b;
+  }();
+  return m;
+}
+
+// The generated adaptively sampled blob (tools/common/adaptive_blob.h) at
+// about 62,000 points, the size of the adaptive model of issue 15, with its
+// MPU curvatures in normalized coordinates (as the encoder computes them).
+const Model& Adaptive() {
+  static Model m = [] {
+    Model b;
+    shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(62000);
+    b.points = std::move(blob.positions);
+    b.normals = std::move(blob.normals);
     auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
     if (!k.ok()) {
       std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
@@ -343,6 +369,31 @@ int OrderHash() {
   return 0;
 }
 
+// Removals per CPU second of the encoder's subsampling settings (automatic
+// alpha, min_density, meet_target) at 2k/5k/10% on the bunny and the
+// adaptive blob, with the kept count and alpha.
+int RateTable() {
+  for (const char* name : {"bunny", "adaptive"}) {
+    const Model& m = std::strcmp(name, "bunny") == 0 ? Bunny() : Adaptive();
+    if (!m.ok) return 1;
+    const uint32_t n = static_cast<uint32_t>(m.points.size());
+    for (uint32_t target : {2000u, 5000u, (n + 9) / 10}) {
+      SubsampleOptions o;
+      o.target_points = target;
+      o.meet_target = true;
+      const std::clock_t c0 = std::clock();
+      auto r = Subsample(m.points, m.kmax, o);
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+      if (!r.ok()) return 1;
+      std::printf("%-9s n %6u target %6u kept %6zu alpha %.3f median N %3u  %8.3f s CPU  "
+                  "%9.0f removals/s\n",
+                  name, n, target, r->kept.size(), r->alpha, r->median_initial_count, cpu,
+                  static_cast<double>(n - r->kept.size()) / cpu);
+    }
+  }
+  return 0;
+}
+
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -401,6 +452,53 @@ void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
 }
 BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
 
+// The generated adaptive blob (density 1..100, ~62,000 points), as the two
+// bunny cases above: alpha 1 to 10% (Arg: crowded_neighbours, 0 = the
+// paper's run without decrowding) and the encoder's settings.
+void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+  const Model& m = Adaptive();
+  if (!m.ok) {
+    state.SkipWithError("adaptive blob: curvature failed");
+    return;
+  }
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.min_density = false;
+  o.alpha = 1.0;
+  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
+  size_t removed = 0;
+  for (auto _ : state) {
+    auto r = Subsample(m.points, m.kmax, o);
+    removed = r->removal_order.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
+
+void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
+  const Model& m = Adaptive();
+  if (!m.ok) {
+    state.SkipWithError("adaptive blob: curvature failed");
+    return;
+  }
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.meet_target = true;
+  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
+  size_t removed = 0;
+  for (auto _ : state) {
+    auto r = Subsample(m.points, m.kmax, o);
+    removed = r->removal_order.size();
+    state.counters["alpha"] = r->alpha;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
+                                                   benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
+
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
   const Model& m = Bunny();
@@ -441,6 +539,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--psnr-table") == 0) return csrbf::PsnrTable();
   if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
   if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
+  if (argc >= 2 && std::strcmp(argv[1], "--rate-table") == 0) return csrbf::RateTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }

@@ -124,6 +124,29 @@ struct SubsampleOptions {
   // (at 10M points to 1%, ~9 GB of lists).
   // false: one level (grid enumeration when over budget).
   bool two_level = true;
+  // Decrowding, for inputs whose sampling density varies widely (an
+  // adaptive mesh): one removal visits every neighbour of the removed point,
+  // and the densest parts go first, so with a support sized for the typical
+  // spacing a 100:1 density range made removals ~20x slower than on a scan.
+  // When the neighbour lists of a run (a level, with two_level) would be
+  // crowded, i.e. the visit-weighted mean count sum N_i^2 / sum N_i over
+  // a fixed sample of 1,024 points exceeds this, the run is preceded by
+  // decrowding levels: eq. 9 at sigma / 2, sigma / 4, ... (down to the
+  // radius where the visit-weighted count, falling about 4x per halving,
+  // is at most 24), smallest first, each over the previous one's survivors
+  // and each until every remaining point has at most 4 neighbours at its
+  // radius; then the run at sigma over the survivors. Only crowded parts
+  // lose points to it (a point with at most 4 neighbours at sigma / 2,
+  // about 16 at sigma, is never removed by it), and every level's lists
+  // hold about a scan's count. The result differs from the paper's run
+  // there: on the generated adaptive blob (tools/common/adaptive_blob.h,
+  // 62,000 points) at 10,000 points the encoder's PSNR moved by -0.36 dB
+  // (BENCHMARKS.md, "Subsampling adaptive input"). Runs that are not
+  // crowded are unchanged bit for bit: on every shared model at 2k, 5k and
+  // 10k points with the encoder's settings the visit-weighted count is at
+  // most about 70 (tests/fit_curvature/subsample_crowding_test.cc). 0 = never
+  // decrowd (eq. 9 exactly as the paper, at any cost).
+  uint32_t crowded_neighbours = 128;
   // With automatic alpha (alpha = 0, sigma = 0), min_density and a target:
   // when the run stops at the minimal density above the target, widen alpha
   // by 1.05 * sqrt(kept / target) (the minimal-density count falls as

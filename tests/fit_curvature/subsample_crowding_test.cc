@@ -1,0 +1,121 @@
+// Decrowding (SubsampleOptions::crowded_neighbours): runs whose neighbour
+// lists are not crowded are the paper's run bit for bit, on every shared
+// model at the encoder's settings; the generated adaptive blob (density
+// 1..100) is crowded and is decrowded, and still meets its target with
+// every kept point an input point.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "csrbf/curvature.h"
+#include "csrbf/ply.h"
+#include "csrbf/subsample.h"
+#include "tools/common/adaptive_blob.h"
+
+namespace csrbf {
+namespace {
+
+struct Model {
+  std::vector<Vec3> points;
+  std::vector<double> kmax;
+};
+
+Model WithCurvature(std::vector<Vec3> points, const std::vector<Vec3>& normals) {
+  MpuOptions o;
+  o.threads = 2;
+  auto k = EstimateCurvatures(points, normals, o);
+  EXPECT_TRUE(k.ok()) << k.status().ToString();
+  Model m{std::move(points), {}};
+  if (k.ok()) m.kmax = MaxAbsCurvatures(*k);
+  return m;
+}
+
+// The encoder's subsampling settings (codec/encode/selection.cc).
+SubsampleOptions EncoderOptions(uint32_t target) {
+  SubsampleOptions o;
+  o.target_points = target;
+  o.min_density = true;
+  o.meet_target = true;
+  return o;
+}
+
+void ExpectSameRun(const SubsampleResult& a, const SubsampleResult& b, const std::string& what) {
+  EXPECT_EQ(a.kept, b.kept) << what;
+  EXPECT_EQ(a.removal_order, b.removal_order) << what;
+  ASSERT_EQ(a.removal_cost.size(), b.removal_cost.size()) << what;
+  for (size_t t = 0; t < a.removal_cost.size(); ++t) {
+    ASSERT_EQ(std::bit_cast<uint64_t>(a.removal_cost[t]), std::bit_cast<uint64_t>(b.removal_cost[t]))
+        << what << ", removal " << t;
+  }
+  EXPECT_EQ(a.second_level_begin, b.second_level_begin) << what;
+  EXPECT_EQ(a.alpha, b.alpha) << what;
+  EXPECT_EQ(a.median_initial_count, b.median_initial_count) << what;
+}
+
+// Every shared model at 2k / 5k / 10k points (those below its size) and at
+// 10%: the default (decrowding on) gives exactly the run without
+// decrowding.
+TEST(SubsampleCrowding, SharedModelsAreUnchangedBitForBit) {
+  int models = 0;
+  for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
+    auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/" + name + ".ply");
+    if (!cloud.ok() || cloud->normals.size() != cloud->positions.size()) continue;
+    ++models;
+    const Model m = WithCurvature(cloud->positions, cloud->normals);
+    ASSERT_EQ(m.kmax.size(), m.points.size()) << name;
+    const uint32_t n = static_cast<uint32_t>(m.points.size());
+    for (uint32_t target : {2000u, 5000u, 10000u, (n + 9) / 10}) {
+      if (target >= n) continue;
+      const SubsampleOptions on = EncoderOptions(target);
+      SubsampleOptions off = on;
+      off.crowded_neighbours = 0;
+      auto a = Subsample(m.points, m.kmax, on);
+      auto b = Subsample(m.points, m.kmax, off);
+      ASSERT_TRUE(a.ok() && b.ok()) << name;
+      ExpectSameRun(*a, *b, std::string(name) + " at " + std::to_string(target));
+    }
+  }
+  if (models == 0) GTEST_SKIP() << "no model in " << CSRBF_SHARED_DATA_DIR;
+}
+
+TEST(SubsampleCrowding, AdaptiveBlobIsDecrowdedAndMeetsItsTarget) {
+  shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(30000);
+  const Model m = WithCurvature(blob.positions, blob.normals);
+  ASSERT_EQ(m.kmax.size(), m.points.size());
+  const uint32_t n = static_cast<uint32_t>(m.points.size());
+  const uint32_t target = (n + 9) / 10;
+  auto fast = Subsample(m.points, m.kmax, EncoderOptions(target));
+  SubsampleOptions exact_options = EncoderOptions(target);
+  exact_options.crowded_neighbours = 0;
+  auto exact = Subsample(m.points, m.kmax, exact_options);
+  ASSERT_TRUE(fast.ok() && exact.ok());
+  // Decrowded: the removals before the run at sigma are the decrowding
+  // levels', and most removals are theirs (the dense half goes there).
+  EXPECT_GT(fast->second_level_begin, (n - target) / 3);
+  EXPECT_LT(fast->second_level_begin, fast->removal_order.size());
+  EXPECT_EQ(exact->second_level_begin, exact->removal_order.size());  // one level
+  EXPECT_NE(fast->kept, exact->kept);
+  // Still a partition of the input into kept and removed, at the target.
+  EXPECT_EQ(fast->kept.size(), target);
+  std::vector<uint32_t> all = fast->kept;
+  all.insert(all.end(), fast->removal_order.begin(), fast->removal_order.end());
+  std::sort(all.begin(), all.end());
+  ASSERT_EQ(all.size(), n);
+  for (uint32_t i = 0; i < n; ++i) ASSERT_EQ(all[i], i);
+  // Within each level costs fall (the decrowding levels and the run at
+  // sigma each restart from their own sums).
+  for (size_t t = fast->second_level_begin + 1; t < fast->removal_order.size(); ++t) {
+    ASSERT_LE(fast->removal_cost[t], fast->removal_cost[t - 1]) << t;
+  }
+  // Deterministic.
+  auto again = Subsample(m.points, m.kmax, EncoderOptions(target));
+  ASSERT_TRUE(again.ok());
+  ExpectSameRun(*fast, *again, "adaptive blob, twice");
+}
+
+}  // namespace
+}  // namespace csrbf
