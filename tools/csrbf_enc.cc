@@ -50,6 +50,11 @@ Subsampling and reconstruction:
                       median curvature (default 100: a weak curvature term,
                       2 to 3 dB better than the paper's epsilon = 1 per metre
                       on the bunny below 5k points)
+  --density-exponent E  kept density follows the input's sampling density
+                      to the power E (0 = the paper's cost of eq. 9: kept
+                      points spread evenly; 0.5 = denser where an adaptive
+                      mesh is denser). Default: both 0 and 0.5 are encoded
+                      and the file with the higher PSNR is kept
   --beta B            reconstruction support factor (default 1.5)
   --no-smooth         keep the kept points' input positions and normals
                       (default: while at most 30% of the input is kept, each
@@ -191,6 +196,8 @@ int Run(int argc, char** argv) {
       opt.smooth_centers = opt.smooth_normals = false;
     } else if (a == "--epsilon") {
       opt.epsilon_relative = args.Number(0, 1e12);
+    } else if (a == "--density-exponent") {
+      opt.density_exponent = args.Number(0, 4);
     } else if (a == "--kernel") {
       opt.kernel = ParseKernel(args, args.Value());
     } else if (a == "--pos-bits") {

@@ -266,7 +266,64 @@ Result<Bytes> Encode(std::span<const Vec3> positions, std::span<const Vec3> norm
                                : 0;
     CSRBF_ASSIGN_OR_RETURN(s, PrepareSelection(in.positions, in.normals, opt, &rep,
                                                SelectionSize(opt, n, target)));
+    if (opt.density_exponent < 0) {
+      // EncodeOptions::density_exponent, automatic: each candidate cost
+      // selected and encoded, the file with the higher PSNR (eq. 5, at the
+      // input points) kept; ties to the paper's cost.
+      const auto t_candidates = Clock::now();
+      std::optional<Bytes> best;
+      EncodeReport best_rep;
+      constexpr size_t kCandidates = std::size(kCandidateDensityExponents);
+      for (size_t c = 0; c < kCandidates; ++c) {
+        const double e = kCandidateDensityExponents[c];
+        EncodeOptions o = opt;
+        o.density_exponent = e;
+        o.measure_quality = true;
+        if (opt.progress) {
+          // The stages keep their order and each starts once: the earlier
+          // candidates' whole encodes and the last one's subsampling are
+          // reported as "subsampling", candidate c in the c-th share of its
+          // part of the bar; the last candidate's later stages as they come.
+          o.progress = [&opt, c](const char* stage, double f) {
+            const bool last = c + 1 == kCandidates;
+            if (last && f >= kProgressGeometry) {
+              opt.progress(stage, f);
+              return;
+            }
+            const double end = last ? kProgressGeometry : 1.0;
+            const double within =
+                std::clamp((f - kProgressSubsampling) / (end - kProgressSubsampling), 0.0, 1.0);
+            opt.progress("subsampling", kProgressSubsampling +
+                                            (kProgressGeometry - kProgressSubsampling) *
+                                                (double(c) + within) / double(kCandidates));
+          };
+        }
+        EncodeReport r = rep;
+        CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> k, SelectPoints(*s, o, default_count, &r));
+        CSRBF_ASSIGN_OR_RETURN(Bytes file,
+                               EncodeKept(in.positions, in.normals, k, o, &r, &*s, in.psnr_peak));
+        r.density_exponent = e;
+        if (!best || r.psnr_db > best_rep.psnr_db) {
+          best = std::move(file);
+          best_rep = r;
+        }
+      }
+      rep = best_rep;
+      rep.t_candidates = Since(t_candidates);
+      if (!opt.measure_quality) {
+        rep.psnr_db = rep.psnr_between_centers_db = 0;
+        rep.holes = 0;
+      }
+      if (default_count > 0 && rep.stop_reason == "target") rep.stop_reason = "default";
+      rep.input_points = uint32_t(positions.size());
+      MeasureExactQuality(*best, in, positions.size(), opt, &rep);
+      rep.t_total = Since(t_start);
+      if (opt.progress) opt.progress("done", 1.0);
+      if (report_out) *report_out = rep;
+      return std::move(*best);
+    }
     CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, default_count, &rep));
+    rep.density_exponent = opt.density_exponent;
     if (default_count > 0 && rep.stop_reason == "target") rep.stop_reason = "default";
   } else {
     // Every point kept: nothing to gain from smoothing (the input is the data).

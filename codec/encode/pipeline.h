@@ -79,6 +79,10 @@ struct Selection {
   size_t input_size = 0;  // the input's size (with a subset)
 };
 
+// EncodeOptions::density_exponent, automatic: the candidates, the paper's
+// cost first (it wins ties).
+inline constexpr double kCandidateDensityExponents[] = {0.0, 0.5};
+
 // EncodeOptions::selection_points, automatic: at least this many points...
 inline constexpr uint64_t kSelectionMinPoints = 200000;
 // ... and this many times the count asked for.

@@ -101,6 +101,9 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
   SubsampleOptions so;
   so.alpha = opt.alpha;  // 0: the subsampler picks alpha from the target
   if (opt.epsilon_relative >= 0) so.epsilon_relative = opt.epsilon_relative;
+  // Automatic (< 0) is Encode's choice between candidates; here, and in
+  // EncodeToTarget's probes, it is the paper's cost.
+  so.density_exponent = opt.density_exponent > 0 ? opt.density_exponent : 0;
   if (target_points > 0) {
     so.target_points = target_points;
   } else {

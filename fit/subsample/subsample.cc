@@ -23,6 +23,7 @@
 
 #include "csrbf/header.h"
 #include "csrbf/support_size.h"
+#include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/wendland_c2.h"
 #include "fit/subsample/winner_tree.h"
@@ -67,6 +68,9 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
     return bad("epsilon_relative (or epsilon_absolute) must be finite and > 0");
   }
   if (!(o.target_ratio >= 0 && o.target_ratio <= 1)) return bad("target_ratio must be in [0, 1]");
+  if (!(o.density_exponent >= 0 && o.density_exponent <= 4)) {
+    return bad("density_exponent must be in [0, 4]");
+  }
   if (o.target_points != 0 && o.target_ratio != 0) {
     return bad("set at most one of target_points and target_ratio");
   }
@@ -379,6 +383,34 @@ std::vector<double> LevelAlphas(double alpha) {
 }
 
 
+// SubsampleOptions::density_exponent: the input's own sampling density at
+// each point, rho_i = 1 / d_i^2 with d_i the distance to its
+// kSupportSizeNeighbour-th nearest other point (area per point ~ d_i^2),
+// relative to the median, raised to 2 * exponent. Equalizing
+// N_i S_i / (K_i w_i) over the kept points (N_i S_i grows as the square of
+// the kept density) then keeps a density proportional to rho^exponent.
+std::vector<double> DensityWeights(std::span<const Vec3> points, double exponent) {
+  const size_t n = points.size();
+  std::vector<double> d2(n);
+  const KdTree tree(points);
+  constexpr size_t kK = kSupportSizeNeighbour + 1;  // the point itself is found too
+  uint32_t idx[kK];
+  double dist[kK];
+  for (size_t i = 0; i < n; ++i) {
+    const size_t found = tree.Knn(points[i], kK, idx, dist);
+    d2[i] = found > 0 ? dist[found - 1] : 0;
+  }
+  // Coincident groups (d = 0) and a flat median fall back to the median or 1.
+  double median = Median(d2);
+  if (!(median > 0)) median = 1;
+  std::vector<double> w(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double rel = d2[i] > 0 ? median / d2[i] : 1.0;  // rho_i / median rho
+    w[i] = std::pow(rel, 2 * exponent);
+  }
+  return w;
+}
+
 }  // namespace
 
 Result<SubsampleResult> Subsample(std::span<const Vec3> points,
@@ -405,6 +437,18 @@ Result<SubsampleResult> Subsample(std::span<const Vec3> points,
     epsilon = options.epsilon_relative * median;
     // A flat input (median 0): any positive constant gives the same order.
     if (!(epsilon > 0)) epsilon = 1.0;
+  }
+  // SubsampleOptions::density_exponent: K_i becomes K_i * w_i. RunCore
+  // adds epsilon to the curvature it is given, so it is given
+  // (epsilon + k_i) * w_i - epsilon.
+  std::vector<double> weighted_curvature;
+  if (options.density_exponent != 0) {
+    const std::vector<double> w = DensityWeights(points, options.density_exponent);
+    weighted_curvature.resize(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      weighted_curvature[i] = (epsilon + max_abs_curvature[i]) * w[i] - epsilon;
+    }
+    max_abs_curvature = weighted_curvature;
   }
   const uint32_t alone = options.min_density ? 1 : 0;
   const double crowded = static_cast<double>(options.crowded_neighbours);

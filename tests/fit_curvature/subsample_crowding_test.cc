@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,8 +58,8 @@ void ExpectSameRun(const SubsampleResult& a, const SubsampleResult& b, const std
 }
 
 // Every shared model at 2k / 5k / 10k points (those below its size) and at
-// 10%: the default (decrowding on) gives exactly the run without
-// decrowding.
+// 10%, with the paper's cost and with the density-weighted cost: the
+// default (decrowding on) gives exactly the run without decrowding.
 TEST(SubsampleCrowding, SharedModelsAreUnchangedBitForBit) {
   int models = 0;
   for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
@@ -70,13 +71,18 @@ TEST(SubsampleCrowding, SharedModelsAreUnchangedBitForBit) {
     const uint32_t n = static_cast<uint32_t>(m.points.size());
     for (uint32_t target : {2000u, 5000u, 10000u, (n + 9) / 10}) {
       if (target >= n) continue;
-      const SubsampleOptions on = EncoderOptions(target);
-      SubsampleOptions off = on;
-      off.crowded_neighbours = 0;
-      auto a = Subsample(m.points, m.kmax, on);
-      auto b = Subsample(m.points, m.kmax, off);
-      ASSERT_TRUE(a.ok() && b.ok()) << name;
-      ExpectSameRun(*a, *b, std::string(name) + " at " + std::to_string(target));
+      for (double exponent : {0.0, 0.5}) {
+        SubsampleOptions on = EncoderOptions(target);
+        on.density_exponent = exponent;
+        SubsampleOptions off = on;
+        off.crowded_neighbours = 0;
+        auto a = Subsample(m.points, m.kmax, on);
+        auto b = Subsample(m.points, m.kmax, off);
+        ASSERT_TRUE(a.ok() && b.ok()) << name;
+        ExpectSameRun(*a, *b,
+                      std::string(name) + " at " + std::to_string(target) + ", exponent " +
+                          std::to_string(exponent));
+      }
     }
   }
   if (models == 0) GTEST_SKIP() << "no model in " << CSRBF_SHARED_DATA_DIR;
@@ -115,6 +121,19 @@ TEST(SubsampleCrowding, AdaptiveBlobIsDecrowdedAndMeetsItsTarget) {
   auto again = Subsample(m.points, m.kmax, EncoderOptions(target));
   ASSERT_TRUE(again.ok());
   ExpectSameRun(*fast, *again, "adaptive blob, twice");
+}
+
+TEST(SubsampleCrowding, RejectsABadDensityExponent) {
+  const shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(200);
+  const std::vector<double> k(blob.positions.size(), 1.0);
+  for (double e : {-0.5, 4.5, std::numeric_limits<double>::quiet_NaN()}) {
+    SubsampleOptions o;
+    o.target_points = 50;
+    o.density_exponent = e;
+    auto r = Subsample(blob.positions, k, o);
+    ASSERT_FALSE(r.ok()) << e;
+    EXPECT_EQ(r.status().code(), ErrorCode::kInvalidArgument);
+  }
 }
 
 }  // namespace

@@ -13,6 +13,10 @@
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
 //   subsample_bench --rate-table     removals per CPU second at the encoder's
 //                                    settings, 2k/5k/10%, bunny and blob
+//   subsample_bench --density-table  ours (env EXPONENTS: density_exponent
+//                                    list) against random subsets, exact
+//                                    forward and Taubin PSNR, bytes, on every
+//                                    shared model and the blob (env MODELS)
 //   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
 //                                    the cost bits on the bunny at several
 //                                    settings: equal before and after a
@@ -30,6 +34,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -40,7 +45,11 @@
 #include <string>
 #include <vector>
 
+#include "codec/encode/pipeline.h"
 #include "csrbf/csrbf_fit.h"
+#include "csrbf/decoder.h"
+#include "csrbf/encoder.h"
+#include "csrbf/exact_error.h"
 #include "csrbf/curvature.h"
 #include "csrbf/implicit.h"
 #include "csrbf/offsurface.h"
@@ -394,6 +403,158 @@ int RateTable() {
   return 0;
 }
 
+// Item 4 of issue 15: our subsampling against a uniform random subset of the
+// same size, every subset encoded by the encoder's own EncodeKept with the
+// library defaults (C2, beta 1.5, V12 N8), on every model of ../shared/data
+// and the generated adaptive blob, at 2k / 5k / 10k points (those below 80%
+// of the model). Ours: the encoder's selection (automatic alpha,
+// min_density, meet_target, kept points smoothed onto the MPU surface) at
+// each density_exponent of env EXPONENTS (comma list; default 0,0.5), and
+// Encode itself with the paper's cost and with the automatic choice (the
+// default; sel_s its subsampling wall time, then its CPU seconds without
+// the exact measurement, which is wall time: exact only on one thread);
+// random: UniformSubset, unsmoothed as in csrbf-bench's Figure 4, and
+// smoothed like ours. Figures: the exact forward RMS PSNR (exact_error.h),
+// the paper's Taubin PSNR (eq. 5), file
+// bytes, selection CPU seconds. The exact figure is measured on at most
+// 30,000 input points (ExactErrorOptions::max_forward_points) with a mesh
+// at resolution 128 (the fallback search only). Env MODELS: comma list of model names to
+// restrict to (file stems, "adaptive").
+int DensityTable() {
+  std::vector<double> exponents = {0, 0.5};
+  if (const char* e = std::getenv("EXPONENTS")) {
+    exponents.clear();
+    for (const char* p = e; *p;) {
+      char* end;
+      exponents.push_back(std::strtod(p, &end));
+      p = *end ? end + 1 : end;
+    }
+  }
+  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
+  auto wanted = [&](const std::string& name) {
+    if (only.empty()) return true;
+    return ("," + only + ",").find("," + name + ",") != std::string::npos;
+  };
+  struct Input {
+    std::string name;
+    std::vector<Vec3> positions, normals;
+    std::vector<std::array<uint32_t, 3>> triangles;
+  };
+  std::vector<Input> inputs;
+  for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
+    if (!wanted(name)) continue;
+    PlyReadOptions ro;
+    ro.keep_triangles = true;
+    auto c = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/" + name + ".ply", ro);
+    if (!c.ok() || c->normals.size() != c->positions.size()) {
+      std::fprintf(stderr, "%s: not readable, skipped\n", name);
+      continue;
+    }
+    inputs.push_back({name, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
+  }
+  if (wanted("adaptive")) {
+    shapes::AdaptiveBlob b = shapes::MakeAdaptiveBlob(62000);
+    inputs.push_back({"adaptive", std::move(b.positions), std::move(b.normals), {}});
+  }
+  std::printf("%-10s %6s %-16s %8s %8s %8s %7s %6s\n", "model", "count", "method", "fwd_rms",
+              "taubin", "bytes", "points", "sel_s");
+  for (const Input& in : inputs) {
+    const double peak = BoundingBoxDiagonal(in.positions);
+    EncodeOptions base;
+    EncodeReport prep_rep;
+    auto sel = encode_internal::PrepareSelection(in.positions, in.normals, base, &prep_rep);
+    if (!sel.ok()) {
+      std::printf("%s: %s\n", in.name.c_str(), sel.status().ToString().c_str());
+      continue;
+    }
+    auto row = [&](uint32_t count, const std::string& method, std::span<const uint32_t> kept,
+                   const EncodeOptions& o, const encode_internal::Selection* s, double sel_s) {
+      EncodeReport rep;
+      auto file = encode_internal::EncodeKept(in.positions, in.normals, kept, o, &rep, s, peak);
+      if (!file.ok()) {
+        std::printf("%-10s %6u %-16s failed: %s\n", in.name.c_str(), count, method.c_str(),
+                    file.status().ToString().c_str());
+        return;
+      }
+      double fwd = NAN;
+      auto decoded = DecodeFile(*file);
+      if (decoded.ok()) {
+        auto f = decoded->MakeImplicit();
+        if (f.ok()) {
+          ExactErrorOptions eo;
+          eo.peak = peak;
+          // Forward only is reported: a coarser mesh (its only use there is
+          // the global fallback search, each point still ends on f = 0 by
+          // projection), few reverse samples, at most 30,000 points.
+          eo.mesh_resolution = 128;
+          eo.reverse_samples = 1000;
+          eo.max_forward_points = 30000;
+          eo.threads = 1;
+          auto ex = MeasureExactError(*f, decoded->positions,
+                                      {in.positions, in.normals, in.triangles}, eo);
+          if (ex.ok()) fwd = ex->forward.rms_psnr_db;
+        }
+      }
+      std::printf("%-10s %6u %-16s %8.2f %8.2f %8llu %7u %6.3f\n", in.name.c_str(), count,
+                  method.c_str(), fwd, rep.psnr_db, static_cast<unsigned long long>(rep.file_bytes),
+                  rep.points, sel_s);
+      std::fflush(stdout);
+    };
+    const uint32_t n = static_cast<uint32_t>(in.positions.size());
+    for (uint32_t count : {2000u, 5000u, 10000u}) {
+      if (count > 0.8 * n) continue;
+      for (double e : exponents) {
+        EncodeOptions o;
+        o.density_exponent = e;
+        EncodeReport rep;
+        const std::clock_t c0 = std::clock();
+        auto kept = encode_internal::SelectPoints(*sel, o, count, &rep);
+        const double sel_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (!kept.ok()) {
+          std::printf("%s: %s\n", in.name.c_str(), kept.status().ToString().c_str());
+          continue;
+        }
+        char method[32];
+        std::snprintf(method, sizeof method, "ours e=%.2g", e);
+        row(count, method, *kept, o, &*sel, sel_s);
+      }
+      // What csrbf-enc --points count gives: Encode with the paper's cost
+      // (the former default) and with the automatic choice (the default).
+      for (double e : {0.0, -1.0}) {
+        EncodeOptions o;
+        o.target_points = count;
+        o.density_exponent = e;
+        o.measure_exact_error = true;
+        o.exact_error.mesh_resolution = 128;
+        o.exact_error.reverse_samples = 1000;
+        o.exact_error.max_forward_points = 30000;
+        EncodeReport rep;
+        const std::clock_t c0 = std::clock();
+        auto file = Encode(in.positions, in.normals, o, &rep);
+        // CPU seconds of the encode alone (the exact measurement left out).
+        const double cpu =
+            static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC - rep.t_exact;
+        if (!file.ok()) {
+          std::printf("%s: %s\n", in.name.c_str(), file.status().ToString().c_str());
+          continue;
+        }
+        char method[40];
+        std::snprintf(method, sizeof method, e < 0 ? "Encode auto(%.1f)" : "Encode paper", rep.density_exponent);
+        std::printf("%-10s %6u %-16s %8.2f %8.2f %8llu %7u %6.3f  encode %.2f s CPU\n",
+                    in.name.c_str(), count, method,
+                    rep.exact_measured ? rep.exact.forward.rms_psnr_db : NAN, rep.psnr_db,
+                    static_cast<unsigned long long>(rep.file_bytes), rep.points, rep.t_subsample,
+                    cpu);
+        std::fflush(stdout);
+      }
+      const std::vector<uint32_t> random = encode_internal::UniformSubset(n, count);
+      row(count, "random", random, base, nullptr, 0);
+      row(count, "random smoothed", random, base, &*sel, 0);
+    }
+  }
+  return 0;
+}
+
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -540,6 +701,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
   if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
   if (argc >= 2 && std::strcmp(argv[1], "--rate-table") == 0) return csrbf::RateTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--density-table") == 0) return csrbf::DensityTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }

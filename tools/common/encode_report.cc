@@ -30,6 +30,7 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("stop_reason", r.stop_reason);
   j.Field("sigma", r.sigma);
   j.Field("sigma_subsample", r.sigma_subsample);
+  if (r.density_exponent >= 0) j.Field("density_exponent", r.density_exponent);
   j.Field("delta", r.delta);
   j.Field("halved_offsurface_points", r.halved_offsurface);
   j.Field("position_bits", opt.position_bits);
@@ -71,6 +72,7 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   j.Field("coefficients", r.t_coefficients);
   j.Field("quality", r.t_quality);
   if (opt.measure_exact_error) j.Field("exact", r.t_exact);
+  if (r.t_candidates > 0) j.Field("subsampling_candidates", r.t_candidates);
   j.Field("total", r.t_total);
   j.EndObject();
   return j.Finish();

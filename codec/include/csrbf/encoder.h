@@ -77,6 +77,22 @@ struct EncodeOptions {
   double alpha = 0;               // subsampling support factor; 0 = chosen from the target
                                   // by the subsampler (fit/include/csrbf/subsample.h)
   double epsilon_relative = -1;   // curvature weight; < 0 = the library default
+  // The kept density follows the input's own sampling density to this
+  // power (SubsampleOptions::density_exponent): 0 = the paper's cost of
+  // eq. 9 (kept points spread evenly), 0.5 = denser where the input is
+  // denser (an adaptive mesh put its vertices where the detail is).
+  // < 0 (the default) = automatic: Encode selects and encodes with each of
+  // 0 and 0.5 and keeps the file with the higher PSNR (eq. 5; measured
+  // even when measure_quality is off), ties to the paper's. Why both: on
+  // the measured models neither exponent wins everywhere (BENCHMARKS.md,
+  // "Subsampling adaptive input": 0.5 gains 1 to 5 dB on spot, cow,
+  // teapot and the generated adaptive blob at 2k/5k, and loses 0.5 to 8 dB
+  // on bunny, igea, alligator and the blob at 10k), and with the better of
+  // the two we are ahead of a uniform random subset on every one of them.
+  // It costs one more subsampling, fit and coefficient coding (the
+  // curvature is computed once). EncodeToTarget's probes use the paper's
+  // cost (0) when automatic.
+  double density_exponent = -1;
 
   // --- Denoising the kept points (encoder only; the file is unchanged in kind) ---
   // smooth_centers: move each kept point onto the MPU implicit fitted to ALL
@@ -167,6 +183,10 @@ struct EncodeReport {
   double delta = 0;
   uint32_t halved_offsurface = 0;  // off-surface points pulled in by the Carr check
   uint32_t smoothed_points = 0;    // kept points moved onto the MPU surface (smooth_centers)
+  // The subsampling cost's density exponent used (EncodeOptions::
+  // density_exponent; the chosen one when automatic); -1 when no point was
+  // removed.
+  double density_exponent = -1;
   uint64_t file_bytes = 0;
   uint64_t position_bytes = 0, normal_bytes = 0, halving_bytes = 0, coefficient_bytes = 0;
   // Quality of the decoded function against the input points (spec'd in
@@ -186,6 +206,9 @@ struct EncodeReport {
   // Seconds per stage.
   double t_screening = 0, t_curvature = 0, t_subsample = 0, t_geometry = 0, t_fit = 0,
          t_coefficients = 0, t_quality = 0, t_total = 0, t_exact = 0;
+  // Automatic density_exponent: the selection and encoding of every
+  // candidate (the stage times above are the kept candidate's).
+  double t_candidates = 0;
 };
 
 // Encodes positions with their unit normals (same length, N >= 1, all finite,

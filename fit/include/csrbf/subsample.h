@@ -147,6 +147,18 @@ struct SubsampleOptions {
   // most about 70 (tests/fit_curvature/subsample_crowding_test.cc). 0 = never
   // decrowd (eq. 9 exactly as the paper, at any cost).
   uint32_t crowded_neighbours = 128;
+  // The cost of eq. 9 divided by a weight from the input's own sampling
+  // density: c_i = N_i S_i / (K_i w_i), w_i = (rho_i / median rho)^(2 e),
+  // rho_i = 1 / d_i^2, d_i the distance from p_i to its 10th nearest other
+  // input point, e this exponent (w_i fixed, like K_i). The greedy equalizes
+  // c, and N_i S_i grows as the square of the kept density, so the kept
+  // density follows rho^e: 0 is the paper's cost (the kept points spread
+  // evenly whatever the input's density), 1 keeps the input's own density
+  // variation (as a random subset does, but evenly spread within it).
+  // Why: an adaptive mesh put its vertices where the detail is, and the
+  // quality figures (the paper's PSNR, the exact forward error) average
+  // over the input points, i.e. weight by the input's density.
+  double density_exponent = 0;
   // With automatic alpha (alpha = 0, sigma = 0), min_density and a target:
   // when the run stops at the minimal density above the target, widen alpha
   // by 1.05 * sqrt(kept / target) (the minimal-density count falls as
