@@ -111,6 +111,17 @@ const Model& Adaptive() {
   return m;
 }
 
+// A comma-separated list of numbers ("1,2.5,1e6").
+std::vector<double> ParseList(const char* s) {
+  std::vector<double> out;
+  for (const char* p = s; *p;) {
+    char* end;
+    out.push_back(std::strtod(p, &end));
+    p = *end ? end + 1 : end;
+  }
+  return out;
+}
+
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -200,16 +211,8 @@ int PsnrTable() {
   const char* alpha_env = std::getenv("ALPHA_LIST");
   std::vector<double> eps_list = {-1, 0.1, 0.3, 1, 3, 10, 1e6};  // -1: the paper's 1/m
   std::vector<double> alpha_list = {1.0, 1.5, 2.0, 2.5};
-  auto parse = [](const char* s, std::vector<double>* out) {
-    out->clear();
-    for (const char* p = s; *p;) {
-      char* end;
-      out->push_back(std::strtod(p, &end));
-      p = *end ? end + 1 : end;
-    }
-  };
-  if (eps_env) parse(eps_env, &eps_list);
-  if (alpha_env) parse(alpha_env, &alpha_list);
+  if (eps_env) eps_list = ParseList(eps_env);
+  if (alpha_env) alpha_list = ParseList(alpha_env);
   for (double eps : eps_list) {
     for (double alpha : alpha_list) {
       SubsampleOptions o;
@@ -415,21 +418,14 @@ int RateTable() {
 // the exact measurement, which is wall time: exact only on one thread);
 // random: UniformSubset, unsmoothed as in csrbf-bench's Figure 4, and
 // smoothed like ours. Figures: the exact forward RMS PSNR (exact_error.h),
-// the paper's Taubin PSNR (eq. 5), file
-// bytes, selection CPU seconds. The exact figure is measured on at most
-// 30,000 input points (ExactErrorOptions::max_forward_points) with a mesh
-// at resolution 128 (the fallback search only). Env MODELS: comma list of model names to
+// the paper's Taubin PSNR (eq. 5), file bytes, selection CPU seconds. The
+// exact figure is measured on at most 30,000 input points
+// (ExactErrorOptions::max_forward_points) with a mesh at resolution 128
+// (the fallback search only). Env MODELS: comma list of model names to
 // restrict to (file stems, "adaptive").
 int DensityTable() {
   std::vector<double> exponents = {0, 0.5};
-  if (const char* e = std::getenv("EXPONENTS")) {
-    exponents.clear();
-    for (const char* p = e; *p;) {
-      char* end;
-      exponents.push_back(std::strtod(p, &end));
-      p = *end ? end + 1 : end;
-    }
-  }
+  if (const char* e = std::getenv("EXPONENTS")) exponents = ParseList(e);
   const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
   auto wanted = [&](const std::string& name) {
     if (only.empty()) return true;
@@ -570,37 +566,14 @@ void BM_CurvatureBunny(benchmark::State& state) {
 }
 BENCHMARK(BM_CurvatureBunny)->Unit(benchmark::kMillisecond);
 
-void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
-  const Model& m = Bunny();
+// Subsample(m, o) once per iteration; counters: removals per CPU second
+// (of the result's removal order; automatic alpha's probe run is timed but
+// not counted) and the alpha used.
+void TimeSubsample(benchmark::State& state, const Model& m, const SubsampleOptions& o) {
   if (!m.ok) {
-    state.SkipWithError("bunny.ply not readable");
+    state.SkipWithError("model not available (bunny.ply unreadable or curvature failed)");
     return;
   }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
-  o.min_density = false;
-  o.alpha = static_cast<double>(state.range(0)) / 10.0;
-  size_t removed = 0;
-  for (auto _ : state) {
-    auto r = Subsample(m.points, m.kmax, o);
-    removed = r->removal_order.size();
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
-                                                   benchmark::Counter::kIsIterationInvariantRate);
-}
-BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
-
-// The encoder's settings: automatic alpha (probe run included), min_density.
-// Everything from points + curvatures in to removal order out is timed.
-void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
-  const Model& m = Bunny();
-  if (!m.ok) {
-    state.SkipWithError("bunny.ply not readable");
-    return;
-  }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
   size_t removed = 0;
   for (auto _ : state) {
     auto r = Subsample(m.points, m.kmax, o);
@@ -610,53 +583,51 @@ void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
   }
   state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
                                                    benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// A fixed alpha, to 10%, min_density off.
+SubsampleOptions FixedAlphaTenPercent(double alpha) {
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.min_density = false;
+  o.alpha = alpha;
+  return o;
+}
+
+// The encoder's settings: automatic alpha (probe run included),
+// min_density, meet_target. Everything from points + curvatures in to
+// removal order out is timed.
+SubsampleOptions EncoderTenPercent() {
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.meet_target = true;
+  return o;
+}
+
+void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
+  TimeSubsample(state, Bunny(), FixedAlphaTenPercent(static_cast<double>(state.range(0)) / 10.0));
+}
+BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
+
+void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
+  TimeSubsample(state, Bunny(), EncoderTenPercent());
 }
 BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
 
 // The generated adaptive blob (density 1..100, ~62,000 points), as the two
-// bunny cases above: alpha 1 to 10% (Arg: crowded_neighbours, 0 = the
-// paper's run without decrowding) and the encoder's settings.
+// bunny cases above at alpha 1; Arg: SubsampleOptions::crowded_neighbours
+// (0 = the paper's run without decrowding, 128 = the default).
 void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
-  const Model& m = Adaptive();
-  if (!m.ok) {
-    state.SkipWithError("adaptive blob: curvature failed");
-    return;
-  }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
-  o.min_density = false;
-  o.alpha = 1.0;
+  SubsampleOptions o = FixedAlphaTenPercent(1.0);
   o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
-  size_t removed = 0;
-  for (auto _ : state) {
-    auto r = Subsample(m.points, m.kmax, o);
-    removed = r->removal_order.size();
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
-                                                   benchmark::Counter::kIsIterationInvariantRate);
+  TimeSubsample(state, Adaptive(), o);
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
 void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
-  const Model& m = Adaptive();
-  if (!m.ok) {
-    state.SkipWithError("adaptive blob: curvature failed");
-    return;
-  }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
-  o.meet_target = true;
+  SubsampleOptions o = EncoderTenPercent();
   o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
-  size_t removed = 0;
-  for (auto _ : state) {
-    auto r = Subsample(m.points, m.kmax, o);
-    removed = r->removal_order.size();
-    state.counters["alpha"] = r->alpha;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
-                                                   benchmark::Counter::kIsIterationInvariantRate);
+  TimeSubsample(state, Adaptive(), o);
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
