@@ -44,7 +44,10 @@
 // the neighbour search included, repeated calls on a shared machine; about
 // 40-46 ms for a first call, whose fresh pages the kernel must fault in);
 // automatic alpha about 2.5x that (its probe run included). BENCHMARKS.md,
-// Timings.
+// Timings. On adaptively sampled input (density varying 100:1) removals
+// visit hundreds of neighbours; decrowding (crowded_neighbours) keeps the
+// rate near the bunny's (BENCHMARKS.md, "Subsampling adaptive input").
+// density_exponent > 0 adds a 10-nearest-neighbour search of the input.
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
@@ -127,7 +130,9 @@ struct SubsampleOptions {
   // Decrowding, for inputs whose sampling density varies widely (an
   // adaptive mesh): one removal visits every neighbour of the removed point,
   // and the densest parts go first, so with a support sized for the typical
-  // spacing a 100:1 density range made removals ~20x slower than on a scan.
+  // spacing a 100:1 density range made removals 4 to 8x slower than on the
+  // bunny (the generated blob of BENCHMARKS.md, at alpha 1 and at the
+  // encoder's settings).
   // When the neighbour lists of a run (a level, with two_level) would be
   // crowded, i.e. the visit-weighted mean count sum N_i^2 / sum N_i over
   // a fixed sample of 1,024 points exceeds this, the run is preceded by
@@ -140,12 +145,15 @@ struct SubsampleOptions {
   // about 16 at sigma, is never removed by it), and every level's lists
   // hold about a scan's count. The result differs from the paper's run
   // there: on the generated adaptive blob (tools/common/adaptive_blob.h,
-  // 62,000 points) at 10,000 points the encoder's PSNR moved by -0.36 dB
-  // (BENCHMARKS.md, "Subsampling adaptive input"). Runs that are not
-  // crowded are unchanged bit for bit: on every shared model at 2k, 5k and
-  // 10k points with the encoder's settings the visit-weighted count is at
-  // most about 70 (tests/fit_curvature/subsample_crowding_test.cc). 0 = never
-  // decrowd (eq. 9 exactly as the paper, at any cost).
+  // 62,000 points) the encoder's PSNR moved by +0.17, -0.03 and -0.36 dB at
+  // 2k, 5k and 10k points with the paper's cost (BENCHMARKS.md,
+  // "Subsampling adaptive input"). Runs that are not crowded are unchanged
+  // bit for bit: every shared model at 2k, 5k, 10k points and 10% with the
+  // encoder's settings stays below the threshold
+  // (tests/fit_curvature/subsample_crowding_test.cc); explicit alphas of 2
+  // and more on the small, unevenly meshed models (cow, spot, teapot: 150
+  // to 250 at alpha 2) are decrowded. 0 = never decrowd (eq. 9 exactly as
+  // the paper, at any cost).
   uint32_t crowded_neighbours = 128;
   // The cost of eq. 9 divided by a weight from the input's own sampling
   // density: c_i = N_i S_i / (K_i w_i), w_i = (rho_i / median rho)^(2 e),
@@ -183,7 +191,8 @@ struct SubsampleResult {
   std::vector<double> removal_cost;     // c of each removal; non-increasing
                                         // within each level
   // removal_order[second_level_begin..] were removed at sigma over the
-  // previous level's survivors (SubsampleOptions::two_level);
+  // previous level's survivors (SubsampleOptions::two_level, or the
+  // decrowding levels of crowded_neighbours, which come first);
   // removal_order.size() when the run had one level.
   size_t second_level_begin = 0;
   StopReason stop_reason = StopReason::kTargetReached;
