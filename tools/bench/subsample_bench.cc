@@ -68,45 +68,39 @@ struct Model {
   bool ok = false;
 };
 
+// The points with their MPU curvatures (ok = false when that failed).
+Model WithCurvatures(std::vector<Vec3> points, std::vector<Vec3> normals) {
+  Model b;
+  b.points = std::move(points);
+  b.normals = std::move(normals);
+  auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
+  if (!k.ok()) {
+    std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
+    return b;
+  }
+  b.kmax = MaxAbsCurvatures(*k);
+  b.ok = true;
+  return b;
+}
+
 const Model& Bunny() {
   static Model m = [] {
-    Model b;
     auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply");
     if (!cloud.ok()) {
       std::fprintf(stderr, "bunny: %s\n", cloud.status().ToString().c_str());
-      return b;
+      return Model{};
     }
-    b.points = cloud->positions;
-    b.normals = cloud->normals;
-    auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
-    if (!k.ok()) {
-      std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
-      return b;
-    }
-    b.kmax = MaxAbsCurvatures(*k);
-    b.ok = true;
-    return b;
+    return WithCurvatures(std::move(cloud->positions), std::move(cloud->normals));
   }();
   return m;
 }
 
 // The generated adaptively sampled blob (tools/common/adaptive_blob.h) at
-// about 62,000 points, the size of the adaptive model of issue 15, with its
-// MPU curvatures in normalized coordinates (as the encoder computes them).
+// about 62,000 points, the size of the adaptive model of issue 15.
 const Model& Adaptive() {
   static Model m = [] {
-    Model b;
     shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(62000);
-    b.points = std::move(blob.positions);
-    b.normals = std::move(blob.normals);
-    auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
-    if (!k.ok()) {
-      std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
-      return b;
-    }
-    b.kmax = MaxAbsCurvatures(*k);
-    b.ok = true;
-    return b;
+    return WithCurvatures(std::move(blob.positions), std::move(blob.normals));
   }();
   return m;
 }
@@ -414,8 +408,8 @@ int RateTable() {
 // min_density, meet_target, kept points smoothed onto the MPU surface) at
 // each density_exponent of env EXPONENTS (comma list; default 0,0.5), and
 // Encode itself with the paper's cost and with the automatic choice (the
-// default; sel_s its subsampling wall time, then its CPU seconds without
-// the exact measurement, which is wall time: exact only on one thread);
+// default; sel_s its subsampling wall time, then the CPU seconds of an
+// Encode without the exact measurement);
 // random: UniformSubset, unsmoothed as in csrbf-bench's Figure 4, and
 // smoothed like ours. Figures: the exact forward RMS PSNR (exact_error.h),
 // the paper's Taubin PSNR (eq. 5), file bytes, selection CPU seconds. The
@@ -520,16 +514,19 @@ int DensityTable() {
         EncodeOptions o;
         o.target_points = count;
         o.density_exponent = e;
-        o.measure_exact_error = true;
         o.exact_error.mesh_resolution = 128;
         o.exact_error.reverse_samples = 1000;
         o.exact_error.max_forward_points = 30000;
-        EncodeReport rep;
+        // CPU seconds of the encode alone: a run without the exact
+        // measurement (the same file).
+        o.measure_exact_error = false;
         const std::clock_t c0 = std::clock();
+        auto timed = Encode(in.positions, in.normals, o, nullptr);
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (!timed.ok()) continue;
+        o.measure_exact_error = true;
+        EncodeReport rep;
         auto file = Encode(in.positions, in.normals, o, &rep);
-        // CPU seconds of the encode alone (the exact measurement left out).
-        const double cpu =
-            static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC - rep.t_exact;
         if (!file.ok()) {
           std::printf("%s: %s\n", in.name.c_str(), file.status().ToString().c_str());
           continue;
