@@ -40,6 +40,8 @@ class EncodeReport:
     @property
     def selection_points(self) -> int: ...
     @property
+    def density_exponent(self) -> float: ...
+    @property
     def kept_points(self) -> int: ...
     @property
     def merged_points(self) -> int: ...
@@ -168,6 +170,7 @@ def encode(
     target_size: Optional[int] = None,
     alpha: Optional[float] = None,
     epsilon: Optional[float] = None,
+    density_exponent: Optional[float] = None,
     beta: Optional[float] = None,
     smooth: bool = True,
     kernel: Optional[Literal["c0", "c2", "c4", "c6"]] = None,
@@ -197,6 +200,7 @@ def encode(
     target_size: Optional[int] = None,
     alpha: Optional[float] = None,
     epsilon: Optional[float] = None,
+    density_exponent: Optional[float] = None,
     beta: Optional[float] = None,
     smooth: bool = True,
     kernel: Optional[Literal["c0", "c2", "c4", "c6"]] = None,

@@ -59,8 +59,8 @@ struct Targets {
 py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> points_kept,
                   std::optional<double> ratio, bool min_density, std::optional<double> target_psnr,
                   std::optional<int64_t> target_size, std::optional<double> alpha,
-                  std::optional<double> epsilon, std::optional<double> beta, bool smooth,
-                  std::optional<std::string> kernel, std::optional<int> position_bits,
+                  std::optional<double> epsilon, std::optional<double> density_exponent,
+                  std::optional<double> beta, bool smooth, std::optional<std::string> kernel, std::optional<int> position_bits,
                   std::optional<int> normal_bits, std::optional<std::string> scheme,
                   std::optional<std::string> coefficients, std::optional<int> coefficient_bits,
                   std::optional<int> ppm_order, std::optional<int> prediction_iterations,
@@ -93,6 +93,11 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
   if (epsilon) {
     Require(std::isfinite(*epsilon) && *epsilon >= 0, "epsilon must be finite and >= 0");
     opt.epsilon_relative = *epsilon;
+  }
+  if (density_exponent) {
+    Require(std::isfinite(*density_exponent) && *density_exponent >= 0 && *density_exponent <= 4,
+            "density_exponent must be in [0, 4]");
+    opt.density_exponent = *density_exponent;
   }
   if (beta) opt.beta = *beta;
   opt.smooth_centers = opt.smooth_normals = smooth;
@@ -195,6 +200,9 @@ void RegisterEncode(py::module_& m) {
                              "... and the encoder flipped them")
       .def_property_readonly("selection_points", Field(&EncodeReport::selection_points),
                              "input points the curvature and subsampling saw (0: none ran)")
+      .def_property_readonly("density_exponent", Field(&EncodeReport::density_exponent),
+                             "the subsampling's density exponent (the chosen one when "
+                             "automatic); -1 when no subsampling ran")
       .def_property_readonly("kept_points", Field(&EncodeReport::kept_points),
                              "points kept by the subsampling")
       .def_property_readonly("merged_points", Field(&EncodeReport::merged_points),
@@ -239,6 +247,7 @@ void RegisterEncode(py::module_& m) {
             d["geometry"] = e.t_geometry, d["fit"] = e.t_fit;
             d["coefficients"] = e.t_coefficients, d["quality"] = e.t_quality;
             d["total"] = e.t_total;
+            if (e.t_candidates > 0) d["subsampling_candidates"] = e.t_candidates;
             return d;
           }, "seconds per stage: screening, curvature, subsample, geometry, fit, coefficients, quality, total")
       .def_property_readonly("choice", [](const EncodeResult& r) { return r.choice; },
@@ -257,7 +266,8 @@ void RegisterEncode(py::module_& m) {
         py::arg("points_kept") = py::none(), py::arg("ratio") = py::none(),
         py::arg("min_density") = false, py::arg("target_psnr") = py::none(),
         py::arg("target_size") = py::none(), py::arg("alpha") = py::none(),
-        py::arg("epsilon") = py::none(), py::arg("beta") = py::none(), py::arg("smooth") = true,
+        py::arg("epsilon") = py::none(),
+        py::arg("density_exponent") = py::none(), py::arg("beta") = py::none(), py::arg("smooth") = true,
         py::arg("kernel") = py::none(), py::arg("position_bits") = py::none(),
         py::arg("normal_bits") = py::none(), py::arg("scheme") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("coefficient_bits") = py::none(),
@@ -280,6 +290,9 @@ The options are csrbf-enc's, with its defaults when left at None:
               With none of the five, min(n, 50,000) points are kept.
   alpha       subsampling support factor (default: chosen from the target)
   epsilon     curvature weight as a multiple of the median curvature (100)
+  density_exponent  kept density follows the input's sampling density to
+              this power: 0 = the paper's cost, 0.5 = denser where the input
+              is (default: both encoded, the higher PSNR kept; --density-exponent)
   beta        reconstruction support factor (1.5)
   smooth      move kept points onto the MPU surface (True; --no-smooth)
   kernel      'c0' | 'c2' | 'c4' | 'c6' (c2)

@@ -30,6 +30,8 @@ OPTION_SETS = [
     (["--min-density"], dict(min_density=True)),
     (["--target-psnr", "58"], dict(target_psnr=58.0)),
     (["--target-size", "2500", "--pos-bits", "11"], dict(target_size=2500, position_bits=11)),
+    (["--points", "600", "--density-exponent", "0"], dict(points_kept=600, density_exponent=0)),
+    (["--points", "600", "--density-exponent", "0.5"], dict(points_kept=600, density_exponent=0.5)),
     ([], dict()),
 ]
 

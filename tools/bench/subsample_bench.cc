@@ -1,6 +1,5 @@
 // Throughput of MPU curvature and the prioritized subsampler on the bunny
-// and on the generated shape whose vertex density varies 100:1
-// (builtin:adaptive, where neighbour lists grow in the dense regions), plus
+// and on the generated adaptive blob (tools/common/adaptive_blob.h), plus
 // measurement modes outside Google Benchmark:
 //
 //   subsample_bench                  Google Benchmark cases (BM_*)
@@ -12,6 +11,12 @@
 //                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
+//   subsample_bench --rate-table     removals per CPU second at the encoder's
+//                                    settings, 2k/5k/10%, bunny and blob
+//   subsample_bench --density-table  ours (env EXPONENTS: density_exponent
+//                                    list) against random subsets, exact
+//                                    forward and Taubin PSNR, bytes, on every
+//                                    shared model and the blob (env MODELS)
 //   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
 //                                    the cost bits on the bunny at several
 //                                    settings: equal before and after a
@@ -29,16 +34,22 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "codec/encode/pipeline.h"
 #include "csrbf/csrbf_fit.h"
+#include "csrbf/decoder.h"
+#include "csrbf/encoder.h"
+#include "csrbf/exact_error.h"
 #include "csrbf/curvature.h"
 #include "csrbf/implicit.h"
 #include "csrbf/normalize.h"
@@ -47,7 +58,7 @@
 #include "csrbf/psnr.h"
 #include "csrbf/subsample.h"
 #include "csrbf/support_size.h"
-#include "tools/common/builtin_shapes.h"
+#include "tools/common/adaptive_blob.h"
 
 namespace csrbf {
 namespace {
@@ -58,44 +69,52 @@ struct Model {
   bool ok = false;
 };
 
+// The points with their MPU curvatures (ok = false when that failed).
+Model WithCurvatures(std::vector<Vec3> points, std::vector<Vec3> normals) {
+  Model b;
+  b.points = std::move(points);
+  b.normals = std::move(normals);
+  auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
+  if (!k.ok()) {
+    std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
+    return b;
+  }
+  b.kmax = MaxAbsCurvatures(*k);
+  b.ok = true;
+  return b;
+}
+
 const Model& Bunny() {
   static Model m = [] {
-    Model b;
     auto cloud = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/bunny.ply");
     if (!cloud.ok()) {
       std::fprintf(stderr, "bunny: %s\n", cloud.status().ToString().c_str());
-      return b;
+      return Model{};
     }
-    b.points = cloud->positions;
-    b.normals = cloud->normals;
-    auto k = EstimateCurvatures(b.points, b.normals, MpuOptions{});
-    if (!k.ok()) {
-      std::fprintf(stderr, "curvature: %s\n", k.status().ToString().c_str());
-      return b;
-    }
-    b.kmax = MaxAbsCurvatures(*k);
-    b.ok = true;
-    return b;
+    return WithCurvatures(std::move(cloud->positions), std::move(cloud->normals));
   }();
   return m;
 }
 
-// builtin:adaptive (40,000 vertices), normalized to a bounding-box diagonal
-// of 1 as the encoder subsamples it.
+// The generated adaptively sampled blob (tools/common/adaptive_blob.h) at
+// about 62,000 points, the size of the adaptive model of issue 15.
 const Model& Adaptive() {
   static Model m = [] {
-    Model a;
-    auto shape = tools::GenerateShape("adaptive");
-    if (!shape.ok()) return a;
-    a.points = ApplyNormalization(ComputeNormalization(shape->positions), shape->positions);
-    a.normals = shape->normals;
-    auto k = EstimateCurvatures(a.points, a.normals, MpuOptions{});
-    if (!k.ok()) return a;
-    a.kmax = MaxAbsCurvatures(*k);
-    a.ok = true;
-    return a;
+    shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(62000);
+    return WithCurvatures(std::move(blob.positions), std::move(blob.normals));
   }();
   return m;
+}
+
+// A comma-separated list of numbers ("1,2.5,1e6").
+std::vector<double> ParseList(const char* s) {
+  std::vector<double> out;
+  for (const char* p = s; *p;) {
+    char* end;
+    out.push_back(std::strtod(p, &end));
+    p = *end ? end + 1 : end;
+  }
+  return out;
 }
 
 double Seconds(std::chrono::steady_clock::time_point t0) {
@@ -187,16 +206,8 @@ int PsnrTable() {
   const char* alpha_env = std::getenv("ALPHA_LIST");
   std::vector<double> eps_list = {-1, 0.1, 0.3, 1, 3, 10, 1e6};  // -1: the paper's 1/m
   std::vector<double> alpha_list = {1.0, 1.5, 2.0, 2.5};
-  auto parse = [](const char* s, std::vector<double>* out) {
-    out->clear();
-    for (const char* p = s; *p;) {
-      char* end;
-      out->push_back(std::strtod(p, &end));
-      p = *end ? end + 1 : end;
-    }
-  };
-  if (eps_env) parse(eps_env, &eps_list);
-  if (alpha_env) parse(alpha_env, &alpha_list);
+  if (eps_env) eps_list = ParseList(eps_env);
+  if (alpha_env) alpha_list = ParseList(alpha_env);
   for (double eps : eps_list) {
     for (double alpha : alpha_list) {
       SubsampleOptions o;
@@ -365,6 +376,179 @@ int OrderHash() {
   return 0;
 }
 
+// Removals per CPU second of the encoder's subsampling settings (automatic
+// alpha, min_density, meet_target) at 2k/5k/10% on the bunny and the
+// adaptive blob, with the kept count and alpha.
+int RateTable() {
+  for (const char* name : {"bunny", "adaptive"}) {
+    const Model& m = std::strcmp(name, "bunny") == 0 ? Bunny() : Adaptive();
+    if (!m.ok) return 1;
+    const uint32_t n = static_cast<uint32_t>(m.points.size());
+    for (uint32_t target : {2000u, 5000u, (n + 9) / 10}) {
+      SubsampleOptions o;
+      o.target_points = target;
+      o.meet_target = true;
+      const std::clock_t c0 = std::clock();
+      auto r = Subsample(m.points, m.kmax, o);
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+      if (!r.ok()) return 1;
+      std::printf("%-9s n %6u target %6u kept %6zu alpha %.3f median N %3u  %8.3f s CPU  "
+                  "%9.0f removals/s\n",
+                  name, n, target, r->kept.size(), r->alpha, r->median_initial_count, cpu,
+                  static_cast<double>(n - r->kept.size()) / cpu);
+    }
+  }
+  return 0;
+}
+
+// Item 4 of issue 15: our subsampling against a uniform random subset of the
+// same size, every subset encoded by the encoder's own EncodeKept with the
+// library defaults (C2, beta 1.5, V12 N8), on every model of ../shared/data
+// and the generated adaptive blob, at 2k / 5k / 10k points (those below 80%
+// of the model). Ours: the encoder's selection (automatic alpha,
+// min_density, meet_target, kept points smoothed onto the MPU surface) at
+// each density_exponent of env EXPONENTS (comma list; default 0,0.5), and
+// Encode itself with the paper's cost and with the automatic choice (the
+// default; sel_s its subsampling wall time, then the CPU seconds of an
+// Encode without the exact measurement);
+// random: UniformSubset, unsmoothed as in csrbf-bench's Figure 4, and
+// smoothed like ours. Figures: the exact forward RMS PSNR (exact_error.h),
+// the paper's Taubin PSNR (eq. 5), file bytes, selection CPU seconds. The
+// exact figure is measured on at most 30,000 input points
+// (ExactErrorOptions::max_forward_points) with a mesh at resolution 128
+// (the fallback search only). Env MODELS: comma list of model names to
+// restrict to (file stems, "adaptive").
+int DensityTable() {
+  std::vector<double> exponents = {0, 0.5};
+  if (const char* e = std::getenv("EXPONENTS")) exponents = ParseList(e);
+  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
+  auto wanted = [&](const std::string& name) {
+    if (only.empty()) return true;
+    return ("," + only + ",").find("," + name + ",") != std::string::npos;
+  };
+  struct Input {
+    std::string name;
+    std::vector<Vec3> positions, normals;
+    std::vector<std::array<uint32_t, 3>> triangles;
+  };
+  std::vector<Input> inputs;
+  for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
+    if (!wanted(name)) continue;
+    PlyReadOptions ro;
+    ro.keep_triangles = true;
+    auto c = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/" + name + ".ply", ro);
+    if (!c.ok() || c->normals.size() != c->positions.size()) {
+      std::fprintf(stderr, "%s: not readable, skipped\n", name);
+      continue;
+    }
+    inputs.push_back({name, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
+  }
+  if (wanted("adaptive")) {
+    shapes::AdaptiveBlob b = shapes::MakeAdaptiveBlob(62000);
+    inputs.push_back({"adaptive", std::move(b.positions), std::move(b.normals), {}});
+  }
+  std::printf("%-10s %6s %-16s %8s %8s %8s %7s %6s\n", "model", "count", "method", "fwd_rms",
+              "taubin", "bytes", "points", "sel_s");
+  for (const Input& in : inputs) {
+    const double peak = BoundingBoxDiagonal(in.positions);
+    EncodeOptions base;
+    EncodeReport prep_rep;
+    auto sel = encode_internal::PrepareSelection(in.positions, in.normals, base, &prep_rep);
+    if (!sel.ok()) {
+      std::printf("%s: %s\n", in.name.c_str(), sel.status().ToString().c_str());
+      continue;
+    }
+    auto row = [&](uint32_t count, const std::string& method, std::span<const uint32_t> kept,
+                   const EncodeOptions& o, const encode_internal::Selection* s, double sel_s) {
+      EncodeReport rep;
+      auto file = encode_internal::EncodeKept(in.positions, in.normals, kept, o, &rep, s, peak);
+      if (!file.ok()) {
+        std::printf("%-10s %6u %-16s failed: %s\n", in.name.c_str(), count, method.c_str(),
+                    file.status().ToString().c_str());
+        return;
+      }
+      double fwd = NAN;
+      auto decoded = DecodeFile(*file);
+      if (decoded.ok()) {
+        auto f = decoded->MakeImplicit();
+        if (f.ok()) {
+          ExactErrorOptions eo;
+          eo.peak = peak;
+          // Forward only is reported: a coarser mesh (its only use there is
+          // the global fallback search, each point still ends on f = 0 by
+          // projection), few reverse samples, at most 30,000 points.
+          eo.mesh_resolution = 128;
+          eo.reverse_samples = 1000;
+          eo.max_forward_points = 30000;
+          eo.threads = 1;
+          auto ex = MeasureExactError(*f, decoded->positions,
+                                      {in.positions, in.normals, in.triangles}, eo);
+          if (ex.ok()) fwd = ex->forward.rms_psnr_db;
+        }
+      }
+      std::printf("%-10s %6u %-16s %8.2f %8.2f %8llu %7u %6.3f\n", in.name.c_str(), count,
+                  method.c_str(), fwd, rep.psnr_db, static_cast<unsigned long long>(rep.file_bytes),
+                  rep.points, sel_s);
+      std::fflush(stdout);
+    };
+    const uint32_t n = static_cast<uint32_t>(in.positions.size());
+    for (uint32_t count : {2000u, 5000u, 10000u}) {
+      if (count > 0.8 * n) continue;
+      for (double e : exponents) {
+        EncodeOptions o;
+        o.density_exponent = e;
+        EncodeReport rep;
+        const std::clock_t c0 = std::clock();
+        auto kept = encode_internal::SelectPoints(*sel, o, count, &rep);
+        const double sel_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (!kept.ok()) {
+          std::printf("%s: %s\n", in.name.c_str(), kept.status().ToString().c_str());
+          continue;
+        }
+        char method[32];
+        std::snprintf(method, sizeof method, "ours e=%.2g", e);
+        row(count, method, *kept, o, &*sel, sel_s);
+      }
+      // What csrbf-enc --points count gives: Encode with the paper's cost
+      // (the former default) and with the automatic choice (the default).
+      for (double e : {0.0, -1.0}) {
+        EncodeOptions o;
+        o.target_points = count;
+        o.density_exponent = e;
+        o.exact_error.mesh_resolution = 128;
+        o.exact_error.reverse_samples = 1000;
+        o.exact_error.max_forward_points = 30000;
+        // CPU seconds of the encode alone: a run without the exact
+        // measurement (the same file).
+        o.measure_exact_error = false;
+        const std::clock_t c0 = std::clock();
+        auto timed = Encode(in.positions, in.normals, o, nullptr);
+        const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+        if (!timed.ok()) continue;
+        o.measure_exact_error = true;
+        EncodeReport rep;
+        auto file = Encode(in.positions, in.normals, o, &rep);
+        if (!file.ok()) {
+          std::printf("%s: %s\n", in.name.c_str(), file.status().ToString().c_str());
+          continue;
+        }
+        char method[40];
+        std::snprintf(method, sizeof method, e < 0 ? "Encode auto(%.1f)" : "Encode paper", rep.density_exponent);
+        std::printf("%-10s %6u %-16s %8.2f %8.2f %8llu %7u %6.3f  encode %.2f s CPU\n",
+                    in.name.c_str(), count, method,
+                    rep.exact_measured ? rep.exact.forward.rms_psnr_db : NAN, rep.psnr_db,
+                    static_cast<unsigned long long>(rep.file_bytes), rep.points, rep.t_subsample,
+                    cpu);
+        std::fflush(stdout);
+      }
+      const std::vector<uint32_t> random = encode_internal::UniformSubset(n, count);
+      row(count, "random", random, base, nullptr, 0);
+      row(count, "random smoothed", random, base, &*sel, 0);
+    }
+  }
+  return 0;
+}
+
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -380,51 +564,70 @@ void BM_CurvatureBunny(benchmark::State& state) {
 }
 BENCHMARK(BM_CurvatureBunny)->Unit(benchmark::kMillisecond);
 
-// Subsampling of `m` to 10%: at `alpha` with min_density off, or (alpha 0)
-// at the encoder's settings, automatic alpha (probe run included) and
-// min_density. Everything from points + curvatures in to removal order out
-// is timed.
-void SubsampleTenPercent(benchmark::State& state, const Model& m, const char* unavailable,
-                         double alpha) {
+// Subsample(m, o) once per iteration; counters: removals per CPU second
+// (of the result's removal order; automatic alpha's probe run is timed but
+// not counted) and the alpha used.
+void TimeSubsample(benchmark::State& state, const Model& m, const SubsampleOptions& o) {
   if (!m.ok) {
-    state.SkipWithError(unavailable);
+    state.SkipWithError("model not available (bunny.ply unreadable or curvature failed)");
     return;
-  }
-  SubsampleOptions o;
-  o.target_ratio = 0.1;
-  if (alpha > 0) {
-    o.min_density = false;
-    o.alpha = alpha;
   }
   size_t removed = 0;
   for (auto _ : state) {
     auto r = Subsample(m.points, m.kmax, o);
     removed = r->removal_order.size();
-    if (alpha == 0) state.counters["alpha"] = r->alpha;
+    state.counters["alpha"] = r->alpha;
     benchmark::DoNotOptimize(r);
   }
   state.counters["removed/s"] = benchmark::Counter(static_cast<double>(removed),
                                                    benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// range 0: alpha x 10.
+// A fixed alpha, to 10%, min_density off.
+SubsampleOptions FixedAlphaTenPercent(double alpha) {
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.min_density = false;
+  o.alpha = alpha;
+  return o;
+}
+
+// The encoder's settings: automatic alpha (probe run included),
+// min_density, meet_target. Everything from points + curvatures in to
+// removal order out is timed.
+SubsampleOptions EncoderTenPercent() {
+  SubsampleOptions o;
+  o.target_ratio = 0.1;
+  o.meet_target = true;
+  return o;
+}
+
 void BM_SubsampleBunnyTenPercent(benchmark::State& state) {
-  SubsampleTenPercent(state, Bunny(), "bunny.ply not readable",
-                      static_cast<double>(state.range(0)) / 10.0);
+  TimeSubsample(state, Bunny(), FixedAlphaTenPercent(static_cast<double>(state.range(0)) / 10.0));
 }
 BENCHMARK(BM_SubsampleBunnyTenPercent)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
 
 void BM_SubsampleBunnyTenPercentAuto(benchmark::State& state) {
-  SubsampleTenPercent(state, Bunny(), "bunny.ply not readable", 0);
+  TimeSubsample(state, Bunny(), EncoderTenPercent());
 }
 BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
 
-// The same on builtin:adaptive (range 0: alpha x 10, 0 for automatic).
+// The generated adaptive blob (density 1..100, ~62,000 points), as the two
+// bunny cases above at alpha 1; Arg: SubsampleOptions::crowded_neighbours
+// (0 = the paper's run without decrowding, 128 = the default).
 void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
-  SubsampleTenPercent(state, Adaptive(), "builtin:adaptive could not be generated",
-                      static_cast<double>(state.range(0)) / 10.0);
+  SubsampleOptions o = FixedAlphaTenPercent(1.0);
+  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
+  TimeSubsample(state, Adaptive(), o);
 }
-BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(10)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
+
+void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
+  SubsampleOptions o = EncoderTenPercent();
+  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
+  TimeSubsample(state, Adaptive(), o);
+}
+BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
@@ -466,6 +669,8 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--psnr-table") == 0) return csrbf::PsnrTable();
   if (argc >= 2 && std::strcmp(argv[1], "--two-level-table") == 0) return csrbf::TwoLevelTable();
   if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
+  if (argc >= 2 && std::strcmp(argv[1], "--rate-table") == 0) return csrbf::RateTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--density-table") == 0) return csrbf::DensityTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }
