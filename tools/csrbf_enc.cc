@@ -78,22 +78,22 @@ Coding:
   --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
-  --coef MODE         predicted (default: no coefficients are stored, the
-                      decoder computes them by the short solve of spec
-                      §10.13; within 0.04 dB of the stored ones on every
-                      shared model in files 33-50% smaller, but decoding
-                      takes 8-19 ms of CPU per 1,000 points instead of ~2;
+  --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
+                      most 0.01 dB against lossless on the bunny, at 12 to
+                      14 bits per coefficient instead of 21-22) | predicted
+                      (no coefficients stored: the decoder computes them by
+                      the short solve of spec §10.13, about 1 bit per point
+                      instead of 24; decoding takes ~10 ms per 1,000 points;
                       a --beta above about 2 has too many neighbours for it
-                      and lossy-adaptive:16 is written instead, with a
-                      note) | lossy-adaptive:B (the former default at B =
-                      16: stores the fit at 12 to 14 bits per coefficient,
-                      within 0.01 dB of lossless) | lossless (PPM, the
-                      paper's choice; each value predicted by the same
-                      solve: ~21.5 bits) | lossless-zstd (fast) | lossy:B
-                      (the paper's uniform B-bit scheme)
+                      and mode lossy-adaptive:16 is written instead, with a
+                      note) | lossless (PPM, the paper's choice; each value
+                      predicted by the same solve: ~21.5 bits) |
+                      lossless-zstd (fast) | lossy:B (the paper's uniform
+                      B-bit scheme)
   --prediction-iterations K
-                      iterations of that solve, 1..32 (default 16); more
-                      cost decode time
+                      iterations of that solve for predicted and lossless
+                      coefficients, 1..32 (default 16); more cost decode
+                      time
   --ppm-order K       PPM order for lossless coefficients, 0..8 (default 0)
 
 Output:

@@ -131,9 +131,6 @@ int main(int argc, char** argv) {
   fs::create_directories(root / "invalid");
   const fs::path v = root / "valid", iv = root / "invalid";
   bool ok = true;
-  // Vectors 001-009 keep the coefficient coding that was the library default
-  // when they were written (spec §13), so that they stay byte for byte.
-  const CoefficientCoding kDefaultOf001To009{CoefficientMode::kLossyAdaptive, 16, 0};
 
   EncodeOptions paper;
   paper.position_scheme = PositionScheme::kPaper;
@@ -145,16 +142,13 @@ int main(int argc, char** argv) {
                                    "8-bit uniform coefficients: small enough to follow by hand",
               Pair(), paper);
   EncodeOptions set;
-  set.coefficients = kDefaultOf001To009;
   set.position_bits = 6;
   set.normal_bits = 6;
   ok &= Valid(v, "002-pair-default", "the same two points with the default schemes", Pair(), set);
   EncodeOptions d;
-  d.coefficients = kDefaultOf001To009;
   d.target_points = 300;
   ok &= Valid(v, "003-sphere-300", "300 points of a sphere, every default", FromBuiltin("sphere"), d);
   EncodeOptions crack;
-  crack.coefficients = kDefaultOf001To009;
   ok &= Valid(v, "004-crack-halvings", "the walls of a thin crack: off-surface points halved, OFFS chunk present",
               Crack(), crack);
   EncodeOptions lossy;

@@ -13,12 +13,10 @@
 namespace csrbf {
 
 CoefficientCoding DefaultCoefficientCoding() {
-  // Chosen by measurement (BENCHMARKS.md "Predicted coefficients", csrbf-bench
-  // --only predicted): on all seven shared models at three counts each, the
-  // decoder-computed coefficients (spec §10.13) are within 0.04 dB of exact
-  // forward PSNR of the stored mode 3 at B = 16, in files 33-50% smaller;
-  // decoding costs 8-19 ms of CPU per 1,000 points instead of about 2.
-  return CoefficientCoding{CoefficientMode::kPredicted, 0, 0, -1};
+  // Chosen by measurement (README "Coefficients", coef_bench, spec §10.2):
+  // on the bunny at N = 2,000 / 5,000 / 10,000, B = 16 costs at most 0.003 dB
+  // of PSNR for 11.1-11.5 bits per coefficient, against 24.9-25.9 lossless.
+  return CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0};
 }
 
 // spec §10.2: which (mode, B, k) combinations exist.

@@ -300,9 +300,9 @@ The options are csrbf-enc's, with its defaults when left at None:
               bits per axis (12) and per octahedral coordinate (8); giving
               either turns off the bit-depth search of the targets
   scheme      'default' | 'paper'
-  coefficients 'predicted' (default) | 'lossy-adaptive' (16 bits) |
-              'lossy-uniform' | 'lossless-ppm' | 'lossless-zstd' (csrbf-enc
-              --coef); coefficient_bits for the lossy modes,
+  coefficients 'predicted' | 'lossy-adaptive' (16 bits) | 'lossy-uniform' |
+              'lossless-ppm' | 'lossless-zstd' (csrbf-enc --coef; the
+              default is csrbf-enc's); coefficient_bits for the lossy modes,
               ppm_order (0..8) for lossless-ppm, prediction_iterations
               (1..32) for predicted and lossless-ppm
   meta        text stored in the file's meta chunk (key=value lines)

@@ -208,7 +208,7 @@ TEST(CoefGolden, FittedRoundTrips) {
         CoefficientCoding{CoefficientMode::kLosslessPpm, 0, 8},
         CoefficientCoding{CoefficientMode::kLosslessZstd, 0, 0},
         CoefficientCoding{CoefficientMode::kLossyUniform, 12, 0},
-        CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0}}) {
+        CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0}, DefaultCoefficientCoding()}) {
     SCOPED_TRACE(int(c.mode));
     std::vector<float> predicted;
     auto enc = EncodeCoefficients(c, lambda, {}, &predicted);

@@ -28,8 +28,7 @@
 // ~220 bytes per coefficient, at most 4 coefficients per byte (spec
 // §10.12.4); the zstd
 // mode allocates 8N bytes, which the payload minimum of spec §3.4 bounds by
-// 64 x the payload size; kPredicted by 96 pairs per coefficient (spec
-// §10.13.2), about 2,750 bytes per point.
+// 64 x the payload size.
 #ifndef CSRBF_COEFFICIENT_CODER_H_
 #define CSRBF_COEFFICIENT_CODER_H_
 
@@ -70,10 +69,7 @@ struct CoefficientCoding {
 // 23.7-24.5 bits at ~3.5 ms; most of the rest is finding the pairs).
 inline constexpr int kDefaultPredictionIterations = 16;
 // kPredicted's iteration count when none is given, chosen by measurement on
-// every shared model (BENCHMARKS.md "Predicted coefficients"): 16 iterations
-// are within 0.04 dB of exact forward PSNR and 0.08 dB of the paper's PSNR
-// of the stored fit everywhere; 12 decode ~10% faster but lose up to 0.20 dB
-// of the paper's PSNR (beetle-alt), 8 up to 0.27 dB exact.
+// every shared model (BENCHMARKS.md "Predicted coefficients").
 inline constexpr int kDefaultPredictedModeIterations = 16;
 
 // The library default, chosen by measurement (README, "Coefficients").
@@ -81,8 +77,8 @@ CoefficientCoding DefaultCoefficientCoding();
 
 // What the encoder writes instead of kPredicted when the prediction would
 // exceed the mode's pair budget (spec §10.13): the fitted coefficients, mode 3
-// at B = 16 (at most 0.01 dB from lossless on the bunny, README
-// "Coefficients").
+// at B = 16 (at most 0.01 dB from lossless on every shared model,
+// BENCHMARKS.md "Predicted coefficients").
 inline constexpr CoefficientCoding kPredictedModeFallback{CoefficientMode::kLossyAdaptive, 16, 0};
 
 // kOk, or kInvalidArgument (encoder side) / kCorrupt (decoder side, from a
