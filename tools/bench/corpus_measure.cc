@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <numeric>
+#include <optional>
 
 #include "codec/encode/pipeline.h"
 #include "tools/bench/baselines.h"
@@ -124,13 +125,24 @@ const MeasuredSurface& ModelRun::Ours(const CorpusSize& size, const CodingSettin
     return cache_[key] = row;
   }
   const double t0 = ProcessCpuSeconds();
-  EncodeReport rep;
-  auto kept = encode_internal::SelectPoints(*selection_, o, size.points, &rep);
-  if (!kept.ok()) {
-    row.error = kept.status().ToString();
-    return cache_[key] = row;
+  // As Encode chooses (EncodeOptions::density_exponent, automatic): each
+  // candidate cost's file, the higher paper PSNR kept, ties to the first.
+  std::optional<MeasuredSurface> best;
+  for (double e : encode_internal::kCandidateDensityExponents) {
+    EncodeOptions oe = o;
+    oe.density_exponent = e;
+    EncodeReport rep;
+    auto kept = encode_internal::SelectPoints(*selection_, oe, size.points, &rep);
+    if (!kept.ok()) {
+      row.error = kept.status().ToString();
+      return cache_[key] = row;
+    }
+    MeasuredSurface m = EncodeSubset(row, *kept, oe, 0);
+    if (!m.ok) return cache_[key] = m;
+    if (!best || m.quality.paper_psnr_db > best->quality.paper_psnr_db) best = std::move(m);
   }
-  return cache_[key] = EncodeSubset(std::move(row), *kept, o, selection_cpu_s_ + ProcessCpuSeconds() - t0);
+  best->encode_cpu_s = selection_cpu_s_ + ProcessCpuSeconds() - t0;
+  return cache_[key] = std::move(*best);
 }
 
 const MeasuredSurface& ModelRun::Random(const CorpusSize& size) {

@@ -209,8 +209,8 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
       {"ours: byte shuffle + zstd", {CoefficientMode::kLosslessZstd, 0, 0}, true},
       {"ours: lossy uniform 12 bits (paper)", {CoefficientMode::kLossyUniform, 12, 0}, false},
       {"ours: lossy adaptive 12 bits", {CoefficientMode::kLossyAdaptive, 12, 0}, false},
-      {"ours: lossy adaptive 16 bits (the default before mode 4)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
-      {"ours: predicted, 16 iterations (library default: no values stored, spec §10.13)",
+      {"ours: lossy adaptive 16 bits (library default)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
+      {"ours: predicted, 16 iterations (no values stored, spec §10.13)",
        {CoefficientMode::kPredicted, 0, 0}, false},
   };
   for (const Ours& k : ours) {
