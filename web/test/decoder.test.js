@@ -60,7 +60,7 @@ test('every valid vector: the dump is csrbf-dec --dump byte for byte', () => {
   }
   // Every coefficient mode is among them, the zstd one (spec §10.6) included.
   const modes = new Set(valid.map((v) => decoder.decode(v.bytes).info.coefficient_mode));
-  assert.deepEqual([...modes].sort(), ['lossless-ppm', 'lossless-zstd', 'lossy-adaptive', 'lossy-uniform']);
+  assert.deepEqual([...modes].sort(), ['lossless-ppm', 'lossless-zstd', 'lossy-adaptive', 'lossy-uniform', 'predicted']);
 });
 
 test('info has csrbf-info --json figures', () => {
