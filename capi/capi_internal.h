@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -58,6 +59,17 @@ struct csrbf_mesh {
 };
 
 namespace csrbf::capi {
+
+// The int a C caller passed as an enum. C enums are ints and may hold any
+// value; in C++ loading one outside the enumerators' range is undefined, so
+// the argument's bits are read, never the enum.
+template <typename Enum>
+int EnumValue(const Enum& e) noexcept {
+  std::underlying_type_t<Enum> v;
+  std::memcpy(&v, &e, sizeof v);
+  return static_cast<int>(v);
+}
+
 
 // Records a status as the calling thread's last error and returns its code.
 // Allocates nothing, so it also serves to report an allocation failure.

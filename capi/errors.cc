@@ -46,7 +46,7 @@ csrbf_status Record(ErrorCode code, std::string_view message, std::string_view d
   if (failed) {
     for (std::string_view part : {message, detail}) {
       const size_t take = std::min(part.size(), sizeof(last_error.message) - 1 - n);
-      std::memcpy(last_error.message + n, part.data(), take);
+      if (take > 0) std::memcpy(last_error.message + n, part.data(), take);  // data() may be null
       n += take;
     }
   }
@@ -64,8 +64,9 @@ csrbf_status Record(const Status& s) noexcept {
 extern "C" {
 
 const char* csrbf_status_name(csrbf_status status) {
+  const int value = csrbf::capi::EnumValue(status);
   // ErrorCodeName returns views of string literals, hence NUL-terminated.
-  return csrbf::ErrorCodeName(static_cast<csrbf::ErrorCode>(status)).data();
+  return csrbf::ErrorCodeName(static_cast<csrbf::ErrorCode>(value)).data();
 }
 
 const char* csrbf_last_error_message(void) { return csrbf::capi::last_error.message; }

@@ -101,10 +101,11 @@ csrbf_status csrbf_encode_options_set_all_points(csrbf_encode_options* options) 
 }
 
 csrbf_status csrbf_encode_options_set_kernel(csrbf_encode_options* options, csrbf_kernel kernel) {
+  const int k = csrbf::capi::EnumValue(kernel);
   return Setter(options, [&](csrbf_encode_options& o) {
-    if (kernel < CSRBF_KERNEL_C0 || kernel > CSRBF_KERNEL_C6)
-      return InvalidArgument("kernel " + std::to_string(int(kernel)) + " is not one of C0..C6");
-    o.options.kernel = csrbf::Kernel(kernel);
+    if (k < CSRBF_KERNEL_C0 || k > CSRBF_KERNEL_C6)
+      return InvalidArgument("kernel " + std::to_string(k) + " is not one of C0..C6");
+    o.options.kernel = csrbf::Kernel(k);
     return csrbf::Status::Ok();
   });
 }
@@ -121,10 +122,11 @@ csrbf_status csrbf_encode_options_set_normal_bits(csrbf_encode_options* options,
 
 csrbf_status csrbf_encode_options_set_coefficients(csrbf_encode_options* options,
                                                    csrbf_coefficient_mode mode, int bits) {
+  const int m = csrbf::capi::EnumValue(mode);
   return Setter(options, [&](csrbf_encode_options& o) {
-    if (mode < CSRBF_COEF_LOSSLESS_PPM || mode > CSRBF_COEF_LOSSY_ADAPTIVE)
-      return InvalidArgument("coefficient mode " + std::to_string(int(mode)) + " is unknown");
-    const csrbf::CoefficientCoding coding{csrbf::CoefficientMode(mode), bits, 0};
+    if (m < CSRBF_COEF_LOSSLESS_PPM || m > CSRBF_COEF_LOSSY_ADAPTIVE)
+      return InvalidArgument("coefficient mode " + std::to_string(m) + " is unknown");
+    const csrbf::CoefficientCoding coding{csrbf::CoefficientMode(m), bits, 0};
     CSRBF_RETURN_IF_ERROR(csrbf::ValidateCoefficientCoding(coding));
     o.options.coefficients = coding;
     return csrbf::Status::Ok();
