@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -69,7 +68,6 @@ int EnumValue(const Enum& e) noexcept {
   std::memcpy(&v, &e, sizeof v);
   return static_cast<int>(v);
 }
-
 
 // Records a status as the calling thread's last error and returns its code.
 // Allocates nothing, so it also serves to report an allocation failure.
