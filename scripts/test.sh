@@ -15,7 +15,8 @@
 #  5. The decoder-only library and its conformance tests built as 32-bit x86
 #     (scripts/i386-toolchain.cmake) and run.
 #  6. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
-#     the unit tests again under it.
+#     the tests again under it, but for the model-scale encodes listed in
+#     scripts/sanitizer-excluded-tests.txt.
 #  7. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
 #
 # CSRBF_QUICK=1 runs only stages 1 to 3 (for a fast local check).
@@ -63,12 +64,13 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$sbuild" -DCMAKE_BUILD_TYPE=RelWithDeb
   -DCSRBF_WERROR=ON -DCSRBF_BUILD_FUZZERS=ON -DCSRBF_BUILD_TOOLS=ON -DCSRBF_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$sbuild" -j"$(nproc)"
 stage "tests under ASan + UBSan"
-# Leaks are errors too; the slow end-to-end bunny run is covered by the release stage.
-# install_package and fp_guard build other projects (the release stage ran both,
-# fp_guard with gcc and clang), so nothing in them runs under the sanitizers.
+# Leaks are errors too. The model-scale encodes listed in
+# scripts/sanitizer-excluded-tests.txt ran in the release stage; their code
+# runs here through the smaller tests.
+excluded=$(sed -e 's/#.*//' -e 's/[[:space:]]*$//' -e '/^$/d' scripts/sanitizer-excluded-tests.txt | paste -sd'|')
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$sbuild" --output-on-failure -j"$(nproc)" --timeout 1800 \
-  -E '^(install_package|fp_guard)$'
+  -E "^(${excluded})\$"
 
 stage "fuzzing, ${FUZZ_SECONDS:-20} s per target"
 CSRBF_FUZZ_BUILD_DIR="$sbuild" SECONDS_PER_TARGET="${FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
