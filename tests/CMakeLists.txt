@@ -47,6 +47,10 @@ csrbf_add_test_suite(conformance_tests DIR conformance
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode
   LINK PkgConfig::ZSTD)
 
+# The frozen format's vectors are the ones spec/vectors/SHA256SUMS lists
+# (spec §2.3): a regenerated or unlisted vector fails here.
+add_test(NAME frozen_vectors COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-frozen-vectors.sh)
+
 # The decoder's memory and work bounds (spec §11.3), measured with a counting
 # operator new and work counters: decoder-side modules only (mesh included).
 csrbf_add_test_suite(resource_tests DIR resources
