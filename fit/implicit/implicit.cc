@@ -180,17 +180,23 @@ uint64_t Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
   return tested;
 }
 
-double Implicit::Value(const Vec3& x, uint64_t* center_tests) const {
+double Implicit::Value(const Vec3& x, uint64_t* center_tests, uint32_t* coverage) const {
+  if (coverage) *coverage = 0;
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
   double f = 0.0;
+  uint32_t covering = 0;  // at most 2^25 centers (Build)
   const uint64_t tested = ForEachNear(x, [&](const Packed& p, const Vec3&, double d2) {
     f += p.lambda * KernelValue(kernel_, std::sqrt(d2) / sigma_);
+    ++covering;
   });
   if (center_tests) *center_tests += tested;
+  if (coverage) *coverage = covering;
   return f;
 }
 
-double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests) const {
+double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests,
+                                  uint32_t* coverage) const {
+  if (coverage) *coverage = 0;
   if (!Finite(x)) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     *grad = {nan, nan, nan};
@@ -198,6 +204,7 @@ double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_te
   }
   double f = 0.0;
   Vec3 g{0, 0, 0};
+  uint32_t covering = 0;
   const uint64_t tested = ForEachNear(x, [&](const Packed& p, const Vec3& d, double d2) {
     const double r = std::sqrt(d2) / sigma_;
     double phi, psi;
@@ -205,8 +212,10 @@ double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_te
     f += p.lambda * phi;
     const double w = p.lambda * psi;
     g = g + w * d;
+    ++covering;
   });
   if (center_tests) *center_tests += tested;
+  if (coverage) *coverage = covering;
   const double inv_s2 = 1.0 / (sigma_ * sigma_);
   // A sigma whose square underflows has no center in reach: keep grad 0
   // instead of 0 * inf.
@@ -342,7 +351,15 @@ double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
 Status Implicit::EvaluateMany(std::span<const Vec3> points, std::span<double> values,
                               std::span<Vec3> gradients, int threads,
                               uint64_t max_center_tests, uint64_t* center_tests) const {
-  if (values.size() != points.size() || (!gradients.empty() && gradients.size() != points.size())) {
+  return EvaluateMany(points, values, gradients, {}, threads, max_center_tests, center_tests);
+}
+
+Status Implicit::EvaluateMany(std::span<const Vec3> points, std::span<double> values,
+                              std::span<Vec3> gradients, std::span<uint32_t> coverage,
+                              int threads, uint64_t max_center_tests,
+                              uint64_t* center_tests) const {
+  if (values.size() != points.size() || (!gradients.empty() && gradients.size() != points.size()) ||
+      (!coverage.empty() && coverage.size() != points.size())) {
     return Status(ErrorCode::kInvalidArgument, "EvaluateMany: output sizes differ from input");
   }
   // Work shared by all threads. A thread stops once the total passes the
@@ -355,10 +372,11 @@ Status Implicit::EvaluateMany(std::span<const Vec3> points, std::span<double> va
   auto run = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       uint64_t tests = 0;
+      uint32_t* covered = coverage.empty() ? nullptr : &coverage[i];
       if (gradients.empty()) {
-        values[i] = Value(points[i], &tests);
+        values[i] = Value(points[i], &tests, covered);
       } else {
-        values[i] = ValueAndGradient(points[i], &gradients[i], &tests);
+        values[i] = ValueAndGradient(points[i], &gradients[i], &tests, covered);
       }
       if (used.fetch_add(tests, std::memory_order_relaxed) + tests > limit) {
         over.store(true, std::memory_order_relaxed);

@@ -23,6 +23,21 @@
 // most max(4 * M, 4096) cells (the cell edge grows beyond sigma when the
 // centers' bounding box would need more).
 //
+// Outside the union of the supports: each center c_j contributes only where
+// |x - c_j| < sigma (the open ball of radius sigma, its "support"). Where no
+// center is that near, f(x) = 0 and grad f(x) = 0 exactly, the same values
+// as on the surface, yet x is neither on it, inside nor outside: the file
+// says nothing there (far outside the model, deep inside a part thicker than
+// about 2 sigma, across a hole of the scan). The sign convention (f < 0
+// inside, f > 0 outside) holds only where x is covered. A query's
+// "coverage" (the optional `coverage` outputs below, CountCentersInSupport)
+// is the number of centers whose support contains x: 0 says x is outside
+// the union, where f = 0 carries no information; >= 1 says f is the fitted
+// function there (which can still be 0 by chance, on the surface or not).
+// Coverage comes from the same grid lookup as f, at no extra center tests;
+// it is 0 for a non-finite x. ExtractMesh (mesh.h) uses f == 0 as its test
+// for "outside the union" and leaves the mesh open where the union ends.
+//
 // Work: a query tests the centers of the grid cells within sigma of it, its
 // "center tests": a few times the centers in its support, and all M when
 // sigma spans the centers (a file chooses sigma). Callers that must bound
@@ -75,16 +90,21 @@ class Implicit {
   Implicit& operator=(const Implicit&) = default;
 
   // f(x). Non-finite x gives NaN. Adds the query's center tests to
-  // *center_tests when it is not null.
-  double Value(const Vec3& x, uint64_t* center_tests = nullptr) const;
+  // *center_tests when it is not null, and writes its coverage (the number
+  // of centers with |x - c| < sigma, 0 outside the union of the supports) to
+  // *coverage when that is not null.
+  double Value(const Vec3& x, uint64_t* center_tests = nullptr,
+               uint32_t* coverage = nullptr) const;
   // f(x) and grad f(x) (written to *grad, which must not be null).
-  double ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests = nullptr) const;
+  double ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests = nullptr,
+                          uint32_t* coverage = nullptr) const;
   // f, grad f and the Hessian of f. For kernel C0 the Hessian is a
   // distribution at the centers and the value returned there uses phi'' = 2
   // and psi(0) = 0 (see kernel.h).
   double ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) const;
 
-  // Number of centers with |x - c| < sigma (those that contribute to f(x)).
+  // Number of centers with |x - c| < sigma (those that contribute to f(x)):
+  // x's coverage, 0 outside the union of the supports and for non-finite x.
   // Adds the centers it tested to *center_tests when that is not null.
   size_t CountCentersInSupport(const Vec3& x, uint64_t* center_tests = nullptr) const;
   // Distance from x to the nearest center (any distance, not only < sigma);
@@ -104,6 +124,13 @@ class Implicit {
   // when it is not null. kOutOfMemory if the system runs out of memory.
   Status EvaluateMany(std::span<const Vec3> points, std::span<double> values,
                       std::span<Vec3> gradients = {}, int threads = 1,
+                      uint64_t max_center_tests = 0, uint64_t* center_tests = nullptr) const;
+  // The same, and coverage[i] = the coverage of points[i] (see the top of
+  // this file) when `coverage` is not empty (else its size must match too).
+  // Found in the same pass as values[i], so it costs no center test more and
+  // obeys the same limit; deterministic like the values.
+  Status EvaluateMany(std::span<const Vec3> points, std::span<double> values,
+                      std::span<Vec3> gradients, std::span<uint32_t> coverage, int threads = 1,
                       uint64_t max_center_tests = 0, uint64_t* center_tests = nullptr) const;
 
   Kernel kernel() const { return kernel_; }
