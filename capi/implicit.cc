@@ -23,6 +23,12 @@ csrbf_status csrbf_implicit_create(const csrbf_decoded* decoded, csrbf_implicit*
 
 csrbf_status csrbf_implicit_evaluate(const csrbf_implicit* f, const double* points, size_t count,
                                      double* values, double* gradients) {
+  return csrbf_implicit_evaluate_coverage(f, points, count, values, gradients, nullptr);
+}
+
+csrbf_status csrbf_implicit_evaluate_coverage(const csrbf_implicit* f, const double* points,
+                                              size_t count, double* values, double* gradients,
+                                              uint32_t* coverage) {
   return Guarded([&] {
     if (!f) return InvalidArgument("implicit is NULL");
     if (count > 0 && !points) return InvalidArgument("points is NULL");
@@ -30,14 +36,15 @@ csrbf_status csrbf_implicit_evaluate(const csrbf_implicit* f, const double* poin
     // Point by point from the caller's arrays: no copy, no allocation.
     for (size_t i = 0; i < count; ++i) {
       const csrbf::Vec3 x{points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+      uint32_t* covered = coverage ? &coverage[i] : nullptr;
       if (gradients) {
         csrbf::Vec3 g;
-        values[i] = f->implicit.ValueAndGradient(x, &g);
+        values[i] = f->implicit.ValueAndGradient(x, &g, nullptr, covered);
         gradients[3 * i] = g.x;
         gradients[3 * i + 1] = g.y;
         gradients[3 * i + 2] = g.z;
       } else {
-        values[i] = f->implicit.Value(x);
+        values[i] = f->implicit.Value(x, nullptr, covered);
       }
     }
     return csrbf::Status::Ok();

@@ -276,7 +276,16 @@ CSRBF_API void csrbf_stream_free(csrbf_stream* stream);
 
 /* The decoded f (spec §5.5), with an index over the centers so that a query
  * touches only the centers within sigma. f < 0 inside, f > 0 outside. For a
- * given handle a query's result depends only on the query point. */
+ * given handle a query's result depends only on the query point.
+ *
+ * Outside the union of the centers' supports (no center c with
+ * |x - c| < sigma: far outside the model, deep inside a part thicker than
+ * about 2 sigma, across a hole of the scan) f = 0 and grad f = 0 exactly, as
+ * on the surface, but x is neither on the surface, inside nor outside: the
+ * file says nothing there. csrbf_implicit_evaluate_coverage tells the two
+ * apart: a point's coverage is the number of centers whose support contains
+ * it, 0 outside the union. csrbf_mesh_extract leaves the mesh open where the
+ * union ends. */
 typedef struct csrbf_implicit csrbf_implicit;
 
 /* Builds f from a decoded file (which may be freed afterwards). About 48
@@ -289,6 +298,17 @@ CSRBF_API csrbf_status csrbf_implicit_create(const csrbf_decoded* decoded, csrbf
  * points/values NULL with count > 0. */
 CSRBF_API csrbf_status csrbf_implicit_evaluate(const csrbf_implicit* f, const double* points,
                                                size_t count, double* values, double* gradients);
+
+/* csrbf_implicit_evaluate, and, when coverage is not NULL, coverage[i] =
+ * the number of centers c with |points[i] - c| < sigma (0: points[i] is
+ * outside the union of the supports, where f = 0 says nothing; 0 also for a
+ * non-finite point). Found in the same pass as the value, at no extra cost;
+ * the same values as csrbf::Implicit's coverage in C++. Same statuses as
+ * csrbf_implicit_evaluate. */
+CSRBF_API csrbf_status csrbf_implicit_evaluate_coverage(const csrbf_implicit* f,
+                                                        const double* points, size_t count,
+                                                        double* values, double* gradients,
+                                                        uint32_t* coverage);
 
 CSRBF_API void csrbf_implicit_free(csrbf_implicit* f);
 

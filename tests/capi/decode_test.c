@@ -9,7 +9,7 @@
  *    streamed, then finished);
  *  - every invalid vector fails with the error its .txt names, and the
  *    thread's last error reads as the C++ decoder's message and offset;
- *  - mesh extraction on a decoded sphere; limits; bad arguments.
+ *  - mesh extraction and coverage on a decoded sphere; limits; bad arguments.
  *
  * Usage: capi_decode_test --valid FILE.csrbf... --invalid FILE.csrbf... */
 #include <math.h>
@@ -189,6 +189,120 @@ static void TestInvalidVector(const char* vector) {
 static int CompareU64(const void* a, const void* b) {
   const uint64_t x = *(const uint64_t*)a, y = *(const uint64_t*)b;
   return x < y ? -1 : x > y;
+}
+
+/* Centers c of the decoded file with |x - c| < sigma, counted over all of
+ * them: what the coverage must equal. */
+static uint32_t BruteCoverage(const csrbf_decoded* d, double sigma, const double* x) {
+  const double* c = csrbf_decoded_centers(d);
+  const size_t m = csrbf_decoded_center_count(d);
+  uint32_t n = 0;
+  size_t j;
+  for (j = 0; j < m; ++j) {
+    const double dx = x[0] - c[3 * j], dy = x[1] - c[3 * j + 1], dz = x[2] - c[3 * j + 2];
+    n += dx * dx + dy * dy + dz * dz < sigma * sigma;
+  }
+  return n;
+}
+
+/* Coverage on the decoded unit sphere: the brute-force count at random
+ * points around it, >= 1 at every center and near the surface, 0 (with f = 0
+ * and grad f = 0) at the middle and far outside, and the values of
+ * csrbf_implicit_evaluate unchanged. */
+static void TestCoverage(const char* sphere_vector, uint32_t* rng) {
+  Buffer file = ReadFile(sphere_vector);
+  csrbf_decoded* d = DecodeOrFail(&file, sphere_vector);
+  csrbf_implicit* f = NULL;
+  csrbf_header h;
+  enum { kRandom = 2000 };
+  double* q = (double*)malloc(3 * kRandom * sizeof *q);
+  double* values = (double*)malloc(kRandom * sizeof *values);
+  double* plain = (double*)malloc(kRandom * sizeof *plain);
+  double* gradients = (double*)malloc(3 * kRandom * sizeof *gradients);
+  uint32_t* coverage = (uint32_t*)malloc(kRandom * sizeof *coverage);
+  const double* centers = csrbf_decoded_centers(d);
+  const size_t m = csrbf_decoded_center_count(d);
+  size_t i, outside = 0;
+  double nearest_to_middle = INFINITY;
+  h.struct_size = sizeof h;
+  CHECK_STATUS(csrbf_decoded_get_header(d, &h), CSRBF_OK, "coverage");
+  CHECK_STATUS(csrbf_implicit_create(d, &f), CSRBF_OK, "coverage");
+  CHECK(q && values && plain && gradients && coverage, "coverage setup");
+  for (i = 0; i < m; ++i) {
+    const double* c = centers + 3 * i;
+    const double r = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    if (r < nearest_to_middle) nearest_to_middle = r;
+  }
+  /* So the middle of the sphere is beyond every support. */
+  CHECK(nearest_to_middle > h.sigma, "sigma below the sphere's radius");
+  if (q && values && plain && gradients && coverage && f) {
+    for (i = 0; i < 3 * kRandom; ++i)
+      q[i] = 3.0 * ((double)(NextRandom(rng) % 1000000) / 1e6) - 1.5;
+    CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, q, kRandom, values, gradients, coverage),
+                 CSRBF_OK, "coverage");
+    CHECK_STATUS(csrbf_implicit_evaluate(f, q, kRandom, plain, NULL), CSRBF_OK, "coverage");
+    for (i = 0; i < kRandom; ++i) {
+      CHECK(coverage[i] == BruteCoverage(d, h.sigma, q + 3 * i), "coverage = brute-force count");
+      CHECK(memcmp(&values[i], &plain[i], sizeof(double)) == 0, "coverage changes no value");
+      if (coverage[i] == 0) {
+        CHECK(values[i] == 0 && gradients[3 * i] == 0 && gradients[3 * i + 1] == 0 &&
+                  gradients[3 * i + 2] == 0,
+              "f = 0 and grad f = 0 outside the supports");
+        ++outside;
+      }
+    }
+    CHECK(outside > 100 && outside < kRandom - 100, "random points both inside and outside");
+    /* Every center, and each surface point moved 0.5 sigma along its normal. */
+    for (i = 0; i < m; ++i) {
+      double value;
+      uint32_t covered = 0;
+      CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, centers + 3 * i, 1, &value, NULL, &covered),
+                   CSRBF_OK, "coverage");
+      CHECK(covered >= 1, "a center is covered");
+    }
+    for (i = 0; i < csrbf_decoded_point_count(d); ++i) {
+      const double* p = csrbf_decoded_positions(d) + 3 * i;
+      const double* n = csrbf_decoded_normals(d) + 3 * i;
+      int side;
+      for (side = -1; side <= 1; side += 2) {
+        const double x[3] = {p[0] + side * 0.5 * h.sigma * n[0], p[1] + side * 0.5 * h.sigma * n[1],
+                             p[2] + side * 0.5 * h.sigma * n[2]};
+        double value;
+        uint32_t covered = 0;
+        CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, x, 1, &value, NULL, &covered), CSRBF_OK,
+                     "coverage");
+        CHECK(covered >= 1, "near the surface is covered");
+      }
+    }
+    {
+      /* The middle of the unit sphere and a point far outside: no center
+       * within sigma; a NaN point: 0. */
+      const double far[9] = {0, 0, 0, 4, -3, 2, NAN, 0, 0};
+      double value[3], gradient[9];
+      uint32_t covered[3] = {7, 7, 7};
+      CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, far, 3, value, gradient, covered), CSRBF_OK,
+                   "coverage");
+      CHECK(covered[0] == 0 && covered[1] == 0 && covered[2] == 0, "uncovered");
+      CHECK(value[0] == 0 && gradient[0] == 0 && value[1] == 0, "f = 0 uncovered");
+    }
+    /* The statuses of csrbf_implicit_evaluate; coverage may be NULL. */
+    CHECK_STATUS(csrbf_implicit_evaluate_coverage(NULL, q, 1, values, NULL, coverage),
+                 CSRBF_INVALID_ARGUMENT, "NULL f");
+    CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, NULL, 1, values, NULL, coverage),
+                 CSRBF_INVALID_ARGUMENT, "NULL points");
+    CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, q, 1, NULL, NULL, coverage),
+                 CSRBF_INVALID_ARGUMENT, "NULL values");
+    CHECK_STATUS(csrbf_implicit_evaluate_coverage(f, q, 1, values, NULL, NULL), CSRBF_OK,
+                 "NULL coverage");
+  }
+  free(q);
+  free(values);
+  free(plain);
+  free(gradients);
+  free(coverage);
+  csrbf_implicit_free(f);
+  csrbf_decoded_free(d);
+  BufferFree(&file);
 }
 
 /* A mesh of the decoded sphere: closed, oriented, V - E + F = 2, on f = 0. */
@@ -416,6 +530,7 @@ int main(int argc, char** argv) {
   CHECK(sphere != NULL, "003-sphere-300 is among them");
   if (sphere) {
     TestMesh(sphere);
+    TestCoverage(sphere, &rng);
     TestLimits(sphere);
     TestBadArguments(sphere);
   }
