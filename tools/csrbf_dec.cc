@@ -34,14 +34,22 @@ Outputs (at least one):
                       (x y z nx ny nz, model units; x y z as float, or as
                       double where float cannot hold a quarter of the
                       position step, as far from the origin); with --eval,
-                      the query points with f, fx, fy, fz instead (double)
+                      the query points with f, fx, fy, fz (double) and
+                      coverage (uint) instead
   --centers FILE.ply  all 2N RBF centers in model units (binary64) with their
                       coefficient as a float 'lambda' property (bit-exact as
                       decoded) and 'comment kernel c2' / 'comment sigma <v>'
                       lines, so any program can evaluate
                       f(x) = sum lambda_i phi(|x - c_i| / sigma) from it alone
   --eval QUERY.ply    evaluate f and its gradient at every vertex of QUERY
-                      (written to -o)
+                      (written to -o), and its coverage: the number of
+                      centers within sigma of it. Coverage 0 means the
+                      point is outside the union of the kernel supports
+                      (far outside, deep inside a part thicker than about
+                      2 sigma, across a hole): there f = 0 and grad f = 0
+                      exactly, as on the surface, but say nothing; the sign
+                      of f (< 0 inside, > 0 outside) means something only
+                      where coverage >= 1
   --dump FILE.txt     the canonical text dump of every decoded value as IEEE
                       bit patterns (spec section 12.2), for conformance checks
   --mesh OUT.obj|OUT.ply
@@ -50,7 +58,11 @@ Outputs (at least one):
                       decoded points), with normals from grad f: closed
                       where the surface is closed and well supported, open
                       (boundary edges) at holes of the scan and where no
-                      center reaches; the format follows the extension
+                      center reaches (a grid point with f exactly 0, outside
+                      the union of the supports, is neither inside nor
+                      outside, and no triangle is made next to it, so the
+                      mesh stops there instead of wrapping the support);
+                      the format follows the extension
                       (.obj or .ply);
                       coordinates as float (OBJ: 9 digits), or double (OBJ:
                       17 digits) where float cannot hold a quarter of a
@@ -68,7 +80,9 @@ Options:
   -f, --force         replace outputs that are existing files
   -q, --quiet         print nothing but errors
   -v, --verbose       print what was decoded
-  --json              print a JSON summary (points, centers, sigma, bytes)
+  --json              print a JSON summary (points, centers, sigma, bytes;
+                      with --eval also eval_points and
+                      eval_points_outside_support, those with coverage 0)
   -h, --help          this help
   --version           print the version
 
@@ -185,6 +199,7 @@ int Run(int argc, char** argv) {
   // Everything is produced in memory first; files are written only when all
   // of it succeeded, each atomically.
   Bytes main_ply, centers_ply;
+  size_t eval_points = 0, eval_outside = 0;
   if (!output.empty() && eval_in.empty()) {
     PointCloud pc;
     pc.positions = f.positions;
@@ -207,13 +222,20 @@ int Run(int argc, char** argv) {
     const size_t q = query->positions.size();
     std::vector<double> values(q);
     std::vector<Vec3> grads(q);
+    std::vector<uint32_t> coverage(q);
     const uint64_t max_tests = ScaledEvaluationLimit(q, work_limit);
     uint64_t tests = 0;
-    if (Status s = fx->EvaluateMany(query->positions, values, grads, 2, max_tests, &tests); !s.ok())
+    if (Status s = fx->EvaluateMany(query->positions, values, grads, coverage, 2, max_tests, &tests);
+        !s.ok())
       return Fail("csrbf-dec", WithWorkLimitHint(s.WithContext(input), work_limit));
+    eval_points = q;
+    eval_outside = size_t(std::count(coverage.begin(), coverage.end(), 0u));
     if (verbose && !quiet)
-      std::fprintf(stderr, "%s: %zu query points, %llu center tests (%.3g of the limit)\n",
-                   input.c_str(), q, (unsigned long long)tests, double(tests) / double(max_tests));
+      std::fprintf(stderr,
+                   "%s: %zu query points (%zu outside the supports), %llu center tests (%.3g of "
+                   "the limit)\n",
+                   input.c_str(), q, eval_outside, (unsigned long long)tests,
+                   double(tests) / double(max_tests));
     PointCloud pc;
     pc.positions = query->positions;
     pc.position_type = PlyScalarType::kFloat64;
@@ -224,10 +246,14 @@ int Run(int argc, char** argv) {
       gy.values.push_back(g.y);
       gz.values.push_back(g.z);
     }
-    pc.extra = {pf, gx, gy, gz};
+    PlyProperty cov{"coverage", PlyScalarType::kUint32,
+                    std::vector<double>(coverage.begin(), coverage.end())};
+    pc.extra = {pf, gx, gy, gz, cov};
     PlyWriteOptions eo = wo;
     eo.positions_as_double = true;
-    eo.comments = {"f and its gradient (fx fy fz) of the CSRBF surface in " + input};
+    eo.comments = {"f and its gradient (fx fy fz) of the CSRBF surface in " + input,
+                   "coverage: centers within sigma; 0 = outside the union of the supports, "
+                   "where f = 0 says nothing"};
     auto b = WritePly(pc, eo);
     if (!b.ok()) return Fail("csrbf-dec", b.status());
     main_ply = std::move(b).value();
@@ -309,6 +335,10 @@ int Run(int argc, char** argv) {
     j.Field("sigma", f.header.sigma);
     j.Field("delta", f.header.delta);
     j.Field("file_bytes", f.file_bytes);
+    if (!eval_in.empty()) {
+      j.Field("eval_points", eval_points);
+      j.Field("eval_points_outside_support", eval_outside);
+    }
     std::fputs(j.Finish().c_str(), info);
   } else if (verbose && !quiet) {
     std::fprintf(info, "%s: %u points, %u centers, kernel %s, sigma %.9g\n", input.c_str(),
