@@ -86,7 +86,7 @@ class EncodeReport:
     def to_dict(self) -> Dict[str, Any]: ...
 
 class Decoded:
-    """A decoded .csrbf file and its implicit surface f (f < 0 inside)."""
+    """A decoded .csrbf file and its implicit surface f (f < 0 inside where coverage >= 1)."""
 
     @property
     def points(self) -> _Float64Array: ...
@@ -108,14 +108,35 @@ class Decoded:
     def meta(self) -> str: ...
     @property
     def info(self) -> Dict[str, Any]: ...
+    @overload
     def evaluate(
-        self, queries: _Points, *, threads: int = 1, max_center_tests: Optional[int] = None
+        self,
+        queries: _Points,
+        *,
+        threads: int = 1,
+        max_center_tests: Optional[int] = None,
+        coverage: Literal[False] = False,
     ) -> Tuple[_Float64Array, _Float64Array]:
         """f and grad f at queries shaped (..., 3); releases the GIL."""
+    @overload
+    def evaluate(
+        self,
+        queries: _Points,
+        *,
+        threads: int = 1,
+        max_center_tests: Optional[int] = None,
+        coverage: Literal[True],
+    ) -> Tuple[_Float64Array, _Float64Array, npt.NDArray[np.uint32]]:
+        """f, grad f and the coverage (see coverage()) from one pass."""
     def values(
         self, queries: _Points, *, threads: int = 1, max_center_tests: Optional[int] = None
     ) -> _Float64Array:
         """f alone at queries shaped (..., 3); releases the GIL."""
+    def coverage(
+        self, queries: _Points, *, threads: int = 1, max_center_tests: Optional[int] = None
+    ) -> npt.NDArray[np.uint32]:
+        """Centers within sigma of each query, (...) uint32; 0 = outside the union of
+        the supports, where f = 0 and grad f = 0 say nothing. Releases the GIL."""
     @overload
     def mesh(
         self,

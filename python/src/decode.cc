@@ -78,18 +78,29 @@ int CheckedThreads(int threads) {
   return threads;
 }
 
-// f (and grad f) at queries shaped (..., 3); outputs shaped (...) and (..., 3).
-// The work limit (Implicit::EvaluateMany) is the caller's, or by default
-// kDefaultCenterTestsPerQuery per query point, as csrbf-dec --eval.
-py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool gradients,
+// What Evaluate returns besides the values.
+struct EvaluateOutputs {
+  bool gradients = false;
+  bool coverage = false;
+  bool values = true;  // false: the coverage alone
+};
+
+// f (and grad f, and the coverage) at queries shaped (..., 3); outputs shaped
+// (...), (..., 3) and (...). The work limit (Implicit::EvaluateMany) is the
+// caller's, or by default kDefaultCenterTestsPerQuery per query point, as
+// csrbf-dec --eval.
+py::object Evaluate(const Decoded& d, py::handle queries, int threads, EvaluateOutputs out,
                     std::optional<uint64_t> max_center_tests) {
   const Vec3Array q = Vec3Array::From(queries, "queries", /*batch=*/true);
   std::vector<py::ssize_t> shape = q.batch_shape();
   py::array_t<double> values(shape);
+  py::array_t<uint32_t> coverage(out.coverage ? shape : std::vector<py::ssize_t>{0});
   shape.push_back(3);
-  py::array_t<double> grads(gradients ? shape : std::vector<py::ssize_t>{0, 3});
+  py::array_t<double> grads(out.gradients ? shape : std::vector<py::ssize_t>{0, 3});
   const std::span<double> v(values.mutable_data(), q.size());
-  const std::span<Vec3> g(reinterpret_cast<Vec3*>(grads.mutable_data()), gradients ? q.size() : 0);
+  const std::span<Vec3> g(reinterpret_cast<Vec3*>(grads.mutable_data()),
+                          out.gradients ? q.size() : 0);
+  const std::span<uint32_t> c(coverage.mutable_data(), out.coverage ? q.size() : 0);
   std::ptrdiff_t bad = -1;
   Status s;
   {
@@ -97,12 +108,14 @@ py::object Evaluate(const Decoded& d, py::handle queries, int threads, bool grad
     bad = FirstNonFinite(q.points());
     const uint64_t limit = max_center_tests.value_or(
         kDefaultCenterTestsPerQuery * std::max<uint64_t>(q.size(), 1));
-    if (bad < 0) s = d.f().EvaluateMany(q.points(), v, g, threads, limit);
+    if (bad < 0) s = d.f().EvaluateMany(q.points(), v, g, c, threads, limit);
   }
   if (bad >= 0) ThrowNonFinite("queries", bad);
   ThrowIfError(s);
-  if (!gradients) return values;
-  return py::make_tuple(values, grads);
+  if (!out.values) return coverage;
+  if (!out.gradients) return values;
+  if (!out.coverage) return py::make_tuple(values, grads);
+  return py::make_tuple(values, grads, coverage);
 }
 
 MeshOptions MakeMeshOptions(int resolution, bool refine, std::optional<uint64_t> max_cells,
@@ -162,7 +175,9 @@ py::array Render(const Decoded& d, int width, int height, int resolution) {
 void RegisterDecode(py::module_& m) {
   py::class_<Decoded>(m, "Decoded",
                       "A decoded .csrbf file and its implicit surface f (spec §5): f < 0 "
-                      "inside, f > 0 outside, f = 0 on the surface. Immutable; its arrays are "
+                      "inside, f > 0 outside, f = 0 on the surface, within reach of the "
+                      "centers (coverage() >= 1); f = 0 also outside the union of their "
+                      "supports, where it says nothing. Immutable; its arrays are "
                       "read-only views that keep it alive. Safe to use from many threads.")
       .def_property_readonly("points", [](py::object self) {
             return Vec3View(self.cast<const Decoded&>().file().positions, self);
@@ -193,25 +208,43 @@ void RegisterDecode(py::module_& m) {
             return py::module_::import("json").attr("loads")(d.InfoJson());
           }, "dict: the fields of csrbf-info --json for this file (README, \"--json\")")
       .def("evaluate",
-           [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests) {
-             return Evaluate(d, q, CheckedThreads(threads), true, max_tests);
+           [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests,
+              bool coverage) {
+             return Evaluate(d, q, CheckedThreads(threads), {.gradients = true, .coverage = coverage},
+                             max_tests);
            },
            py::arg("queries"), py::kw_only(), py::arg("threads") = 1,
-           py::arg("max_center_tests") = py::none(),
+           py::arg("max_center_tests") = py::none(), py::arg("coverage") = false,
            "f and grad f at queries shaped (..., 3) -> (values (...), gradients (..., 3)),\n"
            "float64. Bit-identical to the C++ evaluator (Implicit::EvaluateMany), for any\n"
            "number of threads (1..64). Releases the GIL. ValueError for a bad shape or a\n"
            "non-finite query. max_center_tests: the work limit (LimitExceededError past it;\n"
            "default 16,384 per query, as csrbf-dec --eval: a file whose sigma spans the\n"
-           "model makes every query test all its centers).")
+           "model makes every query test all its centers).\n"
+           "coverage=True also returns each query's coverage, (values, gradients,\n"
+           "coverage (...) uint32), from the same pass: see coverage().")
       .def("values",
            [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests) {
-             return Evaluate(d, q, CheckedThreads(threads), false, max_tests);
+             return Evaluate(d, q, CheckedThreads(threads), {}, max_tests);
            },
            py::arg("queries"), py::kw_only(), py::arg("threads") = 1,
            py::arg("max_center_tests") = py::none(),
            "f alone at queries shaped (..., 3) -> values (...): evaluate() without the\n"
            "gradients, and faster.")
+      .def("coverage",
+           [](const Decoded& d, py::handle q, int threads, std::optional<uint64_t> max_tests) {
+             return Evaluate(d, q, CheckedThreads(threads), {.coverage = true, .values = false},
+                             max_tests);
+           },
+           py::arg("queries"), py::kw_only(), py::arg("threads") = 1,
+           py::arg("max_center_tests") = py::none(),
+           "The coverage at queries shaped (..., 3) -> (...) uint32: the number of centers\n"
+           "within sigma of each (|x - c| < sigma), as csrbf-dec --eval's coverage column.\n"
+           "0 means the query is outside the union of the kernel supports: f = 0 and\n"
+           "grad f = 0 there exactly, as on the surface, but say nothing (far outside,\n"
+           "deep inside a part thicker than about 2 sigma, across a hole). The sign of f\n"
+           "means inside / outside only where the coverage is >= 1. Same work, limit and\n"
+           "errors as values().")
       .def("mesh", &Mesh, py::arg("resolution") = MeshOptions{}.resolution, py::kw_only(),
            py::arg("refine") = MeshOptions{}.refine_vertices, py::arg("max_cells") = py::none(),
            py::arg("max_triangles") = py::none(), py::arg("max_center_tests") = py::none(),

@@ -119,6 +119,9 @@ def test_evaluate_equals_the_cpp_evaluator(tools, torus_file, tmp_path):
     assert np.array_equal(values, cpp.properties["f"])  # bit for bit
     assert np.array_equal(gradients, np.stack([cpp.properties[k] for k in ("fx", "fy", "fz")], axis=1))
     assert np.array_equal(d.values(queries, threads=3), values)
+    # The coverage column is the library's coverage.
+    assert np.array_equal(d.coverage(queries), cpp.properties["coverage"])
+    assert np.array_equal(d.evaluate(queries, coverage=True)[2], cpp.properties["coverage"])
 
 
 def test_points_and_centers_equal_csrbf_dec(tools, torus_file, tmp_path):

@@ -163,6 +163,46 @@ def test_screening_removes_an_outlier_and_flips_inward_normals():
     assert (np.sum(d.normals * d.points, axis=1) < 0).mean() > 0.95
 
 
+def brute_coverage(queries: np.ndarray, centers: np.ndarray, sigma: float) -> np.ndarray:
+    """Centers with |q - c| < sigma per query, over every center (in chunks)."""
+    out = np.empty(len(queries), dtype=np.uint32)
+    for s in range(0, len(queries), 64):
+        d = queries[s:s + 64, None, :] - centers[None, :, :]
+        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]
+        out[s:s + 64] = (d2 < sigma * sigma).sum(axis=1)
+    return out
+
+
+def test_coverage_tells_the_unsupported_from_the_surface(sphere_decoded):
+    d = sphere_decoded
+    # The middle of the unit sphere is beyond every support.
+    assert np.linalg.norm(d.centers, axis=1).min() > d.sigma
+    rng = np.random.default_rng(3)
+    queries = rng.uniform(-1.6, 1.6, (3000, 3))
+    coverage = d.coverage(queries)
+    assert coverage.dtype == np.uint32 and coverage.shape == (3000,)
+    assert np.array_equal(coverage, brute_coverage(queries, d.centers, d.sigma))
+    assert 100 < np.count_nonzero(coverage == 0) < 2900
+    values, gradients, again = d.evaluate(queries, coverage=True)
+    plain_values, plain_gradients = d.evaluate(queries)
+    assert np.array_equal(again, coverage)
+    assert np.array_equal(values, plain_values) and np.array_equal(gradients, plain_gradients)
+    # Outside the union of the supports f and grad f vanish, as on the surface.
+    outside = coverage == 0
+    assert np.all(values[outside] == 0) and np.all(gradients[outside] == 0)
+    # Every center, and each surface point 0.5 sigma either side along its
+    # normal, is covered; the middle and far away are not.
+    assert np.all(d.coverage(d.centers) >= 1)
+    for side in (-0.5, 0.5):
+        assert np.all(d.coverage(d.points + side * d.sigma * d.normals) >= 1)
+    assert np.array_equal(d.coverage([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]]), [0, 0])
+    grid = queries.reshape(10, 300, 3)
+    assert d.coverage(grid, threads=4).shape == (10, 300)
+    assert np.array_equal(d.coverage(grid, threads=4).ravel(), coverage)
+    with pytest.raises(csrbf.LimitExceededError):
+        d.coverage(queries, max_center_tests=10)
+
+
 def test_evaluate_shapes_and_threads(sphere_decoded):
     d = sphere_decoded
     grid = np.stack(np.meshgrid(*[np.linspace(-1.2, 1.2, 20)] * 3, indexing="ij"), axis=-1)

@@ -16,6 +16,8 @@ def use(points: npt.NDArray[np.float64], normals: npt.NDArray[np.float64]) -> Tu
     decoded = csrbf.decode(data + data2[:0])
     values, gradients = decoded.evaluate(points, threads=2)
     only_values: npt.NDArray[np.float64] = decoded.values(points)
+    _, _, covered = decoded.evaluate(points, coverage=True)
+    coverage: npt.NDArray[np.uint32] = decoded.coverage(points, threads=2)
     vertices, faces = decoded.mesh(64)
     vertices2, faces2, vertex_normals = decoded.mesh(32, normals=True)
     image: npt.NDArray[np.uint8] = decoded.render(200, 100, resolution=64)
@@ -28,4 +30,4 @@ def use(points: npt.NDArray[np.float64], normals: npt.NDArray[np.float64]) -> Tu
         offset = e.offset
     return float(values.sum() + gradients.sum() + only_values.sum() + seconds["total"]), int(
         len(vertices) + len(faces) + len(vertices2) + len(faces2) + len(vertex_normals) + image.size
-        + len(info) + (offset or 0) + report.points)
+        + len(info) + (offset or 0) + report.points + int(covered.sum() + coverage.sum()))
