@@ -9,6 +9,12 @@
 //   model.info          the figures of `csrbf-info --json` that need only the decoder
 //   decoder.evaluate(queries)  queries: Float32Array or Float64Array, 3 per point;
 //                              returns { values: Float64Array, gradients: Float64Array }
+//   decoder.evaluate(queries, { coverage: true })
+//                              also coverage: Uint32Array, the number of centers within
+//                              sigma of each query. 0 = outside the union of the kernel
+//                              supports, where f = 0 and grad f = 0 exactly (as on the
+//                              surface) but say nothing; the sign of f (< 0 inside)
+//                              means something only where coverage >= 1
 //   decoder.mesh(resolution)   the zero set f = 0 meshed at `resolution` grid cells along
 //                              the longest side (default 128); returns { positions, normals
 //                              (Float32Array, 3 per vertex), indices (Uint32Array, 3 per
@@ -112,10 +118,11 @@ var CsrbfDecoder = (function () {
       });
     }
 
-    evaluate(queries) {
+    evaluate(queries, options) {
       if (!(queries instanceof Float32Array || queries instanceof Float64Array) ||
           queries.length % 3 !== 0)
         throw argumentError('evaluate() takes a Float32Array or Float64Array of x, y, z triples');
+      var withCoverage = !!(options && options.coverage);
       return this._run(() => {
         var model = this._requireModel();
         var m = this._m;
@@ -123,17 +130,21 @@ var CsrbfDecoder = (function () {
         var q = this._alloc(Math.max(8 * queries.length, 8));
         var values = this._alloc(Math.max(8 * count, 8));
         var gradients = this._alloc(Math.max(8 * queries.length, 8));
+        var coverage = withCoverage ? this._alloc(Math.max(4 * count, 4)) : 0;
         try {
           m.HEAPF64.set(queries, q >> 3);
-          this._check(m._csrbf_evaluate(model, q, count, values, gradients));
-          return {
+          this._check(m._csrbf_evaluate(model, q, count, values, gradients, coverage));
+          var out = {
             values: this._copy(Float64Array, values, count),
             gradients: this._copy(Float64Array, gradients, 3 * count),
           };
+          if (withCoverage) out.coverage = this._copy(Uint32Array, coverage, count);
+          return out;
         } finally {
           m._free(q);
           m._free(values);
           m._free(gradients);
+          if (coverage) m._free(coverage);
         }
       });
     }

@@ -91,11 +91,14 @@ EMSCRIPTEN_KEEPALIVE const char* csrbf_model_dump(const DecodedModel* m) {
 EMSCRIPTEN_KEEPALIVE void csrbf_release_dump() { std::string().swap(g_dump); }
 
 // values[i] = f(queries[i]) and gradients[3i..3i+2] = grad f, for `count`
-// query points of 3 doubles.
+// query points of 3 doubles; and coverage[i] = the number of centers within
+// sigma of queries[i] unless coverage is null (Implicit::EvaluateMany).
 EMSCRIPTEN_KEEPALIVE int csrbf_evaluate(const DecodedModel* m, const double* queries,
-                                        uint32_t count, double* values, double* gradients) {
+                                        uint32_t count, double* values, double* gradients,
+                                        uint32_t* coverage) {
   std::span<const Vec3> q(reinterpret_cast<const Vec3*>(queries), count);
-  Status s = m->f.EvaluateMany(q, {values, count}, {reinterpret_cast<Vec3*>(gradients), count});
+  Status s = m->f.EvaluateMany(q, {values, count}, {reinterpret_cast<Vec3*>(gradients), count},
+                               {coverage, coverage ? count : 0});
   return s.ok() ? 0 : Fail(std::move(s));
 }
 

@@ -101,6 +101,38 @@ test('evaluate() gives the vectors\' probe values (spec §12.3)', () => {
   assert.ok(probes > 0);
 });
 
+test('evaluate() with coverage: centers within sigma, counted as over every center', () => {
+  const random = rng(11);
+  for (const v of valid.filter((x) => /sphere-300|torus-c6/.test(x.name))) {
+    const model = decoder.decode(v.bytes);
+    const sigma = model.info.sigma;
+    const c = model.centers;
+    const count = 600;
+    const q = new Float64Array(3 * count);
+    for (let i = 0; i < 3 * count; ++i) q[i] = i < 3 * 200 ? c[i] : 3 * random() - 1.5;
+    const withCoverage = decoder.evaluate(q, { coverage: true });
+    const plain = decoder.evaluate(q);
+    assert.equal(plain.coverage, undefined);
+    assert.deepEqual(withCoverage.values, plain.values, v.name);
+    assert.equal(withCoverage.coverage.length, count);
+    let outside = 0;
+    for (let i = 0; i < count; ++i) {
+      let n = 0;
+      for (let j = 0; j < c.length; j += 3) {
+        const dx = q[3 * i] - c[j], dy = q[3 * i + 1] - c[j + 1], dz = q[3 * i + 2] - c[j + 2];
+        if (dx * dx + dy * dy + dz * dz < sigma * sigma) ++n;
+      }
+      assert.equal(withCoverage.coverage[i], n, `${v.name} query ${i}`);
+      if (i < 200) assert.ok(n >= 1, `${v.name}: center ${i} is covered`);
+      if (n === 0) {
+        assert.equal(withCoverage.values[i], 0);
+        ++outside;
+      }
+    }
+    assert.ok(outside > 10, `${v.name}: some queries outside the supports`);
+  }
+});
+
 test('mesh() is the native mesh: same triangle count, valid indices, unit normals', () => {
   const dir = tempDir();
   for (const v of valid.filter((x) => /sphere-300|torus-c6/.test(x.name))) {
