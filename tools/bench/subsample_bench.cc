@@ -11,8 +11,11 @@
 //                                    at the encoder's settings (auto alpha)
 //   subsample_bench --curvature-stats  MPU build/evaluate split on the bunny
 //                                    (env MPU_MAX_ERROR, MPU_MAX_FIT)
-//   subsample_bench --rate-table     removals per CPU second at the encoder's
-//                                    settings, 2k/5k/10%, bunny and blob
+//   subsample_bench --rate-table     removals per CPU second of the encoder's
+//                                    subsampling path (both density
+//                                    exponents) at 2k/5k/10k, every shared
+//                                    model, the blob and builtin:adaptive
+//                                    (env MODELS, REPS)
 //   subsample_bench --density-table  ours (env EXPONENTS: density_exponent
 //                                    list) against random subsets, exact
 //                                    forward and Taubin PSNR, bytes, on every
@@ -41,6 +44,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -59,6 +63,7 @@
 #include "csrbf/subsample.h"
 #include "csrbf/support_size.h"
 #include "tools/common/adaptive_blob.h"
+#include "tools/common/builtin_shapes.h"
 
 namespace csrbf {
 namespace {
@@ -376,26 +381,121 @@ int OrderHash() {
   return 0;
 }
 
-// Removals per CPU second of the encoder's subsampling settings (automatic
-// alpha, min_density, meet_target) at 2k/5k/10% on the bunny and the
-// adaptive blob, with the kept count and alpha.
+// A model of the shared data (../shared/data) or a generated one.
+struct Input {
+  std::string name;
+  std::vector<Vec3> positions, normals;
+  std::vector<std::array<uint32_t, 3>> triangles;
+};
+
+// The shared models, the generated adaptive blob ("blob", 62,000 points) and,
+// with `peanut`, the corpus's generated adaptive shape (builtin:adaptive,
+// "adaptive"), restricted to the comma list of env MODELS when set.
+std::vector<Input> LoadInputs(bool peanut) {
+  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
+  auto wanted = [&](const std::string& name) {
+    if (only.empty()) return true;
+    return ("," + only + ",").find("," + name + ",") != std::string::npos;
+  };
+  std::vector<Input> inputs;
+  for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
+    if (!wanted(name)) continue;
+    PlyReadOptions ro;
+    ro.keep_triangles = true;
+    auto c = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/" + name + ".ply", ro);
+    if (!c.ok() || c->normals.size() != c->positions.size()) {
+      std::fprintf(stderr, "%s: not readable, skipped\n", name);
+      continue;
+    }
+    inputs.push_back({name, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
+  }
+  if (wanted("blob")) {
+    shapes::AdaptiveBlob b = shapes::MakeAdaptiveBlob(62000);
+    inputs.push_back({"blob", std::move(b.positions), std::move(b.normals), {}});
+  }
+  if (peanut && wanted("adaptive")) {
+    auto c = tools::GenerateShape("adaptive");
+    if (c.ok()) {
+      inputs.push_back({"adaptive", std::move(c->positions), std::move(c->normals),
+                        std::move(c->triangles)});
+    }
+  }
+  return inputs;
+}
+
+// Issue 15 item 5: removals per CPU second of the encoder's own subsampling
+// path, as csrbf-enc --points COUNT runs it by default: screening,
+// PrepareSelection (curvature; not timed), then SelectPoints once per
+// candidate density exponent (kCandidateDensityExponents: automatic alpha
+// with its probe, min_density, meet_target, decrowding), timed together in
+// thread CPU time (median of env REPS runs, default 3). Removals: input
+// points minus kept points, summed over the candidates. Every shared model,
+// the blob and builtin:adaptive at 2k / 5k / 10k points (those below 80% of
+// the model). The hash (FNV-1a of every candidate's kept set) must not
+// change with an optimization that keeps the results.
 int RateTable() {
-  for (const char* name : {"bunny", "adaptive"}) {
-    const Model& m = std::strcmp(name, "bunny") == 0 ? Bunny() : Adaptive();
-    if (!m.ok) return 1;
-    const uint32_t n = static_cast<uint32_t>(m.points.size());
-    for (uint32_t target : {2000u, 5000u, (n + 9) / 10}) {
-      SubsampleOptions o;
-      o.target_points = target;
-      o.meet_target = true;
-      const std::clock_t c0 = std::clock();
-      auto r = Subsample(m.points, m.kmax, o);
-      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-      if (!r.ok()) return 1;
-      std::printf("%-9s n %6u target %6u kept %6zu alpha %.3f median N %3u  %8.3f s CPU  "
-                  "%9.0f removals/s\n",
-                  name, n, target, r->kept.size(), r->alpha, r->median_initial_count, cpu,
-                  static_cast<double>(n - r->kept.size()) / cpu);
+  const int reps = std::getenv("REPS") ? std::max(1, std::atoi(std::getenv("REPS"))) : 3;
+  auto thread_cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  std::printf("%-10s %6s %6s %-12s %9s %8s %10s %16s\n", "model", "n", "count", "kept", "removals",
+              "cpu_s", "removals/s", "hash");
+  for (const Input& in : LoadInputs(true)) {
+    EncodeOptions opt;
+    EncodeReport rep;
+    const encode_internal::ScreenedInput screened =
+        encode_internal::ScreenInput(in.positions, in.normals, opt, &rep);
+    const size_t n = screened.positions.size();
+    std::optional<encode_internal::Selection> sel;
+    for (uint32_t count : {2000u, 5000u, 10000u}) {
+      if (static_cast<double>(count) >= 0.8 * static_cast<double>(n)) continue;
+      const uint32_t size = encode_internal::SelectionSize(opt, n, count);
+      if (!sel || sel->normalized.size() != size) {
+        auto s = encode_internal::PrepareSelection(screened.positions, screened.normals, opt, &rep,
+                                                   size);
+        if (!s.ok()) {
+          std::printf("%s: %s\n", in.name.c_str(), s.status().ToString().c_str());
+          return 1;
+        }
+        sel = std::move(*s);
+      }
+      std::vector<double> cpu(static_cast<size_t>(reps));
+      uint64_t removals = 0, hash = 1469598103934665603ull;
+      std::string kept_sizes;
+      for (int r = 0; r < reps; ++r) {
+        double total = 0;
+        for (double e : encode_internal::kCandidateDensityExponents) {
+          EncodeOptions o = opt;
+          o.density_exponent = e;
+          o.target_points = count;
+          const double c0 = thread_cpu();
+          auto kept = encode_internal::SelectPoints(*sel, o, 0, &rep);
+          total += thread_cpu() - c0;
+          if (!kept.ok()) {
+            std::printf("%s: %s\n", in.name.c_str(), kept.status().ToString().c_str());
+            return 1;
+          }
+          if (r > 0) continue;
+          removals += sel->normalized.size() - kept->size();
+          for (uint32_t i : *kept) {
+            for (int b = 0; b < 4; ++b) {
+              hash ^= (i >> (8 * b)) & 0xff;
+              hash *= 1099511628211ull;
+            }
+          }
+          if (!kept_sizes.empty()) kept_sizes.push_back('/');
+          kept_sizes.append(std::to_string(kept->size()));
+        }
+        cpu[static_cast<size_t>(r)] = total;
+      }
+      std::sort(cpu.begin(), cpu.end());
+      const double median = cpu[cpu.size() / 2];
+      std::printf("%-10s %6zu %6u %-12s %9llu %8.4f %10.0f %016llx\n", in.name.c_str(), n, count,
+                  kept_sizes.c_str(), static_cast<unsigned long long>(removals), median,
+                  static_cast<double>(removals) / median, static_cast<unsigned long long>(hash));
+      std::fflush(stdout);
     }
   }
   return 0;
@@ -417,36 +517,11 @@ int RateTable() {
 // exact figure is measured on at most 30,000 input points
 // (ExactErrorOptions::max_forward_points) with a mesh at resolution 128
 // (the fallback search only). Env MODELS: comma list of model names to
-// restrict to (file stems, "adaptive").
+// restrict to (file stems, "blob").
 int DensityTable() {
   std::vector<double> exponents = {0, 0.5};
   if (const char* e = std::getenv("EXPONENTS")) exponents = ParseList(e);
-  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
-  auto wanted = [&](const std::string& name) {
-    if (only.empty()) return true;
-    return ("," + only + ",").find("," + name + ",") != std::string::npos;
-  };
-  struct Input {
-    std::string name;
-    std::vector<Vec3> positions, normals;
-    std::vector<std::array<uint32_t, 3>> triangles;
-  };
-  std::vector<Input> inputs;
-  for (const char* name : {"bunny", "igea", "beetle-alt", "alligator", "cow", "spot", "teapot"}) {
-    if (!wanted(name)) continue;
-    PlyReadOptions ro;
-    ro.keep_triangles = true;
-    auto c = ReadPlyFile(std::string(CSRBF_SHARED_DATA_DIR) + "/" + name + ".ply", ro);
-    if (!c.ok() || c->normals.size() != c->positions.size()) {
-      std::fprintf(stderr, "%s: not readable, skipped\n", name);
-      continue;
-    }
-    inputs.push_back({name, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
-  }
-  if (wanted("adaptive")) {
-    shapes::AdaptiveBlob b = shapes::MakeAdaptiveBlob(62000);
-    inputs.push_back({"adaptive", std::move(b.positions), std::move(b.normals), {}});
-  }
+  const std::vector<Input> inputs = LoadInputs(false);
   std::printf("%-10s %6s %-16s %8s %8s %8s %7s %6s\n", "model", "count", "method", "fwd_rms",
               "taubin", "bytes", "points", "sel_s");
   for (const Input& in : inputs) {
