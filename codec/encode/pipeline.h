@@ -20,6 +20,7 @@
 #include "csrbf/curvature.h"
 #include "csrbf/encoder.h"
 #include "csrbf/normalize.h"
+#include "csrbf/subsample.h"
 
 namespace csrbf::encode_internal {
 
@@ -77,6 +78,9 @@ struct Selection {
   // the input (EncodeOptions::selection_points); empty: all of it.
   std::vector<uint32_t> subset = {};
   size_t input_size = 0;  // the input's size (with a subset)
+  // What SelectPoints' subsampling runs on `normalized` share (the
+  // candidate density exponents, EncodeToTarget's probes); never null.
+  std::shared_ptr<SubsampleCache> subsample_cache = std::make_shared<SubsampleCache>();
 };
 
 // EncodeOptions::density_exponent, automatic: the candidates, the paper's

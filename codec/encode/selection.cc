@@ -130,7 +130,8 @@ Result<std::vector<uint32_t>> SelectPoints(const Selection& s, const EncodeOptio
                    kProgressSubsampling + (kProgressGeometry - kProgressSubsampling) * f);
     };
   }
-  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so));
+  CSRBF_ASSIGN_OR_RETURN(SubsampleResult sr, Subsample(s.normalized, s.max_curvature, so,
+                                                           s.subsample_cache.get()));
   rep->t_subsample = Since(t0);
   rep->stop_reason = sr.stop_reason == SubsampleResult::StopReason::kMinimalDensity
                          ? "minimal-density" : "target";

@@ -16,15 +16,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 
 #include "csrbf/header.h"
 #include "csrbf/support_size.h"
-#include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "fit/subsample/tenth_neighbour.h"
 #include "fit/subsample/wendland_c2.h"
 #include "fit/subsample/winner_tree.h"
 #include "format/api_guard.h"
@@ -34,6 +36,35 @@ namespace {
 
 using subsample_internal::PhiFixed;
 using subsample_internal::WinnerTree;
+
+// The setup of one run over every input point at one sigma (RunCore): the
+// slot order, the positions in it, the stored neighbour lists and the
+// initial fixed-point sums, all of which depend on the points and sigma
+// alone, not on the curvatures.
+struct ListsSetup {
+  double sigma = 0;
+  std::vector<uint32_t> item;  // slot -> input index
+  std::vector<Vec3> pos;       // slot -> position
+  std::vector<int64_t> sums;   // slot -> initial S_i (fixed point)
+  subsample_internal::NeighbourLists lists;
+  subsample_internal::NeighbourSample sample;  // SampleNeighbours at sigma
+};
+
+}  // namespace
+
+struct SubsampleCache::Data {
+  std::vector<Vec3> points;  // the points it holds work for
+  double support_size = 0;   // RecommendedSupportSize(points); 0 = not yet
+  std::vector<double> tenth_d2;  // TenthNeighbourSquaredDistances(points, 1)
+  ListsSetup level0;         // at alpha = 1 (the first level, the probe)
+};
+
+SubsampleCache::SubsampleCache() = default;
+SubsampleCache::~SubsampleCache() = default;
+SubsampleCache::SubsampleCache(SubsampleCache&&) noexcept = default;
+SubsampleCache& SubsampleCache::operator=(SubsampleCache&&) noexcept = default;
+
+namespace {
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -100,10 +131,15 @@ constexpr uint64_t kTickRemovals = uint64_t{1} << 14;
 // doing nothing else but filling *crowding (may be null) with the sample,
 // when their visit-weighted mean exceeds `crowded`
 // (SubsampleOptions::crowded_neighbours); true when it ran.
+// `setup` (may be null): when it holds this sigma's setup (ListsSetup) for
+// these points, the run starts from it instead of searching; when it is
+// empty (sigma 0) and the lists are stored, it is filled. The run is the
+// same either way: the setup is what the search would compute.
 bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
              SubsampleResult* result, const std::function<void()>& tick,
-             subsample_internal::NeighbourSample* crowding = nullptr) {
+             subsample_internal::NeighbourSample* crowding = nullptr,
+             ListsSetup* setup = nullptr) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   // Neighbours (self excluded): stored lists when they fit the budget (the
   // fast path), else enumerated from the grid at each use, so memory stays
@@ -114,14 +150,22 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   const int frac_bits = subsample_internal::FixedFracBits(n);
   const double scale = std::ldexp(1.0, frac_bits);
   const double unscale = std::ldexp(1.0, -frac_bits);
-  std::optional<subsample_internal::NeighbourGrid> grid(std::in_place, points, sigma);
-  const subsample_internal::NeighbourSample sample = subsample_internal::SampleNeighbours(*grid);
+  const bool reuse = setup != nullptr && setup->sigma == sigma && sigma > 0;
+  std::optional<subsample_internal::NeighbourGrid> grid;
+  subsample_internal::NeighbourSample sample;
+  if (reuse) {
+    sample = setup->sample;
+  } else {
+    grid.emplace(points, sigma);
+    sample = subsample_internal::SampleNeighbours(*grid);
+  }
   if (crowded > 0 && sample.visit_weighted > crowded) {
     if (crowding) *crowding = sample;
     return false;
   }
   const double mean_neighbours = sample.mean;
-  const bool stored = ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
+  const bool stored =
+      reuse || ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
   // What a removal reads and writes of each neighbour, in one place (slot
   // order): one cache line instead of four arrays.
   struct PointState {
@@ -131,28 +175,56 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     uint32_t count;  // N_i over the live points; 0 once removed
   };
   std::vector<PointState> state(n);
-  for (uint32_t s = 0; s < n; ++s) {
-    state[s].p = grid->sorted_point(s);
-    state[s].k = result->epsilon + max_abs_curvature[grid->item(s)];
-  }
-  subsample_internal::NeighbourLists lists;
-  std::vector<uint32_t> item;  // slot -> input index
-  if (stored) {
-    // Also the initial S_i, in place (PointState::sum).
-    static_assert(sizeof(PointState) % sizeof(int64_t) == 0 &&
-                  offsetof(PointState, sum) % sizeof(int64_t) == 0);
-    lists = subsample_internal::FindNeighbours(*grid, mean_neighbours, &state[0].sum,
-                                               sizeof(PointState) / sizeof(int64_t), frac_bits);
-    item = grid->ReleaseItems();
-    grid.reset();  // not needed any more: its memory goes back before the run
+  subsample_internal::NeighbourLists own_lists;
+  std::vector<uint32_t> own_item;  // slot -> input index
+  const subsample_internal::NeighbourLists* lists = &own_lists;
+  const uint32_t* item = nullptr;
+  if (reuse) {
+    lists = &setup->lists;
+    item = setup->item.data();
+    for (uint32_t s = 0; s < n; ++s) {
+      state[s].p = setup->pos[s];
+      state[s].sum = setup->sums[s];
+      state[s].k = result->epsilon + max_abs_curvature[item[s]];
+    }
   } else {
-    item.resize(n);
-    for (uint32_t s = 0; s < n; ++s) item[s] = grid->item(s);
+    for (uint32_t s = 0; s < n; ++s) {
+      state[s].p = grid->sorted_point(s);
+      state[s].k = result->epsilon + max_abs_curvature[grid->item(s)];
+    }
+    if (stored) {
+      // Also the initial S_i, in place (PointState::sum).
+      static_assert(sizeof(PointState) % sizeof(int64_t) == 0 &&
+                    offsetof(PointState, sum) % sizeof(int64_t) == 0);
+      own_lists = subsample_internal::FindNeighbours(
+          *grid, mean_neighbours, &state[0].sum, sizeof(PointState) / sizeof(int64_t), frac_bits);
+      own_item = grid->ReleaseItems();
+      grid.reset();  // not needed any more: its memory goes back before the run
+      if (setup != nullptr && setup->sigma == 0) {
+        // Kept for later runs at this sigma (the lists move, nothing is copied twice).
+        setup->sigma = sigma;
+        setup->sample = sample;
+        setup->lists = std::move(own_lists);
+        setup->item = std::move(own_item);
+        setup->pos.resize(n);
+        setup->sums.resize(n);
+        for (uint32_t s = 0; s < n; ++s) {
+          setup->pos[s] = state[s].p;
+          setup->sums[s] = state[s].sum;
+        }
+        lists = &setup->lists;
+        item = setup->item.data();
+      }
+    } else {
+      own_item.resize(n);
+      for (uint32_t s = 0; s < n; ++s) own_item[s] = grid->item(s);
+    }
+    if (item == nullptr) item = own_item.data();
   }
   auto for_each = [&](uint32_t s, auto&& f) {
     if (stored) {
-      const uint32_t* nb = lists.indices.data() + lists.start[s];
-      const uint32_t* end = lists.indices.data() + lists.start[s + 1];
+      const uint32_t* nb = lists->indices.data() + lists->start[s];
+      const uint32_t* end = lists->indices.data() + lists->start[s + 1];
       for (; nb != end; ++nb) f(*nb);
     } else {
       grid->ForEach(item[s], [&](uint32_t j) { f(grid->slot(j)); });
@@ -162,7 +234,7 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   for (uint32_t s = 0; s < n; ++s) {
     if (stored) {
       // sum: from FindNeighbours.
-      state[s].count = static_cast<uint32_t>(lists.start[s + 1] - lists.start[s]) + 1;
+      state[s].count = static_cast<uint32_t>(lists->start[s + 1] - lists->start[s]) + 1;
     } else {
       int64_t acc = PhiFixed(0.0, scale);  // the point itself
       uint32_t c = 1;
@@ -196,7 +268,7 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
         if (st.count <= alone) return -1.0;  // alone: never removed
         return cost(st);
       },
-      item.data());
+      item);
   uint64_t live = n;
   result->removal_order.reserve(target < n ? n - target : 0);
   result->removal_cost.reserve(target < n ? n - target : 0);
@@ -217,8 +289,8 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
     if (stored) {
       // Issue every neighbour's cache misses at once (record and tree key)
       // rather than one per dependent step of the update loop.
-      const uint32_t* nb = lists.indices.data() + lists.start[m];
-      const uint32_t* end = lists.indices.data() + lists.start[m + 1];
+      const uint32_t* nb = lists->indices.data() + lists->start[m];
+      const uint32_t* end = lists->indices.data() + lists->start[m + 1];
       for (; nb != end; ++nb) {
         __builtin_prefetch(&state[*nb]);
         heap.Prefetch(*nb);
@@ -227,7 +299,7 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
       // the updates below lowers it): fetch its list during the updates.
       const uint32_t next = heap.Top();
       if (next != WinnerTree::kNone) {
-        __builtin_prefetch(lists.indices.data() + lists.start[next]);
+        __builtin_prefetch(lists->indices.data() + lists->start[next]);
         __builtin_prefetch(&state[next]);
       }
     }
@@ -286,13 +358,14 @@ void Gather(std::span<const Vec3> points, std::span<const double> curvature,
 // the previous one's survivors and each to its kDecrowdAlone density, and
 // the run at sigma over the last survivors. result->removal_order holds the
 // decrowding removals first; returns how many there are (where the run at
-// sigma starts).
+// sigma starts). `setup`: RunCore's, for the run at sigma (may be null).
 size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
                 uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
-                SubsampleResult* result, const std::function<void()>& tick) {
+                SubsampleResult* result, const std::function<void()>& tick,
+                ListsSetup* setup = nullptr) {
   subsample_internal::NeighbourSample crowding;
   if (RunCore(points, max_abs_curvature, target, alone, max_list_bytes, crowded, result, tick,
-              &crowding)) {
+              &crowding, setup)) {
     return 0;
   }
   // The visit-weighted count falls about 4x per halving of the radius (the
@@ -386,19 +459,11 @@ std::vector<double> LevelAlphas(double alpha) {
 // relative to the median, raised to 2 * exponent. Equalizing
 // N_i S_i / (K_i w_i) over the kept points (N_i S_i grows as the square of
 // the kept density) then keeps a density proportional to rho^exponent.
-std::vector<double> DensityWeights(std::span<const Vec3> points, double exponent) {
-  const size_t n = points.size();
-  std::vector<double> d2(n);
-  const KdTree tree(points);
-  constexpr size_t kK = kSupportSizeNeighbour + 1;  // the point itself is found too
-  uint32_t idx[kK];
-  double dist[kK];
-  for (size_t i = 0; i < n; ++i) {
-    const size_t found = tree.Knn(points[i], kK, idx, dist);
-    d2[i] = found > 0 ? dist[found - 1] : 0;
-  }
+// `d2`: TenthNeighbourSquaredDistances(points, 1).
+std::vector<double> DensityWeights(std::span<const double> d2, double exponent) {
+  const size_t n = d2.size();
   // Coincident groups (d = 0) and a flat median fall back to the median or 1.
-  double median = Median(d2);
+  double median = Median({d2.begin(), d2.end()});
   if (!(median > 0)) median = 1;
   std::vector<double> w(n);
   for (size_t i = 0; i < n; ++i) {
@@ -409,10 +474,17 @@ std::vector<double> DensityWeights(std::span<const Vec3> points, double exponent
 }
 
 Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
-                                  std::span<const double> max_abs_curvature,
-                                  const SubsampleOptions& options) {
+                                           std::span<const double> max_abs_curvature,
+                                           const SubsampleOptions& options,
+                                           SubsampleCache::Data* cache) {
   CSRBF_RETURN_IF_ERROR(CheckInput(points, max_abs_curvature, options));
   const uint32_t n = static_cast<uint32_t>(points.size());
+  if (cache != nullptr &&
+      (cache->points.size() != points.size() ||
+       std::memcmp(cache->points.data(), points.data(), points.size_bytes()) != 0)) {
+    *cache = SubsampleCache::Data{};  // other points: start afresh
+    cache->points.assign(points.begin(), points.end());
+  }
   uint64_t target = 0;
   if (options.target_points != 0) target = options.target_points;
   if (options.target_ratio != 0) {
@@ -420,7 +492,12 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
   }
   double rec = 0;
   if (!(options.sigma > 0)) {
-    CSRBF_ASSIGN_OR_RETURN(rec, RecommendedSupportSize(points));
+    if (cache != nullptr && cache->support_size > 0) {
+      rec = cache->support_size;
+    } else {
+      CSRBF_ASSIGN_OR_RETURN(rec, RecommendedSupportSize(points));
+      if (cache != nullptr) cache->support_size = rec;
+    }
   }
   double epsilon = 0;
   if (options.epsilon_absolute > 0) {
@@ -438,7 +515,13 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
   // (epsilon + k_i) * w_i - epsilon.
   std::vector<double> weighted_curvature;
   if (options.density_exponent != 0) {
-    const std::vector<double> w = DensityWeights(points, options.density_exponent);
+    std::vector<double> own_d2;
+    if (cache == nullptr || cache->tenth_d2.empty()) {
+      own_d2 = subsample_internal::TenthNeighbourSquaredDistances(points, 1);
+      if (cache != nullptr) cache->tenth_d2 = std::move(own_d2);
+    }
+    const std::vector<double> w =
+        DensityWeights(cache != nullptr ? cache->tenth_d2 : own_d2, options.density_exponent);
     weighted_curvature.resize(n);
     for (uint32_t i = 0; i < n; ++i) {
       weighted_curvature[i] = (epsilon + max_abs_curvature[i]) * w[i] - epsilon;
@@ -470,8 +553,11 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
     run.sigma = alpha * rec;
     run.epsilon = epsilon;
     if (k == 0) {
+      // Its setup depends on the points alone: kept in the cache for the
+      // next call's level 0 (another density exponent, another target).
       RunLevel(points, max_abs_curvature, /*target=*/0, /*alone=*/1,
-               options.max_neighbour_list_bytes, crowded, &run, tick);
+               options.max_neighbour_list_bytes, crowded, &run, tick,
+               cache != nullptr ? &cache->level0 : nullptr);
     } else {
       const std::vector<uint32_t>& survivors = levels[k - 1].kept;
       std::vector<Vec3> sub_points;
@@ -576,8 +662,14 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
 
 Result<SubsampleResult> Subsample(std::span<const Vec3> points,
                                   std::span<const double> max_abs_curvature,
-                                  const SubsampleOptions& options) {
-  return GuardApi("Subsample", [&] { return SubsampleUnguarded(points, max_abs_curvature, options); });
+                                  const SubsampleOptions& options, SubsampleCache* cache) {
+  return GuardApi("Subsample", [&] {
+    if (cache != nullptr && cache->data_ == nullptr) {
+      cache->data_ = std::make_unique<SubsampleCache::Data>();
+    }
+    return SubsampleUnguarded(points, max_abs_curvature, options,
+                              cache != nullptr ? cache->data_.get() : nullptr);
+  });
 }
 
 }  // namespace csrbf

@@ -16,6 +16,7 @@
 
 #include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "fit/subsample/tenth_neighbour.h"
 #include "format/api_guard.h"
 
 namespace csrbf {
@@ -59,13 +60,13 @@ class SmallestK {
   size_t size_ = 0;
 };
 
-// Sum of the sampled 10th-neighbour distances through the grid, or a
-// negative value when the scans exceed `budget` (points plus cell columns).
+// The sampled squared 10th-neighbour distances through the grid, or
+// nothing when the scans exceed `budget` (points plus cell columns).
 // Queries are answered cell by cell (the 27 cells' slot ranges found once
 // per cell); a query whose 11th distance is not certain within one cell
-// (sparse regions) searches growing cubes. The sum runs over the queries in
-// input order, as the kd-tree's did.
-double GridSum(std::span<const Vec3> points, size_t stride, double cell, uint64_t budget) {
+// (sparse regions) searches growing cubes.
+std::vector<double> GridDistances(std::span<const Vec3> points, size_t stride, double cell,
+                                  uint64_t budget) {
   const subsample_internal::NeighbourGrid grid(points, cell);
   // Points outside the cube of radius r are farther than r cells, less a
   // margin far above the rounding of the cell coordinates.
@@ -101,10 +102,10 @@ double GridSum(std::span<const Vec3> points, size_t stride, double cell, uint64_
         for (uint32_t t = lo[r]; t < hi[r]; ++t) best.Offer(SquaredDistance(p, grid.sorted_point(t)));
         visits += hi[r] - lo[r];
       }
-      if (best.full() && best.last() <= reach * reach) d10[i / stride] = std::sqrt(best.last());
+      if (best.full() && best.last() <= reach * reach) d10[i / stride] = best.last();
     }
   });
-  if (visits > budget) return -1;
+  if (visits > budget) return {};
   for (size_t q = 0; q < queries; ++q) {
     if (d10[q] >= 0) continue;
     for (uint64_t r = 2;; ++r) {
@@ -115,31 +116,49 @@ double GridSum(std::span<const Vec3> points, size_t stride, double cell, uint64_
         ++cube;
       });
       visits += cube + (2 * r + 1) * (2 * r + 1);  // points and column searches
-      if (visits > budget) return -1;
+      if (visits > budget) return {};
       // n >= kK: a large enough cube holds kK points.
       const double bound = static_cast<double>(r) * reach;
       if (best.full() && (best.last() <= bound * bound || r >= grid.max_coordinate())) {
-        d10[q] = std::sqrt(best.last());
+        d10[q] = best.last();
         break;
       }
     }
   }
-  double sum = 0;
-  for (double d : d10) sum += d;
-  return sum;
+  return d10;
 }
 
-double KdTreeSum(std::span<const Vec3> points, size_t stride) {
+std::vector<double> KdTreeDistances(std::span<const Vec3> points, size_t stride) {
   const KdTree index(points, 16);
   uint32_t idx[kK];
   double d2[kK];
-  double sum = 0;
+  std::vector<double> out;
+  out.reserve((points.size() + stride - 1) / stride);
   for (size_t i = 0; i < points.size(); i += stride) {
     const size_t found = index.Knn(points[i], kK, idx, d2);
-    sum += std::sqrt(d2[found - 1]);
+    out.push_back(found > 0 ? d2[found - 1] : 0.0);
   }
-  return sum;
+  return out;
 }
+
+}  // namespace
+
+std::vector<double> subsample_internal::TenthNeighbourSquaredDistances(
+    std::span<const Vec3> points, size_t stride) {
+  std::vector<double> d2;
+  const size_t queries = (points.size() + stride - 1) / stride;
+  const double cell = points.size() >= kK ? GuessCell(points) : 0.0;
+  if (cell > 0 && std::isfinite(cell)) {
+    // ~100 candidates per query on scans; 40x that means the grid does not fit.
+    d2 = GridDistances(points, stride, cell, 4096 * static_cast<uint64_t>(queries));
+  }
+  // Also: all points coincide (cell 0), or fewer than kK points.
+  if (d2.size() != queries) d2 = KdTreeDistances(points, stride);
+  return d2;
+}
+
+namespace {
+
 
 Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
   if (points.size() < kK) {
@@ -155,14 +174,11 @@ Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
     }
   }
   const size_t stride = (points.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
-  const size_t queries = (points.size() + stride - 1) / stride;
-  double sum = -1;
-  const double cell = GuessCell(points);
-  if (cell > 0 && std::isfinite(cell)) {
-    // ~100 candidates per query on scans; 40x that means the grid does not fit.
-    sum = GridSum(points, stride, cell, 4096 * static_cast<uint64_t>(queries));
-  }
-  if (sum < 0) sum = KdTreeSum(points, stride);  // also: all points coincide (cell 0)
+  const std::vector<double> d2 = subsample_internal::TenthNeighbourSquaredDistances(points, stride);
+  const size_t queries = d2.size();
+  // Summed in input order, as the kd-tree's were.
+  double sum = 0;
+  for (double d : d2) sum += std::sqrt(d);
   const double sigma = kSupportSizeFactor * (sum / static_cast<double>(queries));
   if (!(sigma > 0)) {
     return Status(ErrorCode::kInvalidArgument, "support size: points coincide, sigma_rec = 0");

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -15,6 +14,7 @@
 #include "csrbf/curvature.h"
 #include "csrbf/ply.h"
 #include "csrbf/subsample.h"
+#include "tests/fit_curvature/same_run.h"
 #include "tools/common/adaptive_blob.h"
 
 namespace csrbf {
@@ -44,18 +44,7 @@ SubsampleOptions EncoderOptions(uint32_t target) {
   return o;
 }
 
-void ExpectSameRun(const SubsampleResult& a, const SubsampleResult& b, const std::string& what) {
-  EXPECT_EQ(a.kept, b.kept) << what;
-  EXPECT_EQ(a.removal_order, b.removal_order) << what;
-  ASSERT_EQ(a.removal_cost.size(), b.removal_cost.size()) << what;
-  for (size_t t = 0; t < a.removal_cost.size(); ++t) {
-    ASSERT_EQ(std::bit_cast<uint64_t>(a.removal_cost[t]), std::bit_cast<uint64_t>(b.removal_cost[t]))
-        << what << ", removal " << t;
-  }
-  EXPECT_EQ(a.second_level_begin, b.second_level_begin) << what;
-  EXPECT_EQ(a.alpha, b.alpha) << what;
-  EXPECT_EQ(a.median_initial_count, b.median_initial_count) << what;
-}
+using testing::ExpectSameRun;
 
 // Every shared model at 2k / 5k / 10k points (those below its size) and at
 // 10%, with the paper's cost and with the density-weighted cost: the

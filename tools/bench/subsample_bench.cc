@@ -461,11 +461,13 @@ int RateTable() {
         }
         sel = std::move(*s);
       }
+      // One encode per count: its own cache (Selection::subsample_cache).
       std::vector<double> cpu(static_cast<size_t>(reps));
       uint64_t removals = 0, hash = 1469598103934665603ull;
       std::string kept_sizes;
       for (int r = 0; r < reps; ++r) {
         double total = 0;
+        sel->subsample_cache = std::make_shared<SubsampleCache>();
         for (double e : encode_internal::kCandidateDensityExponents) {
           EncodeOptions o = opt;
           o.density_exponent = e;

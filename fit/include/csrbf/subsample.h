@@ -54,6 +54,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -204,15 +205,48 @@ struct SubsampleResult {
   uint32_t median_initial_count = 0;
 };
 
+// What Subsample calls on the same points can share: the work that depends
+// on the points alone and not on the curvatures or the options (the support
+// size, every point's 10th-neighbour distance for density_exponent, and the
+// first level's neighbour lists with their initial sums, those of the
+// automatic-alpha probe at alpha = 1). The encoder subsamples its input once
+// per candidate density exponent (EncodeOptions::density_exponent) and
+// EncodeToTarget once per probe; each call after the first skips that work.
+// Results are the same with or without a cache, bit for bit
+// (tests/fit_curvature/subsample_cache_test.cc). A call on other points
+// (compared byte for byte with a copy the cache keeps) empties it first.
+// Memory: about 24 + 4 * (mean N_i at alpha 1, ~16 on scans) + 36 bytes per
+// point, until it is destroyed. One call at a time (not thread-safe).
+class SubsampleCache {
+ public:
+  SubsampleCache();
+  ~SubsampleCache();
+  SubsampleCache(SubsampleCache&&) noexcept;
+  SubsampleCache& operator=(SubsampleCache&&) noexcept;
+  SubsampleCache(const SubsampleCache&) = delete;
+  SubsampleCache& operator=(const SubsampleCache&) = delete;
+
+  struct Data;  // internal (fit/subsample/subsample.cc)
+
+ private:
+  friend Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+                                           std::span<const double> max_abs_curvature,
+                                           const SubsampleOptions& options,
+                                           SubsampleCache* cache);
+  std::unique_ptr<Data> data_;
+};
+
 // Subsamples `points` with max(|k1|, |k2|) per point in `max_abs_curvature`
-// (MaxAbsCurvatures() of curvature.h; same length, finite, >= 0).
+// (MaxAbsCurvatures() of curvature.h; same length, finite, >= 0), reusing
+// and filling `cache` when it is not null (SubsampleCache).
 // Errors: kInvalidArgument (length mismatch, fewer than 2 points, more than
 // 2^32 - 2, non-finite input, negative alpha or sigma, epsilon not > 0, both
 // targets set, target_ratio outside [0, 1], no target with min_density =
 // false) and RecommendedSupportSize's errors.
 Result<SubsampleResult> Subsample(std::span<const Vec3> points,
                                   std::span<const double> max_abs_curvature,
-                                  const SubsampleOptions& options);
+                                  const SubsampleOptions& options,
+                                  SubsampleCache* cache = nullptr);
 
 }  // namespace csrbf
 
