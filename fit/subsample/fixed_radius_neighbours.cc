@@ -163,14 +163,20 @@ NeighbourLists FindNeighbours(const NeighbourGrid& grid, double mean_neighbours,
 double EstimateMeanNeighbours(const NeighbourGrid& grid) { return SampleNeighbours(grid).mean; }
 
 NeighbourSample SampleNeighbours(const NeighbourGrid& grid) {
+  return SampleCounts(grid.size(), [&](uint32_t i) {
+    uint32_t c = 0;
+    grid.ForEach(i, [&](uint32_t) { ++c; });
+    return c;
+  });
+}
+
+NeighbourSample SampleCounts(uint32_t n, const std::function<uint32_t(uint32_t)>& count_of) {
   NeighbourSample out;
-  const uint32_t n = grid.size();
   if (n == 0) return out;
   std::vector<uint32_t> counts;
   double sum = 0, sum_squares = 0;
   for (uint32_t i = 0; i < n; i += std::max<uint32_t>(1, n / 1024)) {
-    uint32_t c = 0;
-    grid.ForEach(i, [&](uint32_t) { ++c; });
+    const uint32_t c = count_of(i);
     counts.push_back(c);
     sum += c;
     sum_squares += static_cast<double>(c) * c;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -212,6 +213,9 @@ struct NeighbourSample {
   double visit_weighted = 0;
 };
 NeighbourSample SampleNeighbours(const NeighbourGrid& grid);
+// The same summary of the counts of points 0..n-1 that count_of(i) gives
+// (SampleNeighbours' sample of input indices, in its order).
+NeighbourSample SampleCounts(uint32_t n, const std::function<uint32_t(uint32_t)>& count_of);
 
 }  // namespace csrbf::subsample_internal
 

@@ -50,6 +50,45 @@ struct ListsSetup {
   subsample_internal::NeighbourSample sample;  // SampleNeighbours at sigma
 };
 
+// The setup at a smaller sigma from a wider one (same points): its lists
+// filtered by the same exact radius test as the grid search
+// (RadiusThreshold), its sums recomputed from the same operands, in the
+// wider setup's slot order (which does not change the run: subsample.h,
+// "Arithmetic", and RunCore's slot order).
+ListsSetup Narrow(const ListsSetup& wide, double sigma) {
+  const uint32_t n = static_cast<uint32_t>(wide.item.size());
+  const double inv_sigma = 1.0 / sigma;
+  const double d2_max = subsample_internal::RadiusThreshold(inv_sigma);
+  const double scale = std::ldexp(1.0, subsample_internal::FixedFracBits(n));
+  ListsSetup out;
+  out.sigma = sigma;
+  out.item = wide.item;
+  out.pos = wide.pos;
+  out.sums.resize(n);
+  out.lists.start.resize(static_cast<size_t>(n) + 1);
+  out.lists.indices.reserve(wide.lists.indices.size());
+  for (uint32_t s = 0; s < n; ++s) {
+    out.lists.start[s] = out.lists.indices.size();
+    const Vec3 ps = wide.pos[s];
+    int64_t acc = PhiFixed(0.0, scale);  // the point itself
+    for (uint64_t e = wide.lists.start[s]; e < wide.lists.start[s + 1]; ++e) {
+      const uint32_t t = wide.lists.indices[e];
+      const double d2 = SquaredDistance(ps, wide.pos[t]);
+      if (!(d2 <= d2_max)) continue;
+      out.lists.indices.push_back(t);
+      acc += PhiFixed(std::sqrt(d2) * inv_sigma, scale);
+    }
+    out.sums[s] = acc;
+  }
+  out.lists.start[n] = out.lists.indices.size();
+  std::vector<uint32_t> slot(n);
+  for (uint32_t s = 0; s < n; ++s) slot[out.item[s]] = s;
+  out.sample = subsample_internal::SampleCounts(n, [&](uint32_t i) {
+    return static_cast<uint32_t>(out.lists.start[slot[i] + 1] - out.lists.start[slot[i]]);
+  });
+  return out;
+}
+
 }  // namespace
 
 struct SubsampleCache::Data {
@@ -131,15 +170,16 @@ constexpr uint64_t kTickRemovals = uint64_t{1} << 14;
 // doing nothing else but filling *crowding (may be null) with the sample,
 // when their visit-weighted mean exceeds `crowded`
 // (SubsampleOptions::crowded_neighbours); true when it ran.
-// `setup` (may be null): when it holds this sigma's setup (ListsSetup) for
-// these points, the run starts from it instead of searching; when it is
-// empty (sigma 0) and the lists are stored, it is filled. The run is the
-// same either way: the setup is what the search would compute.
+// `setup` (may be null): a setup (ListsSetup) for these points. When it
+// is at this sigma, the run starts from it instead of searching; at a wider
+// sigma, from its narrowed copy (Narrow); with `fill`, when it is empty
+// (sigma 0) and the lists are stored, it is filled. The run is the same
+// either way: the setup is what the search would compute.
 bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
              SubsampleResult* result, const std::function<void()>& tick,
              subsample_internal::NeighbourSample* crowding = nullptr,
-             ListsSetup* setup = nullptr) {
+             ListsSetup* setup = nullptr, bool fill = false) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   // Neighbours (self excluded): stored lists when they fit the budget (the
   // fast path), else enumerated from the grid at each use, so memory stays
@@ -150,6 +190,11 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   const int frac_bits = subsample_internal::FixedFracBits(n);
   const double scale = std::ldexp(1.0, frac_bits);
   const double unscale = std::ldexp(1.0, -frac_bits);
+  ListsSetup narrowed;
+  if (setup != nullptr && setup->sigma > sigma && sigma > 0) {
+    narrowed = Narrow(*setup, sigma);
+    setup = &narrowed;
+  }
   const bool reuse = setup != nullptr && setup->sigma == sigma && sigma > 0;
   std::optional<subsample_internal::NeighbourGrid> grid;
   subsample_internal::NeighbourSample sample;
@@ -200,7 +245,7 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
           *grid, mean_neighbours, &state[0].sum, sizeof(PointState) / sizeof(int64_t), frac_bits);
       own_item = grid->ReleaseItems();
       grid.reset();  // not needed any more: its memory goes back before the run
-      if (setup != nullptr && setup->sigma == 0) {
+      if (fill && setup != nullptr && setup->sigma == 0) {
         // Kept for later runs at this sigma (the lists move, nothing is copied twice).
         setup->sigma = sigma;
         setup->sample = sample;
@@ -358,14 +403,14 @@ void Gather(std::span<const Vec3> points, std::span<const double> curvature,
 // the previous one's survivors and each to its kDecrowdAlone density, and
 // the run at sigma over the last survivors. result->removal_order holds the
 // decrowding removals first; returns how many there are (where the run at
-// sigma starts). `setup`: RunCore's, for the run at sigma (may be null).
+// sigma starts). `setup`, `fill`: RunCore's, for the run at sigma.
 size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
                 uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
                 SubsampleResult* result, const std::function<void()>& tick,
-                ListsSetup* setup = nullptr) {
+                ListsSetup* setup = nullptr, bool fill = false) {
   subsample_internal::NeighbourSample crowding;
   if (RunCore(points, max_abs_curvature, target, alone, max_list_bytes, crowded, result, tick,
-              &crowding, setup)) {
+              &crowding, setup, fill)) {
     return 0;
   }
   // The visit-weighted count falls about 4x per halving of the radius (the
@@ -557,7 +602,7 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
       // next call's level 0 (another density exponent, another target).
       RunLevel(points, max_abs_curvature, /*target=*/0, /*alone=*/1,
                options.max_neighbour_list_bytes, crowded, &run, tick,
-               cache != nullptr ? &cache->level0 : nullptr);
+               cache != nullptr ? &cache->level0 : nullptr, /*fill=*/true);
     } else {
       const std::vector<uint32_t>& survivors = levels[k - 1].kept;
       std::vector<Vec3> sub_points;
@@ -600,8 +645,10 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
       while (below + 1 < alphas.size() && level(below, alphas[below]).kept.size() > target) ++below;
     }
     if (below == 0) {
-      const size_t decrowding = RunLevel(points, max_abs_curvature, target, alone,
-                                         options.max_neighbour_list_bytes, crowded, &result, tick);
+      // At alpha <= 1 its lists are the cached first level's, narrowed.
+      const size_t decrowding =
+          RunLevel(points, max_abs_curvature, target, alone, options.max_neighbour_list_bytes,
+                   crowded, &result, tick, cache != nullptr ? &cache->level0 : nullptr);
       result.second_level_begin = decrowding > 0 ? decrowding : result.removal_order.size();
       return result;
     }

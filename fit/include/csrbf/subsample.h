@@ -209,8 +209,9 @@ struct SubsampleResult {
 // on the points alone and not on the curvatures or the options (the support
 // size, every point's 10th-neighbour distance for density_exponent, and the
 // first level's neighbour lists with their initial sums, those of the
-// automatic-alpha probe at alpha = 1). The encoder subsamples its input once
-// per candidate density exponent (EncodeOptions::density_exponent) and
+// automatic-alpha probe at alpha = 1, which a run at a smaller alpha filters
+// instead of searching again). The encoder subsamples its input once per
+// candidate density exponent (EncodeOptions::density_exponent) and
 // EncodeToTarget once per probe; each call after the first skips that work.
 // Results are the same with or without a cache, bit for bit
 // (tests/fit_curvature/subsample_cache_test.cc). A call on other points
