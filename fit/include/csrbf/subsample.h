@@ -43,11 +43,13 @@
 // (to 10%: 32,352 removals in 24-28 ms of CPU, RecommendedSupportSize and
 // the neighbour search included, repeated calls on a shared machine; about
 // 40-46 ms for a first call, whose fresh pages the kernel must fault in);
-// automatic alpha about 2.5x that (its probe run included). BENCHMARKS.md,
-// Timings. On adaptively sampled input (density varying 100:1) removals
+// automatic alpha about 2.5x that (its probe run included), less with a
+// SubsampleCache shared by several calls (below). BENCHMARKS.md, Timings,
+// and "Subsampling adaptive input" for the encoder's path per model. On adaptively sampled input (density varying 100:1) removals
 // visit hundreds of neighbours; decrowding (crowded_neighbours) keeps the
 // rate near the bunny's (BENCHMARKS.md, "Subsampling adaptive input").
-// density_exponent > 0 adds a 10-nearest-neighbour search of the input.
+// density_exponent > 0 adds a 10th-nearest-neighbour search of the input
+// (the grid search of RecommendedSupportSize, over every point).
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
