@@ -429,7 +429,8 @@ std::vector<Input> LoadInputs(bool peanut) {
 // candidate density exponent (kCandidateDensityExponents: automatic alpha
 // with its probe, min_density, meet_target, decrowding), timed together in
 // thread CPU time (median of env REPS runs, default 3). Removals: input
-// points minus kept points, summed over the candidates. Every shared model,
+// points minus kept points, summed over the candidates; the alpha each
+// candidate ran at is printed beside its kept count. Every shared model,
 // the blob and builtin:adaptive at 2k / 5k / 10k points (those below 80% of
 // the model). The hash (FNV-1a of every candidate's kept set) must not
 // change with an optimization that keeps the results.
@@ -440,8 +441,8 @@ int RateTable() {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
   };
-  std::printf("%-10s %6s %6s %-12s %9s %8s %10s %16s\n", "model", "n", "count", "kept", "removals",
-              "cpu_s", "removals/s", "hash");
+  std::printf("%-10s %6s %6s %-26s %9s %8s %10s %16s\n", "model", "n", "count",
+              "kept (alpha) per exponent", "removals", "cpu_s", "removals/s", "hash");
   for (const Input& in : LoadInputs(true)) {
     EncodeOptions opt;
     EncodeReport rep;
@@ -461,6 +462,9 @@ int RateTable() {
         }
         sel = std::move(*s);
       }
+      auto rec_or = RecommendedSupportSize(sel->normalized);
+      if (!rec_or.ok()) return 1;
+      const double rec = *rec_or;
       // One encode per count: its own cache (Selection::subsample_cache).
       std::vector<double> cpu(static_cast<size_t>(reps));
       uint64_t removals = 0, hash = 1469598103934665603ull;
@@ -487,14 +491,18 @@ int RateTable() {
               hash *= 1099511628211ull;
             }
           }
-          if (!kept_sizes.empty()) kept_sizes.push_back('/');
-          kept_sizes.append(std::to_string(kept->size()));
+          // alpha = sigma / sigma_rec, both in the selection's units.
+          const double alpha = sel->transform.ApplyLength(rep.sigma_subsample) / rec;
+          char buf[48];
+          std::snprintf(buf, sizeof buf, "%s%zu (%.2f)", kept_sizes.empty() ? "" : " ",
+                        kept->size(), alpha);
+          kept_sizes.append(buf);
         }
         cpu[static_cast<size_t>(r)] = total;
       }
       std::sort(cpu.begin(), cpu.end());
       const double median = cpu[cpu.size() / 2];
-      std::printf("%-10s %6zu %6u %-12s %9llu %8.4f %10.0f %016llx\n", in.name.c_str(), n, count,
+      std::printf("%-10s %6zu %6u %-26s %9llu %8.4f %10.0f %016llx\n", in.name.c_str(), n, count,
                   kept_sizes.c_str(), static_cast<unsigned long long>(removals), median,
                   static_cast<double>(removals) / median, static_cast<unsigned long long>(hash));
       std::fflush(stdout);

@@ -218,7 +218,7 @@ struct SubsampleResult {
 // Results are the same with or without a cache, bit for bit
 // (tests/fit_curvature/subsample_cache_test.cc). A call on other points
 // (compared byte for byte with a copy the cache keeps) empties it first.
-// Memory: about 24 + 4 * (mean N_i at alpha 1, ~16 on scans) + 36 bytes per
+// Memory: about 76 + 4 * (mean N_i at alpha 1, ~16 on scans) bytes per
 // point, until it is destroyed. One call at a time (not thread-safe).
 class SubsampleCache {
  public:
