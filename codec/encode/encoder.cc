@@ -327,6 +327,8 @@ Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const V
         }
         EncodeReport r = rep;
         CSRBF_ASSIGN_OR_RETURN(std::vector<uint32_t> k, SelectPoints(*s, o, default_count, &r));
+        // The subsampler's cache served the candidates; its memory goes back.
+        if (c + 1 == kCandidates) s->subsample_cache.reset();
         CSRBF_ASSIGN_OR_RETURN(Bytes file,
                                EncodeKept(in.positions, in.normals, k, o, &r, &*s, in.psnr_peak));
         r.density_exponent = e;
@@ -349,6 +351,7 @@ Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const V
       if (report_out) *report_out = rep;
       return std::move(*best);
     }
+    s->subsample_cache.reset();  // one subsampling: nothing to share
     CSRBF_ASSIGN_OR_RETURN(kept, SelectPoints(*s, opt, default_count, &rep));
     rep.density_exponent = opt.density_exponent;
     if (default_count > 0 && rep.stop_reason == "target") rep.stop_reason = "default";

@@ -79,7 +79,9 @@ struct Selection {
   std::vector<uint32_t> subset = {};
   size_t input_size = 0;  // the input's size (with a subset)
   // What SelectPoints' subsampling runs on `normalized` share (the
-  // candidate density exponents, EncodeToTarget's probes); never null.
+  // candidate density exponents, EncodeToTarget's probes); null = none
+  // (Encode drops it after its last subsampling, so that its memory is
+  // not held through the fits).
   std::shared_ptr<SubsampleCache> subsample_cache = std::make_shared<SubsampleCache>();
 };
 
