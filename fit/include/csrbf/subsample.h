@@ -43,17 +43,20 @@
 // (to 10%: 32,352 removals in 24-28 ms of CPU, RecommendedSupportSize and
 // the neighbour search included, repeated calls on a shared machine; about
 // 40-46 ms for a first call, whose fresh pages the kernel must fault in);
-// automatic alpha about 2.5x that (its probe run included). BENCHMARKS.md,
-// Timings. On adaptively sampled input (density varying 100:1) removals
+// automatic alpha about 2.5x that (its probe run included), less with a
+// SubsampleCache shared by several calls (below). BENCHMARKS.md, Timings,
+// and "Subsampling adaptive input" for the encoder's path per model. On adaptively sampled input (density varying 100:1) removals
 // visit hundreds of neighbours; decrowding (crowded_neighbours) keeps the
 // rate near the bunny's (BENCHMARKS.md, "Subsampling adaptive input").
-// density_exponent > 0 adds a 10-nearest-neighbour search of the input.
+// density_exponent > 0 adds a 10th-nearest-neighbour search of the input
+// (the grid search of RecommendedSupportSize, over every point).
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -204,15 +207,49 @@ struct SubsampleResult {
   uint32_t median_initial_count = 0;
 };
 
+// What Subsample calls on the same points can share: the work that depends
+// on the points alone and not on the curvatures or the options (the support
+// size, every point's 10th-neighbour distance for density_exponent, and the
+// first level's neighbour lists with their initial sums, those of the
+// automatic-alpha probe at alpha = 1, which a run at a smaller alpha filters
+// instead of searching again). The encoder subsamples its input once per
+// candidate density exponent (EncodeOptions::density_exponent) and
+// EncodeToTarget once per probe; each call after the first skips that work.
+// Results are the same with or without a cache, bit for bit
+// (tests/fit_curvature/subsample_cache_test.cc). A call on other points
+// (compared byte for byte with a copy the cache keeps) empties it first.
+// Memory: about 76 + 4 * (mean N_i at alpha 1, ~16 on scans) bytes per
+// point, until it is destroyed. One call at a time (not thread-safe).
+class SubsampleCache {
+ public:
+  SubsampleCache();
+  ~SubsampleCache();
+  SubsampleCache(SubsampleCache&&) noexcept;
+  SubsampleCache& operator=(SubsampleCache&&) noexcept;
+  SubsampleCache(const SubsampleCache&) = delete;
+  SubsampleCache& operator=(const SubsampleCache&) = delete;
+
+  struct Data;  // internal (fit/subsample/subsample.cc)
+
+ private:
+  friend Result<SubsampleResult> Subsample(std::span<const Vec3> points,
+                                           std::span<const double> max_abs_curvature,
+                                           const SubsampleOptions& options,
+                                           SubsampleCache* cache);
+  std::unique_ptr<Data> data_;
+};
+
 // Subsamples `points` with max(|k1|, |k2|) per point in `max_abs_curvature`
-// (MaxAbsCurvatures() of curvature.h; same length, finite, >= 0).
+// (MaxAbsCurvatures() of curvature.h; same length, finite, >= 0), reusing
+// and filling `cache` when it is not null (SubsampleCache).
 // Errors: kInvalidArgument (length mismatch, fewer than 2 points, more than
 // 2^32 - 2, non-finite input, negative alpha or sigma, epsilon not > 0, both
 // targets set, target_ratio outside [0, 1], no target with min_density =
 // false) and RecommendedSupportSize's errors.
 Result<SubsampleResult> Subsample(std::span<const Vec3> points,
                                   std::span<const double> max_abs_curvature,
-                                  const SubsampleOptions& options);
+                                  const SubsampleOptions& options,
+                                  SubsampleCache* cache = nullptr);
 
 }  // namespace csrbf
 
