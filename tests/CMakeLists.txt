@@ -23,7 +23,7 @@ endfunction()
 csrbf_add_test_suite(format_tests DIR format MODULES csrbf_format)
 # Entropy coder, positions, normals (spec §6-§9).
 csrbf_add_test_suite(codec_tests DIR codec
-  MODULES csrbf_format csrbf_entropy csrbf_geom)
+  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_geom_encode)
 # Coefficient coders (spec §10).
 csrbf_add_test_suite(coef_tests DIR coef
   MODULES csrbf_format csrbf_entropy csrbf_coef LINK PkgConfig::ZSTD)

@@ -1,285 +1,18 @@
-// spec §9: the NORM stream. One range-coded stream (spec §6) per chunk.
+// spec §9: the NORM stream, decoding half. One range-coded stream (spec §6)
+// per chunk; the models both halves share are in codec/geom/normal_model.h.
 #include "csrbf/normal_coder.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <string>
 
 #include "codec/entropy/range_coder.h"
-#include "codec/geom/normal_math.h"
-#include "codec/geom/normal_neighbours.h"
+#include "codec/geom/normal_model.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
 #include "format/api_guard.h"
 
 namespace csrbf {
-namespace {
-
-using geom::UIntModel;
-
-// ---- spec §9.2: per-component scalar quantization ----
-
-Vec3 PaperDequantize(const uint32_t q[3], int bits) {
-  const int64_t k = (int64_t{1} << bits) - 1;
-  return geom::NormalizeIntegerVector(2 * int64_t{q[0]} - k, 2 * int64_t{q[1]} - k,
-                                      2 * int64_t{q[2]} - k);
-}
-
-void PaperQuantize(const Vec3& n, int bits, uint32_t q[3]) {
-  const double len = Norm(n);
-  const int64_t k = (int64_t{1} << bits) - 1;
-  for (int a = 0; a < 3; ++a) {
-    const double c = len > 0 && std::isfinite(len) ? n[a] / len : (a == 2 ? 1.0 : 0.0);
-    int64_t v = std::llround((c + 1) * 0.5 * static_cast<double>(k));
-    q[a] = static_cast<uint32_t>(v < 0 ? 0 : (v > k ? k : v));
-  }
-}
-
-// ---- spec §9.4: prediction, frame and residual model ----
-
-// spec §9.4.1. Measured on the bunny subsamples (1k / 4k / 10k points, B = 8),
-// against the session-1 predictor that searched windows of the decoded order:
-// exact nearest neighbours save 0.5-0.8 bits per normal; 6 plane neighbours
-// beat 4, 5, 8 and 12 at 10k and tie at 1k / 4k; the normal sum of 4 causal
-// neighbours beats 2 and 8; a third inverse-iteration step and a term pulling
-// the plane normal towards the neighbours' normals changed nothing.
-constexpr int kNeighbours = 8;        // row length of the neighbour table
-constexpr int kCausalNeighbours = 4;  // decoded normals summed for P0
-constexpr int kPlaneNeighbours = 6;   // positions in the plane fit
-constexpr int kPlaneIterations = 2;
-
-struct Causal {
-  uint32_t j[kCausalNeighbours];
-  int count = 0;
-};
-
-// The first kCausalNeighbours entries of the row with j < i, in row order.
-Causal CausalNeighbours(const uint32_t* row, size_t i) {
-  Causal c;
-  for (int k = 0; k < kNeighbours && c.count < kCausalNeighbours; ++k) {
-    if (row[k] == geom::kNoNeighbour) break;
-    if (row[k] < i) c.j[c.count++] = row[k];
-  }
-  return c;
-}
-
-// spec §9.4.1, first stage.
-Vec3 PredictFromNormals(const Causal& c, const std::vector<Vec3>& decoded, size_t i) {
-  if (c.count == 0) return i > 0 ? decoded[i - 1] : Vec3{0, 0, 1};
-  Vec3 sum{0, 0, 0};
-  for (int k = 0; k < c.count; ++k) sum = sum + decoded[c.j[k]];
-  const double l2 = (sum.x * sum.x + sum.y * sum.y) + sum.z * sum.z;
-  if (!(l2 > 1e-12)) return {0, 0, 1};
-  return geom::NormalizeVector(sum);
-}
-
-// spec §9.4.1, second stage: the plane through p_i and its nearest positions.
-// The covariance A of the offsets gives, by two steps of inverse iteration
-// from P0, x = adj(A) * (adj(A) * P0), a vector turned towards A's smallest
-// eigenvector (the plane normal) on P0's side (adj(A) is PSD).
-Vec3 RefineWithPlane(std::span<const Vec3> positions, size_t i, const uint32_t* row, const Vec3& p0) {
-  int kn = 0;
-  while (kn < kPlaneNeighbours && row[kn] != geom::kNoNeighbour) ++kn;
-  if (kn < 2) return p0;
-  Vec3 mean{0, 0, 0};
-  for (int k = 0; k < kn; ++k) mean = mean + (positions[row[k]] - positions[i]);
-  const double inv = 1.0 / static_cast<double>(kn + 1);
-  mean = inv * mean;
-  double a[3][3] = {};
-  auto accumulate = [&](const Vec3& q) {
-    const double e[3] = {q.x - mean.x, q.y - mean.y, q.z - mean.z};
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) a[r][c] = a[r][c] + e[r] * e[c];
-  };
-  accumulate({0, 0, 0});
-  for (int k = 0; k < kn; ++k) accumulate(positions[row[k]] - positions[i]);
-  // adj(A) * v with the symmetric adjugate's entries written out.
-  const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  const double c01 = a[0][2] * a[2][1] - a[0][1] * a[2][2];
-  const double c02 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-  const double c11 = a[0][0] * a[2][2] - a[0][2] * a[2][0];
-  const double c12 = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-  const double c22 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-  auto apply = [&](const Vec3& v) {
-    return Vec3{(c00 * v.x + c01 * v.y) + c02 * v.z, (c01 * v.x + c11 * v.y) + c12 * v.z,
-                (c02 * v.x + c12 * v.y) + c22 * v.z};
-  };
-  Vec3 x = apply(p0);
-  for (int it = 1; it < kPlaneIterations; ++it) {
-    const double m = std::max({std::fabs(x.x), std::fabs(x.y), std::fabs(x.z)});
-    if (!(m > 0) || !std::isfinite(m)) return p0;
-    x = apply((1.0 / m) * x);
-  }
-  const double l2 = (x.x * x.x + x.y * x.y) + x.z * x.z;
-  if (!(l2 > 0) || !std::isfinite(l2)) return p0;
-  return geom::NormalizeVector(x);
-}
-
-// spec §9.4.2: orthonormal frame (t1, t2, p) around the unit vector p
-// (Duff et al. 2017), each operation in the order written.
-struct Frame {
-  Vec3 t1, t2, p;
-};
-Frame MakeFrame(const Vec3& p) {
-  const double sign = std::copysign(1.0, p.z);
-  const double a = -1.0 / (sign + p.z);
-  const double b = p.x * p.y * a;
-  Frame f;
-  f.t1 = {1.0 + sign * p.x * p.x * a, sign * b, -sign * p.x};
-  f.t2 = {b, sign + p.y * p.y * a, -p.y};
-  f.p = p;
-  return f;
-}
-
-// spec §9.4.3: the decoded normal of residual cell (rs, rt), |rs|, |rt| <= m:
-// the inverse stereographic map of (rs, rt) / m, scaled to integers
-// (2 rs m, 2 rt m, m^2 - rs^2 - rt^2), all exact in binary64 (< 2^35), then
-// g_a = (X * t1_a + Y * t2_a) + Z * p_a, normalized.
-Vec3 CellNormal(const Frame& f, int64_t rs, int64_t rt, int64_t m) {
-  const double x = static_cast<double>(2 * rs * m), y = static_cast<double>(2 * rt * m);
-  const double z = static_cast<double>(m * m - rs * rs - rt * rt);
-  Vec3 g;
-  for (int a = 0; a < 3; ++a) g[a] = (x * f.t1[a] + y * f.t2[a]) + z * f.p[a];
-  return geom::NormalizeVector(g);
-}
-
-// Encoder: the residual cell of unit n in frame f (n . p >= 0), the best by
-// angle among the rounded stereographic coordinates and their 8 neighbours.
-void QuantizeResidual(const Frame& f, const Vec3& n, int64_t m, int64_t* rs, int64_t* rt) {
-  const double lx = Dot(n, f.t1), ly = Dot(n, f.t2), lz = std::max(0.0, Dot(n, f.p));
-  auto to_grid = [m](double v) {
-    const int64_t q = std::llround(v * static_cast<double>(m));
-    return q < -m ? -m : (q > m ? m : q);
-  };
-  const int64_t s0 = to_grid(lx / (1 + lz)), t0 = to_grid(ly / (1 + lz));
-  *rs = s0;
-  *rt = t0;
-  double best = Dot(n, CellNormal(f, s0, t0, m));
-  for (int64_t ds = -1; ds <= 1; ++ds) {
-    for (int64_t dt = -1; dt <= 1; ++dt) {
-      const int64_t s = s0 + ds, t = t0 + dt;
-      if ((ds == 0 && dt == 0) || s < -m || s > m || t < -m || t > m) continue;
-      const double d = Dot(n, CellNormal(f, s, t, m));
-      if (d > best) {
-        best = d;
-        *rs = s;
-        *rt = t;
-      }
-    }
-  }
-}
-
-int MagnitudeBucket(uint32_t m) { return m == 0 ? 0 : m <= 2 ? 1 : m <= 6 ? 2 : m <= 14 ? 3 : 4; }
-
-// spec §9.4.3: a signed residual r, |r| <= M < 2^17: zero flag, sign, then
-// e = floor(log2(|r|)) in unary and the e bits below the leading one.
-class ResidualModel {
- public:
-  static constexpr int kContexts = 5;
-  static constexpr int kMaxExp = 16;
-
-  void Encode(RangeEncoder& enc, int ctx, int32_t r) {
-    enc.EncodeBit(zero_[ctx], r != 0);
-    if (r == 0) return;
-    enc.EncodeBit(sign_[ctx], r < 0);
-    const uint32_t m = static_cast<uint32_t>(r < 0 ? -r : r);
-    const int e = std::bit_width(m) - 1;
-    for (int i = 0; i < e; ++i) enc.EncodeBit(exp_[ctx][i], 1);
-    if (e < kMaxExp) enc.EncodeBit(exp_[ctx][e], 0);
-    for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[e][std::min(i, 3)], (m >> i) & 1);
-  }
-  int32_t Decode(RangeDecoder& dec, int ctx) {
-    if (!dec.DecodeBit(zero_[ctx])) return 0;
-    const int neg = dec.DecodeBit(sign_[ctx]);
-    int e = 0;
-    while (e < kMaxExp && dec.DecodeBit(exp_[ctx][e])) ++e;
-    uint32_t m = 1;
-    for (int i = e - 1; i >= 0; --i) m = (m << 1) | dec.DecodeBit(mant_[e][std::min(i, 3)]);
-    return neg ? -static_cast<int32_t>(m) : static_cast<int32_t>(m);
-  }
-
- private:
-  BinaryModel zero_[kContexts], sign_[kContexts];
-  BinaryModel exp_[kContexts][kMaxExp + 1];
-  BinaryModel mant_[kMaxExp + 1][4];
-};
-
-// Shared state of the predicted coder: both sides make the same calls in the
-// same order (spec §9.4).
-class PredictedCoder {
- public:
-  PredictedCoder(std::span<const Vec3> positions, int bits, int fine)
-      : positions_(positions),
-        m_(PredictedGridSize(bits, fine)),
-        rows_(geom::NearestNeighbours(positions, kNeighbours)),
-        mags_(positions.size()) {}
-
-  int64_t grid() const { return m_; }
-
-  // spec §9.4.1-§9.4.2: the prediction P of point i and the contexts.
-  Vec3 Predict(const std::vector<Vec3>& decoded, size_t i) {
-    const uint32_t* row = &rows_[i * kNeighbours];
-    const Causal c = CausalNeighbours(row, i);
-    if (c.count == 0) {
-      ctx_mag_ = i > 0 ? mags_[i - 1] : 0;
-    } else {
-      uint32_t sum = 0;
-      for (int k = 0; k < c.count; ++k) sum += mags_[c.j[k]];
-      ctx_mag_ = (sum + static_cast<uint32_t>(c.count) / 2) / static_cast<uint32_t>(c.count);
-    }
-    return RefineWithPlane(positions_, i, row, PredictFromNormals(c, decoded, i));
-  }
-
-  void EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt) {
-    enc.EncodeBit(flip_, flip);
-    rs_.Encode(enc, MagnitudeBucket(ctx_mag_), rs);
-    const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
-    rt_.Encode(enc, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)), rt);
-    mags_[i] = ars + static_cast<uint32_t>(std::abs(rt));
-  }
-  // False when a residual is outside [-M, M] (kCorrupt).
-  bool DecodeResidual(RangeDecoder& dec, size_t i, int* flip, int32_t* rs, int32_t* rt) {
-    *flip = dec.DecodeBit(flip_);
-    *rs = rs_.Decode(dec, MagnitudeBucket(ctx_mag_));
-    const uint32_t ars = static_cast<uint32_t>(std::abs(*rs));
-    *rt = rt_.Decode(dec, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)));
-    const uint32_t art = static_cast<uint32_t>(std::abs(*rt));
-    mags_[i] = ars + art;
-    return ars <= m_ && art <= m_;
-  }
-
- private:
-  std::span<const Vec3> positions_;
-  uint32_t m_;
-  std::vector<uint32_t> rows_;
-  std::vector<uint32_t> mags_;  // |r_s| + |r_t| per decoded point
-  uint32_t ctx_mag_ = 0;
-  BinaryModel flip_;
-  ResidualModel rs_, rt_;
-};
-
-Vec3 Negate(const Vec3& v) { return {-v.x, -v.y, -v.z}; }
-
-Status CheckArgs(int bits, size_t n) {
-  if (bits < kSpecMinNormalBits || bits > kSpecMaxNormalBits) {
-    return Status(ErrorCode::kInvalidArgument, "normal bits " + std::to_string(bits) + " not in 2..16");
-  }
-  if (n > kSpecMaxPoints) return Status(ErrorCode::kInvalidArgument, "more than 2^24 normals");
-  return Status::Ok();
-}
-
-// The neighbour search (spec §9.4.1) orders distances: no NaN may enter it.
-Status CheckPositions(std::span<const Vec3> positions) {
-  for (const Vec3& p : positions) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      return Status(ErrorCode::kInvalidArgument, "normal coder: positions must be finite");
-    }
-  }
-  return Status::Ok();
-}
-
-}  // namespace
 
 uint32_t PredictedGridSize(int bits, int fine) {
   // spec §9.4: round(2^16 * 2^(F/8)) for F = 0..7.
@@ -296,89 +29,24 @@ double PredictedErrorBound(int bits, int fine) {
 
 namespace {
 
-Result<Bytes> EncodeNormalsUnguarded(NormalScheme s, int bits, std::span<const Vec3> positions,
-                            std::span<const Vec3> normals, std::vector<Vec3>* decoded, int fine) {
-  CSRBF_RETURN_IF_ERROR(CheckArgs(bits, normals.size()));
-  if (fine < 0 || fine > kMaxNormalFine || (fine != 0 && s != NormalScheme::kPredicted)) {
-    return Status(ErrorCode::kInvalidArgument,
-                  "EncodeNormals: fine step " + std::to_string(fine) +
-                      " (0..7, and nonzero only for the predicted scheme)");
-  }
-  CSRBF_RETURN_IF_ERROR(CheckPositions(positions));
-  if (positions.size() != normals.size()) {
-    return Status(ErrorCode::kInvalidArgument, "EncodeNormals: positions and normals differ in size");
-  }
-  const size_t n = normals.size();
-  std::vector<Vec3> out(n);
-  RangeEncoder enc;
-  if (s == NormalScheme::kPaper) {
-    UIntModel m[3] = {UIntModel(bits), UIntModel(bits), UIntModel(bits)};
-    for (size_t i = 0; i < n; ++i) {
-      uint32_t q[3];
-      PaperQuantize(normals[i], bits, q);
-      for (int a = 0; a < 3; ++a) m[a].Encode(enc, q[a]);
-      out[i] = PaperDequantize(q, bits);
-    }
-  } else if (s == NormalScheme::kOctahedral) {
-    UIntModel ms(bits), mt(bits);
-    for (size_t i = 0; i < n; ++i) {
-      const OctCell c = OctahedralQuantize(normals[i], bits);
-      ms.Encode(enc, c.s);
-      mt.Encode(enc, c.t);
-      out[i] = OctahedralDequantize(c, bits);
-    }
-  } else if (s == NormalScheme::kPredicted) {
-    enc.EncodeBits(static_cast<uint32_t>(fine), 3);  // spec §9.4
-    PredictedCoder coder(positions, bits, fine);
-    const int64_t m = coder.grid();
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 p = coder.Predict(out, i);
-      const double l2 = Dot(normals[i], normals[i]);
-      // A zero or non-finite input normal is coded as the prediction.
-      const Vec3 unit = l2 > 0 && std::isfinite(l2) ? geom::NormalizeVector(normals[i]) : p;
-      const int flip = Dot(unit, p) < 0;
-      const Frame f = MakeFrame(flip ? Negate(p) : p);
-      int64_t rs = 0, rt = 0;
-      QuantizeResidual(f, unit, m, &rs, &rt);
-      coder.EncodeResidual(enc, i, flip, static_cast<int32_t>(rs), static_cast<int32_t>(rt));
-      out[i] = CellNormal(f, rs, rt, m);
-    }
-  } else {
-    return Status(ErrorCode::kInvalidArgument, "EncodeNormals: unknown scheme");
-  }
-  Bytes bytes = enc.Finish();
-  geom::PadToMinimum(&bytes, n);
-  if (decoded) *decoded = std::move(out);
-  return bytes;
-}
-
-}  // namespace
-
-Result<Bytes> EncodeNormals(NormalScheme s, int bits, std::span<const Vec3> positions,
-                            std::span<const Vec3> normals, std::vector<Vec3>* decoded, int fine) {
-  return GuardApi("EncodeNormals", [&] { return EncodeNormalsUnguarded(s, bits, positions, normals, decoded, fine); });
-}
-
-namespace {
-
 Result<std::vector<Vec3>> DecodeNormalsUnguarded(NormalScheme s, int bits, std::span<const Vec3> positions,
                                         ByteView payload, uint64_t payload_offset) {
-  CSRBF_RETURN_IF_ERROR(CheckArgs(bits, positions.size()));
-  CSRBF_RETURN_IF_ERROR(CheckPositions(positions));
+  CSRBF_RETURN_IF_ERROR(geom::CheckNormalArgs(bits, positions.size()));
+  CSRBF_RETURN_IF_ERROR(geom::CheckNormalPositions(positions));
   const size_t n = positions.size();
   CSRBF_RETURN_IF_ERROR(geom::CheckMinimumPayload(payload, n, payload_offset, "NORM"));
   RangeDecoder dec(payload, payload_offset, "NORM payload");
   std::vector<Vec3> out(n);
   const uint32_t max_cell = (1u << bits) - 2;
   if (s == NormalScheme::kPaper) {
-    UIntModel m[3] = {UIntModel(bits), UIntModel(bits), UIntModel(bits)};
+    geom::UIntModel m[3] = {geom::UIntModel(bits), geom::UIntModel(bits), geom::UIntModel(bits)};
     for (size_t i = 0; i < n && dec.ok(); ++i) {
       uint32_t q[3];
       for (int a = 0; a < 3; ++a) q[a] = m[a].Decode(dec);
-      out[i] = PaperDequantize(q, bits);
+      out[i] = geom::PaperDequantize(q, bits);
     }
   } else if (s == NormalScheme::kOctahedral) {
-    UIntModel ms(bits), mt(bits);
+    geom::UIntModel ms(bits), mt(bits);
     for (size_t i = 0; i < n && dec.ok(); ++i) {
       OctCell c{ms.Decode(dec), 0};
       c.t = mt.Decode(dec);
@@ -390,7 +58,7 @@ Result<std::vector<Vec3>> DecodeNormalsUnguarded(NormalScheme s, int bits, std::
     }
   } else if (s == NormalScheme::kPredicted) {
     const int fine = static_cast<int>(dec.DecodeBits(3));  // spec §9.4
-    PredictedCoder coder(positions, bits, fine);
+    geom::PredictedCoder coder(positions, bits, fine);
     const int64_t m = coder.grid();
     for (size_t i = 0; i < n && dec.ok(); ++i) {
       const Vec3 p = coder.Predict(out, i);
@@ -400,7 +68,7 @@ Result<std::vector<Vec3>> DecodeNormalsUnguarded(NormalScheme s, int bits, std::
         return Status(ErrorCode::kCorrupt, "NORM payload: residual outside [-M, M] (spec §9.4.3)",
                       payload_offset + std::min<uint64_t>(dec.bytes_consumed(), payload.size()));
       }
-      out[i] = CellNormal(MakeFrame(flip ? Negate(p) : p), rs, rt, m);
+      out[i] = geom::CellNormal(geom::MakeFrame(flip ? geom::Negate(p) : p), rs, rt, m);
     }
   } else {
     return Status(ErrorCode::kUnsupportedFeature, "NORM: unknown normal scheme", payload_offset);

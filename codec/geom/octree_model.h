@@ -90,6 +90,23 @@ struct OctreeLevel {
   std::vector<uint32_t> first_child;
 };
 
+// spec §8.3.1: the child index j of cell c at level shift `shift`, the
+// child j of cell p, and level 0 (the root, no neighbours).
+inline int ChildIndex(const Cell& c, int shift) {
+  return static_cast<int>(((c.x >> shift) & 1) << 2 | ((c.y >> shift) & 1) << 1 |
+                          ((c.z >> shift) & 1));
+}
+inline Cell ChildCell(const Cell& p, int j) {
+  return {p.x << 1 | ((j >> 2) & 1), p.y << 1 | ((j >> 1) & 1), p.z << 1 | (j & 1)};
+}
+
+inline OctreeLevel RootLevel() {
+  OctreeLevel root;
+  root.cells = {Cell{}};
+  root.neighbours.assign(1, {kNoNode, kNoNode, kNoNode, kNoNode, kNoNode, kNoNode});
+  return root;
+}
+
 // Fills next->neighbours for the nodes of next->cells, which must be the
 // children of `level` in order (level.occupancy and first_child complete).
 void LinkChildren(const OctreeLevel& level, OctreeLevel* next);

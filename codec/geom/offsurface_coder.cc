@@ -1,4 +1,4 @@
-// spec §7: the OFFS stream.
+// spec §7: the OFFS stream, decoding half.
 #include "csrbf/offsurface_coder.h"
 
 #include <string>
@@ -11,34 +11,8 @@
 namespace csrbf {
 
 // spec §7: four frequency models over {0,1,2,3} (default increment and
-// limit), the one used for h_i chosen by h_{i-1} (h_{-1} = 0).
-namespace {
-
-Result<Bytes> EncodeHalvingsUnguarded(std::span<const uint8_t> h) {
-  if (h.empty() || h.size() > kSpecMaxPoints) {
-    return Status(ErrorCode::kInvalidArgument, "EncodeHalvings: need 1..2^24 values");
-  }
-  std::vector<FrequencyModel> models(4, FrequencyModel(4));
-  RangeEncoder enc;
-  uint8_t prev = 0;
-  for (size_t i = 0; i < h.size(); ++i) {
-    if (h[i] > kMaxHalvings) {
-      return Status(ErrorCode::kInvalidArgument, "EncodeHalvings: h[" + std::to_string(i) + "] > 3");
-    }
-    enc.EncodeSymbol(models[prev], h[i]);
-    prev = h[i];
-  }
-  Bytes out = enc.Finish();
-  geom::PadToMinimum(&out, h.size());
-  return out;
-}
-
-}  // namespace
-
-Result<Bytes> EncodeHalvings(std::span<const uint8_t> h) {
-  return GuardApi("EncodeHalvings", [&] { return EncodeHalvingsUnguarded(h); });
-}
-
+// limit), the one used for h_i chosen by h_{i-1} (h_{-1} = 0); the encoding
+// half is codec/geom/encode/offsurface_encoder.cc.
 namespace {
 
 Result<std::vector<uint8_t>> DecodeHalvingsUnguarded(uint32_t count, ByteView payload,

@@ -5,15 +5,6 @@
 
 namespace csrbf::geom {
 
-void EncodePaperPositions(int bits, std::span<const Cell> cells, RangeEncoder& enc) {
-  UIntModel mx(bits), my(bits), mz(bits);
-  for (const Cell& c : cells) {
-    mx.Encode(enc, c.x);
-    my.Encode(enc, c.y);
-    mz.Encode(enc, c.z);
-  }
-}
-
 Status DecodePaperPositions(int bits, uint32_t count, RangeDecoder& dec, std::vector<Cell>* out) {
   UIntModel mx(bits), my(bits), mz(bits);
   out->resize(count);

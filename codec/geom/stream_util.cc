@@ -22,17 +22,6 @@ UIntModel::UIntModel(int nbits)
       tree_(size_t{1} << tree_bits_),
       low_(nbits - tree_bits_) {}
 
-// spec §8.2: tree bits first (most significant first), then the low bits.
-void UIntModel::Encode(RangeEncoder& enc, uint32_t v) {
-  uint32_t node = 1;
-  for (int i = nbits_ - 1; i >= nbits_ - tree_bits_; --i) {
-    const int bit = (v >> i) & 1;
-    enc.EncodeBit(tree_[node], bit);
-    node = (node << 1) | bit;
-  }
-  for (int i = nbits_ - tree_bits_ - 1; i >= 0; --i) enc.EncodeBit(low_[i], (v >> i) & 1);
-}
-
 uint32_t UIntModel::Decode(RangeDecoder& dec) {
   uint32_t node = 1;
   for (int i = 0; i < tree_bits_; ++i) node = (node << 1) | dec.DecodeBit(tree_[node]);

@@ -32,6 +32,7 @@ Status CheckMinimumPayload(ByteView payload, uint64_t count, uint64_t payload_of
 class UIntModel {
  public:
   explicit UIntModel(int nbits);
+  // Defined on the encoder side (codec/geom/encode/uint_model_encoder.cc).
   void Encode(RangeEncoder& enc, uint32_t v);
   uint32_t Decode(RangeDecoder& dec);
 
