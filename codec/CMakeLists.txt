@@ -6,6 +6,7 @@ csrbf_add_module(csrbf_geom DIR codec/geom DECODER)
 # libcsrbfcodec_dec holds no encoder (scripts/check-dec-symbols.sh).
 csrbf_add_module(csrbf_geom_encode DIR codec/geom/encode)
 csrbf_add_module(csrbf_coef DIR codec/coef DECODER LINK PkgConfig::ZSTD)
+csrbf_add_module(csrbf_coef_encode DIR codec/coef/encode LINK PkgConfig::ZSTD)
 # Whole-file decoder (decoder-only library) and encoder (needs fit/).
 csrbf_add_module(csrbf_decode DIR codec/decode DECODER)
 csrbf_add_module(csrbf_encode DIR codec/encode LINK Eigen3::Eigen nanoflann::nanoflann)

@@ -26,7 +26,7 @@ csrbf_add_test_suite(codec_tests DIR codec
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_geom_encode)
 # Coefficient coders (spec §10).
 csrbf_add_test_suite(coef_tests DIR coef
-  MODULES csrbf_format csrbf_entropy csrbf_coef LINK PkgConfig::ZSTD)
+  MODULES csrbf_format csrbf_entropy csrbf_coef csrbf_coef_encode LINK PkgConfig::ZSTD)
 # PLY, normals, kernels, evaluator, PSNR, solver.
 csrbf_add_test_suite(fit_core_tests DIR fit_core
   MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_solve

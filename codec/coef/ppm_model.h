@@ -30,6 +30,7 @@
 #ifndef CSRBF_CODEC_COEF_PPM_MODEL_H_
 #define CSRBF_CODEC_COEF_PPM_MODEL_H_
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -102,6 +103,109 @@ class PpmModel {
   // Contexts visited while coding the current symbol, by order (kNil if absent).
   std::array<uint32_t, kPpmMaxOrder + 1> visited_{};
 };
+
+// The model's bookkeeping, shared by Encode (codec/coef/encode/
+// ppm_model_encoder.cc) and Decode (ppm_model.cc) and inline so that both
+// halves keep it on their hot path.
+
+inline PpmModel::Key PpmModel::MakeKey(int cls, int order) const {
+  Key k;
+  k.a = uint64_t(cls) | uint64_t(order) << 1;
+  for (int i = 0; i < order && i < 4; ++i) k.a |= uint64_t(history_[i]) << (5 + 12 * i);
+  for (int i = 4; i < order; ++i) k.b |= uint64_t(history_[i]) << (12 * (i - 4));
+  return k;
+}
+
+inline uint32_t PpmHashKey(uint64_t a, uint64_t b) {
+  uint64_t h = (a ^ (b * 0x9E3779B97F4A7C15ull)) * 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 31;
+  return uint32_t(h) ^ uint32_t(h >> 32);
+}
+
+inline uint32_t PpmModel::Find(const Key& key) const {
+  for (uint32_t i = PpmHashKey(key.a, key.b) & slot_mask_;; i = (i + 1) & slot_mask_) {
+    if (slots_[i] == 0) return kNil;
+    if (slot_keys_[i] == key) return slots_[i] - 1;
+  }
+}
+
+inline uint32_t PpmModel::FindOrCreate(const Key& key) {
+  uint32_t i = PpmHashKey(key.a, key.b) & slot_mask_;
+  for (; slots_[i] != 0; i = (i + 1) & slot_mask_) {
+    if (slot_keys_[i] == key) return slots_[i] - 1;
+  }
+  contexts_.push_back(Context{});
+  slots_[i] = uint32_t(contexts_.size());
+  slot_keys_[i] = key;
+  return uint32_t(contexts_.size() - 1);
+}
+
+// spec §10.4.3: the restart rule.
+inline void PpmModel::MaybeRestart() {
+  const uint32_t need = uint32_t(order_) + 1;
+  if (contexts_.size() + need <= kPpmMaxContexts && entries_.size() + need <= kPpmMaxEntries) {
+    return;
+  }
+  contexts_.clear();
+  entries_.clear();
+  std::fill(slots_.begin(), slots_.end(), 0);
+  ++restarts_;
+}
+
+inline uint32_t PpmModel::VisibleTotal(uint32_t ci, bool* any) const {
+  uint32_t sum = 0;
+  *any = false;
+  for (uint32_t e = contexts_[ci].first; e != kNil; e = entries_[e].next) {
+    if (Excluded(entries_[e].symbol)) continue;
+    *any = true;
+    sum += 2 * uint32_t{entries_[e].count} - 1;
+  }
+  return sum;
+}
+
+inline void PpmModel::ExcludeAll(uint32_t ci) {
+  for (uint32_t e = contexts_[ci].first; e != kNil; e = entries_[e].next) {
+    if (!Excluded(entries_[e].symbol)) {
+      stamp_[entries_[e].symbol] = generation_;
+      ++excluded_count_;
+    }
+  }
+}
+
+inline void PpmModel::Update(uint32_t symbol, int found_order, int cls, uint32_t found_entry) {
+  auto bump_total = [this](uint32_t ci) {
+    Context& c = contexts_[ci];
+    if (++c.total <= kPpmMaxTotal) return;
+    c.total = 0;
+    for (uint32_t e = c.first; e != kNil; e = entries_[e].next) {
+      entries_[e].count = uint16_t((entries_[e].count + 1) >> 1);
+      c.total += entries_[e].count;
+    }
+  };
+  if (found_order >= 0) {
+    ++entries_[found_entry].count;
+    bump_total(visited_[found_order]);
+  }
+  for (int j = found_order + 1; j <= order_; ++j) {
+    const uint32_t ci = visited_[j] != kNil ? visited_[j] : FindOrCreate(MakeKey(cls, j));
+    entries_.push_back(Entry{uint16_t(symbol), 1, kNil});
+    const uint32_t ei = uint32_t(entries_.size() - 1);
+    Context& c = contexts_[ci];
+    if (c.last == kNil) {
+      c.first = ei;
+    } else {
+      entries_[c.last].next = ei;
+    }
+    c.last = ei;
+    ++c.distinct;
+    bump_total(ci);
+  }
+}
+
+inline void PpmModel::PushHistory(uint32_t symbol) {
+  for (int i = kPpmMaxOrder - 1; i > 0; --i) history_[i] = history_[i - 1];
+  history_[0] = uint16_t(symbol);
+}
 
 }  // namespace csrbf
 

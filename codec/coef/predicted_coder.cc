@@ -6,46 +6,9 @@
 
 #include "codec/coef/coef_internal.h"
 #include "codec/coef/coef_prediction.h"
+#include "codec/coef/predicted_mode.h"
 
 namespace csrbf {
-namespace {
-
-// spec §10.13: the pair budget of a mode-4 stream, paid by the point count.
-uint64_t PredictedModePairBudget(uint32_t n) {
-  return kPredictedModePairsPerCoefficient * 2 * uint64_t{n};
-}
-
-// P[t] is in interleaved order (spec §10.1); lambda is in array order.
-std::vector<float> ToArrayOrder(const std::vector<float>& interleaved, uint32_t n) {
-  std::vector<float> lambda(interleaved.size());
-  for (size_t t = 0; t < interleaved.size(); ++t) lambda[InterleavedIndex(t, n)] = interleaved[t];
-  return lambda;
-}
-
-}  // namespace
-
-Result<Bytes> EncodePredictedMode(uint32_t n, int iterations, const CoefficientGeometry& g,
-                                  std::vector<float>* decoded, uint64_t* pairs) {
-  if (iterations < 0) iterations = kDefaultPredictedModeIterations;
-  if (!g.complete(n)) {
-    return Status(ErrorCode::kInvalidArgument,
-                  "COEF: the predicted mode needs the decoded geometry (positions, normals, "
-                  "halvings, sigma, delta) of all " + std::to_string(n) + " points");
-  }
-  uint64_t found = 0;
-  auto p = PredictCoefficients(g, n, iterations, PredictedModePairBudget(n), &found);
-  if (!p.ok()) {
-    return Status(p.status().code(),
-                  "COEF: the predicted mode allows " +
-                      std::to_string(kPredictedModePairsPerCoefficient) +
-                      " neighbour pairs per coefficient (spec §10.13) and this support has "
-                      "more; a smaller beta or another coefficient mode fits");
-  }
-  if (pairs) *pairs = found;
-  if (decoded) *decoded = ToArrayOrder(*p, n);
-  return Bytes{uint8_t(iterations)};
-}
-
 Result<std::vector<float>> DecodePredictedMode(ByteView payload, uint64_t offset, uint32_t n,
                                                const CoefficientGeometry& g) {
   if (payload.empty()) {
