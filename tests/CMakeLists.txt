@@ -20,13 +20,14 @@ function(csrbf_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-csrbf_add_test_suite(format_tests DIR format MODULES csrbf_format)
+csrbf_add_test_suite(format_tests DIR format MODULES csrbf_format csrbf_format_encode)
 # Entropy coder, positions, normals (spec §6-§9).
 csrbf_add_test_suite(codec_tests DIR codec
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_geom_encode)
 # Coefficient coders (spec §10).
 csrbf_add_test_suite(coef_tests DIR coef
-  MODULES csrbf_format csrbf_entropy csrbf_coef csrbf_coef_encode LINK PkgConfig::ZSTD)
+  MODULES csrbf_format csrbf_entropy csrbf_coef csrbf_format_encode csrbf_coef_encode
+  LINK PkgConfig::ZSTD)
 # PLY, normals, kernels, evaluator, PSNR, solver.
 csrbf_add_test_suite(fit_core_tests DIR fit_core
   MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_fit_solve
@@ -52,9 +53,11 @@ csrbf_add_test_suite(conformance_tests DIR conformance
 add_test(NAME frozen_vectors COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-frozen-vectors.sh)
 
 # The decoder's memory and work bounds (spec §11.3), measured with a counting
-# operator new and work counters: decoder-side modules only (mesh included).
+# operator new and work counters: decoder-side modules (mesh included), plus
+# the coders' encoding halves that forge the inputs.
 csrbf_add_test_suite(resource_tests DIR resources
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode csrbf_mesh
+          csrbf_format_encode csrbf_geom_encode csrbf_coef_encode
   LINK PkgConfig::ZSTD)
 
 # End to end through the whole library (and the tools' input helpers).

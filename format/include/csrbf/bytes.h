@@ -62,7 +62,8 @@ class ByteReader {
   std::string_view what_;
 };
 
-// Appends little-endian fields to a growing buffer.
+// Appends little-endian fields to a growing buffer. Encoder side: in
+// libcsrbfcodec, not in libcsrbfcodec_dec.
 class ByteWriter {
  public:
   explicit ByteWriter(Bytes* out) : out_(out) {}

@@ -68,6 +68,7 @@ using ByteSink = std::function<Status(ByteView)>;
 // chunks in spec order (optional chunks anywhere after HEAD), then Finish.
 // The writer checks the spec order and sizes, so it cannot produce a file the
 // reader rejects for structure.
+// Encoder side: in libcsrbfcodec, not in the decoder-only libcsrbfcodec_dec.
 class ContainerWriter {
  public:
   explicit ContainerWriter(ByteSink sink) : sink_(std::move(sink)) {}

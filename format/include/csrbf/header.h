@@ -79,6 +79,7 @@ inline constexpr size_t kHeaderPayloadSizeV1 = 96;  // spec §4.1
 Status ValidateHeader(const Header& h, const Limits& limits, uint64_t offset = Status::kNoOffset);
 
 // Serializes to the spec §4.1 layout (exactly kHeaderPayloadSizeV1 bytes).
+// Encoder side: in libcsrbfcodec, not in libcsrbfcodec_dec.
 Bytes SerializeHeader(const Header& h);
 
 // Parses and validates a HEAD payload. `format_minor` is the file's minor
