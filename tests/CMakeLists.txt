@@ -23,10 +23,11 @@ endfunction()
 csrbf_add_test_suite(format_tests DIR format MODULES csrbf_format csrbf_format_encode)
 # Entropy coder, positions, normals (spec §6-§9).
 csrbf_add_test_suite(codec_tests DIR codec
-  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_geom_encode)
+  MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_entropy_encode csrbf_geom_encode)
 # Coefficient coders (spec §10).
 csrbf_add_test_suite(coef_tests DIR coef
-  MODULES csrbf_format csrbf_entropy csrbf_coef csrbf_format_encode csrbf_coef_encode
+  MODULES csrbf_format csrbf_entropy csrbf_coef csrbf_format_encode csrbf_entropy_encode
+          csrbf_coef_encode
   LINK PkgConfig::ZSTD)
 # PLY, normals, kernels, evaluator, PSNR, solver.
 csrbf_add_test_suite(fit_core_tests DIR fit_core
@@ -57,7 +58,7 @@ add_test(NAME frozen_vectors COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-fr
 # the coders' encoding halves that forge the inputs.
 csrbf_add_test_suite(resource_tests DIR resources
   MODULES csrbf_format csrbf_entropy csrbf_geom csrbf_coef csrbf_implicit csrbf_decode csrbf_mesh
-          csrbf_format_encode csrbf_geom_encode csrbf_coef_encode
+          csrbf_format_encode csrbf_entropy_encode csrbf_geom_encode csrbf_coef_encode
   LINK PkgConfig::ZSTD)
 
 # End to end through the whole library (and the tools' input helpers).

@@ -11,7 +11,7 @@
 #include "codec/coef/coef_prediction.h"
 #include "codec/coef/ppm_float_model.h"
 #include "codec/coef/ppm_model.h"
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 
 namespace csrbf {
 namespace {

@@ -35,7 +35,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 
 namespace csrbf {
 

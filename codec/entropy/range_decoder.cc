@@ -1,7 +1,7 @@
 // spec §6: range decoder. Mirrors range_encoder.cc operation for operation.
 #include <string>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 
 namespace csrbf {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "codec/geom/normal_model.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"

@@ -2,8 +2,8 @@
 // prediction, the frame, the residual cells and models, and the argument
 // checks. The decoder (codec/geom/normal_coder.cc) and the encoder
 // (codec/geom/encode/normal_encoder.cc) make the same calls in the same order,
-// so each model's Encode and Decode sit side by side here as mirror images;
-// only the encoder instantiates the Encode halves.
+// so each model declares its Encode and Decode side by side; the Encode
+// halves are defined in the encoder's file.
 #ifndef CSRBF_CODEC_GEOM_NORMAL_MODEL_H_
 #define CSRBF_CODEC_GEOM_NORMAL_MODEL_H_
 
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "codec/geom/normal_math.h"
 #include "codec/geom/normal_neighbours.h"
 #include "csrbf/limits.h"
@@ -150,16 +150,8 @@ class ResidualModel {
   static constexpr int kContexts = 5;
   static constexpr int kMaxExp = 16;
 
-  void Encode(RangeEncoder& enc, int ctx, int32_t r) {
-    enc.EncodeBit(zero_[ctx], r != 0);
-    if (r == 0) return;
-    enc.EncodeBit(sign_[ctx], r < 0);
-    const uint32_t m = static_cast<uint32_t>(r < 0 ? -r : r);
-    const int e = std::bit_width(m) - 1;
-    for (int i = 0; i < e; ++i) enc.EncodeBit(exp_[ctx][i], 1);
-    if (e < kMaxExp) enc.EncodeBit(exp_[ctx][e], 0);
-    for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[e][std::min(i, 3)], (m >> i) & 1);
-  }
+  // Defined on the encoder side (codec/geom/encode/normal_encoder.cc).
+  void Encode(RangeEncoder& enc, int ctx, int32_t r);
   int32_t Decode(RangeDecoder& dec, int ctx) {
     if (!dec.DecodeBit(zero_[ctx])) return 0;
     const int neg = dec.DecodeBit(sign_[ctx]);
@@ -202,13 +194,8 @@ class PredictedCoder {
     return RefineWithPlane(positions_, i, row, PredictFromNormals(c, decoded, i));
   }
 
-  void EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt) {
-    enc.EncodeBit(flip_, flip);
-    rs_.Encode(enc, MagnitudeBucket(ctx_mag_), rs);
-    const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
-    rt_.Encode(enc, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)), rt);
-    mags_[i] = ars + static_cast<uint32_t>(std::abs(rt));
-  }
+  // Defined on the encoder side (codec/geom/encode/normal_encoder.cc).
+  void EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt);
   // False when a residual is outside [-M, M] (kCorrupt).
   bool DecodeResidual(RangeDecoder& dec, size_t i, int* flip, int32_t* rs, int32_t* rt) {
     *flip = dec.DecodeBit(flip_);

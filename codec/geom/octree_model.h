@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "csrbf/position_coder.h"
 
 namespace csrbf::geom {
@@ -62,11 +62,6 @@ class CountingBitModel {
 const BinaryModel& ProbeFor(uint32_t p16);
 // The probes' p0, indexed by p16 >> 4 (4096 entries; what the coders use).
 const uint16_t* ProbeP0Table();
-
-inline void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit, const uint16_t* probes) {
-  enc.EncodeBitP0(probes[m.p16() >> 4], bit);
-  m.Update(bit);
-}
 
 inline int DecodeCountingBit(RangeDecoder& dec, CountingBitModel& m, const uint16_t* probes) {
   const int bit = dec.DecodeBitP0(probes[m.p16() >> 4]);

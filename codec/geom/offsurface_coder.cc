@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
 #include "format/api_guard.h"

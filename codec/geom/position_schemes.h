@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "csrbf/limits.h"
 #include "csrbf/position_coder.h"
 #include "csrbf/status.h"

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "csrbf/bytes.h"
 #include "csrbf/status.h"
 

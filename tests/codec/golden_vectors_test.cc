@@ -20,7 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
+#include "codec/entropy/range_decoder.h"
 #include "csrbf/normal_coder.h"
 #include "csrbf/offsurface_coder.h"
 #include "csrbf/position_coder.h"

@@ -1,6 +1,7 @@
 // Range coder and models (spec §6): bit-exact round trips, final-state
 // equality, termination, truncation and corruption.
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
+#include "codec/entropy/range_decoder.h"
 
 #include <gtest/gtest.h>
 

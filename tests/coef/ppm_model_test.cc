@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "codec/entropy/encode/range_encoder.h"
+#include "codec/entropy/range_decoder.h"
 #include "tests/coef/coef_test_data.h"
 
 namespace csrbf {

@@ -25,7 +25,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
+#include "codec/entropy/range_decoder.h"
 #include "codec/geom/normal_neighbours.h"
 #include "csrbf/normal_coder.h"
 #include "csrbf/ply.h"

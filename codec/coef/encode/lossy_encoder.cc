@@ -9,7 +9,7 @@
 #include "codec/coef/encode/coef_encoders.h"
 #include "codec/coef/lossy_model.h"
 #include "codec/coef/ppm_model.h"
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
 
 namespace csrbf {
 

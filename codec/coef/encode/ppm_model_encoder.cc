@@ -2,6 +2,8 @@
 // codec/coef/ppm_model.cc; invariants in ppm_model.h).
 #include "codec/coef/ppm_model.h"
 
+#include "codec/entropy/encode/range_encoder.h"
+
 namespace csrbf {
 
 void PpmModel::Encode(RangeEncoder& enc, int cls, uint32_t symbol) {

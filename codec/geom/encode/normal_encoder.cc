@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
 #include "codec/geom/normal_model.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
@@ -12,6 +12,31 @@
 #include "format/api_guard.h"
 
 namespace csrbf {
+namespace geom {
+
+// The mirrors of ResidualModel::Decode and PredictedCoder::DecodeResidual
+// (codec/geom/normal_model.h, spec §9.4.3).
+inline void ResidualModel::Encode(RangeEncoder& enc, int ctx, int32_t r) {
+  enc.EncodeBit(zero_[ctx], r != 0);
+  if (r == 0) return;
+  enc.EncodeBit(sign_[ctx], r < 0);
+  const uint32_t m = static_cast<uint32_t>(r < 0 ? -r : r);
+  const int e = std::bit_width(m) - 1;
+  for (int i = 0; i < e; ++i) enc.EncodeBit(exp_[ctx][i], 1);
+  if (e < kMaxExp) enc.EncodeBit(exp_[ctx][e], 0);
+  for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[e][std::min(i, 3)], (m >> i) & 1);
+}
+
+inline void PredictedCoder::EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt) {
+  enc.EncodeBit(flip_, flip);
+  rs_.Encode(enc, MagnitudeBucket(ctx_mag_), rs);
+  const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
+  rt_.Encode(enc, MagnitudeBucket(std::max(ars, ctx_mag_ >> 1)), rt);
+  mags_[i] = ars + static_cast<uint32_t>(std::abs(rt));
+}
+
+}  // namespace geom
+
 namespace {
 
 using geom::CellNormal;

@@ -2,7 +2,7 @@
 // codec/geom/offsurface_coder.cc).
 #include <string>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
 #include "codec/geom/stream_util.h"
 #include "csrbf/limits.h"
 #include "csrbf/offsurface_coder.h"

@@ -6,7 +6,7 @@
 
 #include <span>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
 #include "csrbf/position_coder.h"
 
 namespace csrbf::geom {

@@ -6,6 +6,15 @@
 #include "codec/geom/octree_model.h"
 
 namespace csrbf::geom {
+namespace {
+
+// The mirror of DecodeCountingBit (octree_model.h, spec §8.3.4).
+void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit, const uint16_t* probes) {
+  enc.EncodeBitP0(probes[m.p16() >> 4], bit);
+  m.Update(bit);
+}
+
+}  // namespace
 
 void EncodeSetPositions(int bits, std::span<const Cell> sorted, RangeEncoder& enc) {
   struct Range {

@@ -1,4 +1,5 @@
 // spec §8.2: the encoding half of UIntModel (codec/geom/stream_util.h).
+#include "codec/entropy/encode/range_encoder.h"
 #include "codec/geom/stream_util.h"
 
 namespace csrbf::geom {

@@ -1,7 +1,7 @@
 // spec §6: range encoder.
 #include <cassert>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/encode/range_encoder.h"
 
 namespace csrbf {
 
