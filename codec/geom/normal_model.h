@@ -8,7 +8,6 @@
 #define CSRBF_CODEC_GEOM_NORMAL_MODEL_H_
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <span>

@@ -1,6 +1,7 @@
 // spec §9: the NORM stream, encoding half (the shared models are in
 // codec/geom/normal_model.h).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -27,7 +28,8 @@ inline void ResidualModel::Encode(RangeEncoder& enc, int ctx, int32_t r) {
   for (int i = e - 1; i >= 0; --i) enc.EncodeBit(mant_[e][std::min(i, 3)], (m >> i) & 1);
 }
 
-inline void PredictedCoder::EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs, int32_t rt) {
+inline void PredictedCoder::EncodeResidual(RangeEncoder& enc, size_t i, int flip, int32_t rs,
+                                          int32_t rt) {
   enc.EncodeBit(flip_, flip);
   rs_.Encode(enc, MagnitudeBucket(ctx_mag_), rs);
   const uint32_t ars = static_cast<uint32_t>(std::abs(rs));
