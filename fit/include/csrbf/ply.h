@@ -1,4 +1,6 @@
-// PLY point-set input and output (encoder side, module csrbf_fit_io).
+// PLY point-set input and output. Reading (with its normal estimation) is
+// encoder side, module csrbf_fit_io; writing and the type names are decoder
+// side, module csrbf_ply, so libcsrbfcodec_dec has them.
 //
 // Reads what real files contain: `ascii`, `binary_little_endian` and
 // `binary_big_endian`; any property order and any scalar type (char/int8,
