@@ -152,7 +152,7 @@ endif()
 add_subdirectory(fuzz)
 add_subdirectory(wasm)  # natively: the benchmark that times the module's C++ side
 
-# --- install: headers, libraries, tools, CMake package, pkg-config file ---
+# --- install: headers, libraries, tools, CMake package, pkg-config files ---
 foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
   install(DIRECTORY ${d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endforeach()
@@ -174,5 +174,7 @@ install(FILES ${PROJECT_BINARY_DIR}/csrbfcodecConfig.cmake
 # The .pc file finds its prefix from its own location, so an install moved to
 # another prefix (or installed with --prefix) still works.
 file(RELATIVE_PATH CSRBF_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
-configure_file(scripts/csrbfcodec.pc.in ${PROJECT_BINARY_DIR}/csrbfcodec.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/csrbfcodec.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(pc csrbfcodec csrbfcodec_dec)
+  configure_file(scripts/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

@@ -25,6 +25,10 @@ LD_LIBRARY_PATH="$work/prefix/lib:$work/prefix/lib/x86_64-linux-gnu" "$work/pc_c
 cc -std=c99 -pedantic-errors -Wall -Werror "$src/c_consumer.c" -o "$work/pc_c_consumer" \
   $(PKG_CONFIG_PATH="$pc_path" pkg-config --cflags --libs csrbfcodec) -lm
 LD_LIBRARY_PATH="$work/prefix/lib:$work/prefix/lib/x86_64-linux-gnu" "$work/pc_c_consumer"
+# Decoding only, through csrbfcodec_dec.pc (the static decoder-only library).
+cc -std=c99 -pedantic-errors -Wall -Werror -DCSRBF_DECODE_ONLY "$src/c_consumer.c" \
+  -o "$work/pc_c_decode_consumer" $(PKG_CONFIG_PATH="$pc_path" pkg-config --cflags --libs csrbfcodec_dec)
+"$work/pc_c_decode_consumer" "$src/../../spec/vectors/valid/003-sphere-300.csrbf"
 for t in csrbf-enc csrbf-dec csrbf-info; do
   if [ -e "$build/tools/$t" ] && [ ! -x "$work/prefix/bin/$t" ]; then echo "missing installed tool $t"; exit 1; fi
 done
