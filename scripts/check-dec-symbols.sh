@@ -5,12 +5,13 @@
 # are none, 1 when it lists some, 2 on a usage error.
 #   bash scripts/check-dec-symbols.sh [LIBRARY]
 # LIBRARY defaults to build/release/libcsrbfcodec_dec.a (scripts/test.sh's
-# release build). Not in CI yet: every coder file still holds both directions
-# (DEVELOPERS.md, "Layout and dependency direction").
+# release build, which runs this check right after building). The encoding
+# halves live in the */encode/ modules (DEVELOPERS.md, "Layout and dependency
+# direction").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = --help ] || [ $# -gt 1 ]; then
-  sed -n '2,9s/^# \{0,1\}//p' "$0"
+  sed -n '2,10s/^# \{0,1\}//p' "$0"
   [ "${1:-}" = --help ] && exit 0 || exit 2
 fi
 library=${1:-build/release/libcsrbfcodec_dec.a}

@@ -2,7 +2,9 @@
 # Fresh Debian 12 -> every test. .ci/run runs exactly this.
 #
 #  1. Format check of the folders in the house format (scripts/check-format.sh).
-#  2. Release build (gcc, -Werror) and the whole CTest suite: unit tests,
+#  2. Release build (gcc, -Werror), the check that the decoder-only library
+#     holds no encoder code (scripts/check-dec-symbols.sh), and the whole
+#     CTest suite: unit tests,
 #     conformance vectors, end-to-end and CLI tests, the C API from C, the
 #     floating-point guard, the install check, the replay of every fuzz
 #     regression and corpus file, and the Python module's pytest suite; then
@@ -32,6 +34,7 @@ stage "release build"
 build=${CSRBF_BUILD_DIR:-build/release}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON -DCSRBF_PYTHON=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
+bash scripts/check-dec-symbols.sh "$build/libcsrbfcodec_dec.a"
 stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 stage "python module installed with pip"
