@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "codec/entropy/range_coder.h"
+#include "codec/entropy/range_decoder.h"
 #include "csrbf/position_coder.h"
 
 namespace csrbf::geom {
@@ -63,11 +63,6 @@ const BinaryModel& ProbeFor(uint32_t p16);
 // The probes' p0, indexed by p16 >> 4 (4096 entries; what the coders use).
 const uint16_t* ProbeP0Table();
 
-inline void EncodeCountingBit(RangeEncoder& enc, CountingBitModel& m, int bit, const uint16_t* probes) {
-  enc.EncodeBitP0(probes[m.p16() >> 4], bit);
-  m.Update(bit);
-}
-
 inline int DecodeCountingBit(RangeDecoder& dec, CountingBitModel& m, const uint16_t* probes) {
   const int bit = dec.DecodeBitP0(probes[m.p16() >> 4]);
   m.Update(bit);
@@ -89,6 +84,23 @@ struct OctreeLevel {
   std::vector<uint8_t> occupancy;
   std::vector<uint32_t> first_child;
 };
+
+// spec §8.3.1: the child index j of cell c at level shift `shift`, the
+// child j of cell p, and level 0 (the root, no neighbours).
+inline int ChildIndex(const Cell& c, int shift) {
+  return static_cast<int>(((c.x >> shift) & 1) << 2 | ((c.y >> shift) & 1) << 1 |
+                          ((c.z >> shift) & 1));
+}
+inline Cell ChildCell(const Cell& p, int j) {
+  return {p.x << 1 | ((j >> 2) & 1), p.y << 1 | ((j >> 1) & 1), p.z << 1 | (j & 1)};
+}
+
+inline OctreeLevel RootLevel() {
+  OctreeLevel root;
+  root.cells = {Cell{}};
+  root.neighbours.assign(1, {kNoNode, kNoNode, kNoNode, kNoNode, kNoNode, kNoNode});
+  return root;
+}
 
 // Fills next->neighbours for the nodes of next->cells, which must be the
 // children of `level` in order (level.occupancy and first_child complete).
