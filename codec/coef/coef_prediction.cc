@@ -8,31 +8,16 @@
 #include <tuple>
 #include <utility>
 
+#include "fit/implicit/kernel_phi.h"
+
 namespace csrbf {
 namespace {
 
-// spec §10.12.2: phi(rho) of kernel K, in the specified operation order.
-template <Kernel K>
-inline double KernelValue(double rho) {
-  const double a = 1.0 - rho;
-  const double a2 = a * a;
-  if constexpr (K == Kernel::kC0) {
-    return a2;
-  } else if constexpr (K == Kernel::kC2) {
-    return (a2 * a2) * (4.0 * rho + 1.0);
-  } else if constexpr (K == Kernel::kC4) {
-    return ((a2 * a2) * a2) * ((35.0 * rho * rho + 18.0 * rho) + 3.0);
-  } else {
-    const double a4 = a2 * a2;
-    return (a4 * a4) * (((32.0 * rho * rho * rho + 25.0 * rho * rho) + 8.0 * rho) + 1.0);
-  }
-}
-
-// Replaces every rho in `v` by phi(rho): one loop per kernel, without calls
-// or branches in it.
+// Replaces every rho in `v` (all < 1: pairs) by phi(rho) (spec §10.12.1,
+// §5.4): one loop per kernel, without calls or branches in it.
 template <Kernel K>
 void KernelValues(std::vector<double>* v) {
-  for (double& x : *v) x = KernelValue<K>(x);
+  for (double& x : *v) x = kernel_internal::Phi<K>(x);
 }
 void KernelValues(Kernel kernel, std::vector<double>* v) {
   switch (kernel) {
@@ -214,7 +199,7 @@ Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeomet
   uint64_t& tests = tests_out ? *tests_out : local_tests;
   tests = 0;
   SparseRows rows;
-  rows.diagonal = PredictionKernel(g.kernel, 0.0);
+  rows.diagonal = kernel_internal::Phi(g.kernel, 0.0);
   rows.start.assign(m + 1, 0);
   // A decoder's budget is known: reserving it (untouched pages cost nothing)
   // keeps the peak at 12 bytes per pair instead of the ~3x of regrowth.
@@ -419,16 +404,6 @@ double Dot(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 }  // namespace
-
-double PredictionKernel(Kernel kernel, double rho) {
-  switch (kernel) {
-    case Kernel::kC0: return KernelValue<Kernel::kC0>(rho);
-    case Kernel::kC2: return KernelValue<Kernel::kC2>(rho);
-    case Kernel::kC4: return KernelValue<Kernel::kC4>(rho);
-    case Kernel::kC6: return KernelValue<Kernel::kC6>(rho);
-  }
-  return 0;
-}
 
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,

@@ -33,10 +33,6 @@ inline constexpr int kMaxPredictionIterations = 32;
 // point count, which POSN pays for (spec §3.4, §11.3).
 inline constexpr uint64_t kPredictedModePairsPerCoefficient = 96;
 
-// spec §10.12.2: phi(rho) of `kernel` for 0 <= rho < 1, in the specified
-// operation order.
-double PredictionKernel(Kernel kernel, double rho);
-
 // The 2N predicted binary32 values in **interleaved order** (spec §10.1):
 // `iterations` (1..kMaxPredictionIterations) iterations of the
 // conjugate gradient of spec §10.12.3 (preconditioned by block symmetric SOR

@@ -1,33 +1,13 @@
-// Wendland kernels (spec §5.4). The operation order below is normative for
-// reproducibility between encoder and decoder: each polynomial is a product of
-// powers of t = 1 - r computed by repeated squaring and a Horner-form factor.
+// Wendland kernels (spec §5.4): phi comes from the one definition in
+// kernel_phi.h; the derivative pieces below serve only the evaluator's
+// gradient and curvature, which the spec leaves to rounding (§5.5).
 #include "csrbf/kernel.h"
+
+#include "fit/implicit/kernel_phi.h"
 
 namespace csrbf {
 
-double KernelValue(Kernel k, double r) {
-  if (!(r < 1.0)) return 0.0;
-  const double t = 1.0 - r;
-  const double t2 = t * t;
-  switch (k) {
-    case Kernel::kC0:
-      return t2;
-    case Kernel::kC2: {
-      const double t4 = t2 * t2;
-      return t4 * (4.0 * r + 1.0);
-    }
-    case Kernel::kC4: {
-      const double t6 = t2 * t2 * t2;
-      return t6 * ((35.0 * r + 18.0) * r + 3.0);
-    }
-    case Kernel::kC6: {
-      const double t4 = t2 * t2;
-      const double t8 = t4 * t4;
-      return t8 * (((32.0 * r + 25.0) * r + 8.0) * r + 1.0);
-    }
-  }
-  return 0.0;
-}
+double KernelValue(Kernel k, double r) { return r < 1.0 ? kernel_internal::Phi(k, r) : 0.0; }
 
 double KernelPsi(Kernel k, double r) {
   if (!(r < 1.0)) return 0.0;

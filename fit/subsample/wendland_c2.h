@@ -1,21 +1,19 @@
-// phi_C2(r) = (1 - r)^4 (4r + 1) for r < 1, else 0, with KernelValue's
-// operations in KernelValue's order (bit-identical), inlined: the
-// subsampler evaluates it once per neighbour pair at the start and once per
-// live neighbour of each removal. Internal to csrbf_fit_subsample.
+// phi_C2(r) for r < 1, else 0: the kernel of spec §5.4 from its one
+// definition (kernel_phi.h), inlined: the subsampler evaluates it once per
+// neighbour pair at the start and once per live neighbour of each removal.
+// Internal to csrbf_fit_subsample.
 #ifndef CSRBF_FIT_SUBSAMPLE_WENDLAND_C2_H_
 #define CSRBF_FIT_SUBSAMPLE_WENDLAND_C2_H_
 
 #include <bit>
 #include <cstdint>
 
+#include "fit/implicit/kernel_phi.h"
+
 namespace csrbf::subsample_internal {
 
 inline double PhiC2(double r) {
-  if (!(r < 1.0)) return 0.0;
-  const double t = 1.0 - r;
-  const double t2 = t * t;
-  const double t4 = t2 * t2;
-  return t4 * (4.0 * r + 1.0);
+  return r < 1.0 ? kernel_internal::Phi<Kernel::kC2>(r) : 0.0;
 }
 
 // The subsampler's fixed-point phi (subsample.h, "Arithmetic"): PhiC2(r) in

@@ -1,5 +1,5 @@
 // The decoder-side prediction of the lossless mode (spec §10.3, §10.4):
-// kernel values, bit-exact predicted round trips, the iteration byte, the
+// bit-exact predicted round trips, the iteration byte, the
 // pair budget, and robustness of predicted streams.
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 
 #include "codec/coef/coef_prediction.h"
 #include "csrbf/coefficient_coder.h"
+#include "fit/implicit/kernel_phi.h"
 #include "tests/coef/coef_test_data.h"
 
 namespace csrbf {
@@ -67,22 +68,6 @@ CoefficientCoding Ppm(int k, int iterations) {
   return {CoefficientMode::kLosslessPpm, 0, k, iterations};
 }
 
-TEST(CoefPrediction, KernelsMatchTheirFormulas) {
-  EXPECT_EQ(PredictionKernel(Kernel::kC0, 0), 1.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC2, 0), 1.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC4, 0), 3.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC6, 0), 1.0);
-  for (double r = 0; r < 1; r += 1.0 / 64) {
-    const long double a = 1.0L - r;
-    EXPECT_NEAR(PredictionKernel(Kernel::kC0, r), double(a * a), 1e-15);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC2, r), double(a * a * a * a * (4 * r + 1)), 1e-15);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC4, r),
-                double(std::pow(a, 6) * (35.0L * r * r + 18 * r + 3)), 1e-14);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC6, r),
-                double(std::pow(a, 8) * (32.0L * r * r * r + 25 * r * r + 8 * r + 1)), 1e-14);
-  }
-}
-
 // More iterations predict better: the mean log2 relative error against a
 // 32-iteration reference falls, and 1 iteration already beats lambda = 0.
 TEST(CoefPrediction, ConvergesTowardsTheSolution) {
@@ -119,7 +104,7 @@ TEST(CoefPrediction, BlockPreconditionerSolvesIsolatedDipolesInOneIteration) {
   ASSERT_TRUE(p.ok());
   for (int i = 0; i < 50; ++i) {
     const double step = std::ldexp(0.05, -(i % 3));
-    const double a = PredictionKernel(Kernel::kC2, step / 0.5);
+    const double a = kernel_internal::Phi(Kernel::kC2, step / 0.5);
     const double on = -a * step / (1 - a * a), off = step / (1 - a * a);
     EXPECT_NEAR((*p)[2 * i], on, 1e-6 * std::fabs(on)) << i;
     EXPECT_NEAR((*p)[2 * i + 1], off, 1e-6 * off) << i;

@@ -22,6 +22,27 @@ TEST(KernelTest, PaperFormsAtSamplePoints) {
   EXPECT_EQ(KernelValue(Kernel::kC4, 0.0), 3.0);
 }
 
+// spec §5.4 fixes the operation order (the COEF prediction of §10.12 needs
+// phi bit for bit): each value equals the table's expression, one rounding
+// per operation; the Horner forms differ in the last bit for some r, so a
+// reordering fails here.
+TEST(KernelTest, ValuesFollowTheSpecOperationOrder) {
+  int horner_differs = 0;
+  for (int i = 0; i < 4096; ++i) {
+    const double r = i / 4096.0 + 1.0 / 3e5;
+    const double a = 1.0 - r, a2 = a * a, a4 = a2 * a2;
+    EXPECT_EQ(KernelValue(Kernel::kC0, r), a2);
+    EXPECT_EQ(KernelValue(Kernel::kC2, r), a4 * ((4.0 * r) + 1.0));
+    const double c4 = (a4 * a2) * ((((35.0 * r) * r) + (18.0 * r)) + 3.0);
+    EXPECT_EQ(KernelValue(Kernel::kC4, r), c4);
+    const double c6 = (a4 * a4) * ((((((32.0 * r) * r) * r) + ((25.0 * r) * r)) + (8.0 * r)) + 1.0);
+    EXPECT_EQ(KernelValue(Kernel::kC6, r), c6);
+    horner_differs += (a4 * a2) * ((35.0 * r + 18.0) * r + 3.0) != c4;
+    horner_differs += (a4 * a4) * (((32.0 * r + 25.0) * r + 8.0) * r + 1.0) != c6;
+  }
+  EXPECT_GT(horner_differs, 0);
+}
+
 TEST(KernelTest, CompactSupport) {
   for (Kernel k : kAll) {
     for (double r : {1.0, 1.0000001, 2.0, 1e300}) {

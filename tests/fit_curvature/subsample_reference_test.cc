@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "csrbf/curvature.h"
+#include "csrbf/kernel.h"
 #include "csrbf/ply.h"
 #include "csrbf/subsample.h"
 #include "fit/io/kd_tree.h"
@@ -48,19 +49,10 @@ const Model* LoadBunny() {
   return bunny;
 }
 
-// Wendland C2 in the operation order of KernelValue (the subsampler's).
-double Phi(double r) {
-  if (!(r < 1.0)) return 0.0;
-  const double t = 1.0 - r;
-  const double t2 = t * t;
-  const double t4 = t2 * t2;
-  return t4 * (4.0 * r + 1.0);
-}
-
 // subsample.h, "Arithmetic": phi in units of 2^-k, k = 62 - bit_width(n).
 struct Fixed {
   explicit Fixed(size_t n) : k(62 - std::bit_width(n)), scale(std::ldexp(1.0, k)) {}
-  int64_t Term(double r) const { return static_cast<int64_t>(Phi(r) * scale + 0.5); }
+  int64_t Term(double r) const { return static_cast<int64_t>(KernelValue(Kernel::kC2, r) * scale + 0.5); }
   double Cost(uint32_t count, int64_t sum, double k_i) const {
     return static_cast<double>(count) * (static_cast<double>(sum) * std::ldexp(1.0, -k)) / k_i;
   }

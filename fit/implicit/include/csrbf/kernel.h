@@ -9,10 +9,11 @@
 //   C4  phi(r) = (1-r)^6 (35r^2 + 18r + 3)
 //   C6  phi(r) = (1-r)^8 (32r^3 + 25r^2 + 8r + 1)
 //
-// These are the paper's forms (not normalized: phi(0) is 1, 1, 3, 1). Every
-// evaluation is plain IEEE-754 binary64 with no FMA (the build uses
-// -ffp-contract=off), in exactly the operation order written in kernel.cc, so
-// that encoder and decoder obtain the same bits on every platform.
+// These are the paper's forms (not normalized: phi(0) is 1, 1, 3, 1).
+// KernelValue is plain IEEE-754 binary64 with no FMA (the build uses
+// -ffp-contract=off), in the operation order spec §5.4 fixes, so that it
+// gives the same bits on every platform; the derivatives are exact up to
+// rounding.
 //
 // Derivatives (algorithms.md §5.2), with psi(r) = phi'(r) / r:
 //   grad_x phi(|x-c|/sigma) = psi(r) (x - c) / sigma^2
