@@ -17,18 +17,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   c.bits = lossy ? 2 + b % 23 : 0;
   c.ppm_order = c.mode == csrbf::CoefficientMode::kLosslessPpm ? b % 9 : 0;
   const uint32_t n = 1 + in.U32() % 2048;
-  std::vector<csrbf::Vec3> positions(n);
-  for (uint32_t i = 0; i < n; ++i) positions[i] = {double(i % 17), double(i % 5), double(i % 3)};
-  auto v = csrbf::DecodeCoefficients(c, n, positions, in.Rest(), 0);
+  // No geometry: the lossless mode decodes without prediction (spec §10.3).
+  auto v = csrbf::DecodeCoefficients(c, n, {}, in.Rest(), 0);
   if (!v.ok()) return 0;
   if (v->size() != 2 * size_t{n}) csrbf::fuzz::Violated();
   for (float x : *v)
     if (!std::isfinite(x)) csrbf::fuzz::Violated();
   csrbf::CoefficientCoding lossless{csrbf::CoefficientMode::kLosslessPpm, 0, 2};
   std::vector<float> decoded;
-  auto again = csrbf::EncodeCoefficients(lossless, *v, positions, &decoded);
+  auto again = csrbf::EncodeCoefficients(lossless, *v, {}, &decoded);
   if (!again.ok()) csrbf::fuzz::Violated();
-  auto back = csrbf::DecodeCoefficients(lossless, n, positions, *again, 0);
+  auto back = csrbf::DecodeCoefficients(lossless, n, {}, *again, 0);
   if (!back.ok() || back->size() != v->size()) csrbf::fuzz::Violated();
   for (size_t i = 0; i < v->size(); ++i)
     if (std::bit_cast<uint32_t>((*back)[i]) != std::bit_cast<uint32_t>((*v)[i])) csrbf::fuzz::Violated();

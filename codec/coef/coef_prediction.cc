@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <span>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -41,24 +42,16 @@ struct SparseRows {
   double diagonal = 1;
 };
 
-// spec §10.12.1: the centers and targets in interleaved order.
-void CentersAndTargets(const CoefficientGeometry& g, uint32_t n, std::vector<Vec3>* c,
-                       std::vector<double>* d) {
-  c->resize(size_t{n} * 2);
-  d->assign(size_t{n} * 2, 0.0);
-  for (uint32_t i = 0; i < n; ++i) {
-    const Vec3& p = g.positions[i];
-    const Vec3& nn = g.normals[i];
-    const double s = std::ldexp(g.delta, -int(g.halvings.empty() ? 0 : g.halvings[i]));
-    (*c)[2 * size_t{i}] = p;
-    Vec3 off;
-    off.x = p.x + s * nn.x;
-    off.y = p.y + s * nn.y;
-    off.z = p.z + s * nn.z;
-    (*c)[2 * size_t{i} + 1] = off;
-    (*d)[2 * size_t{i} + 1] = s;
-  }
-}
+// spec §10.12.1: position t of the interleaved order is surface center
+// t / 2 for even t and partner N + t / 2 for odd t, read in place from the
+// centers of spec §5.3 (the geometry's, in array order).
+struct Interleaved {
+  std::span<const Vec3> c;  // 2N, array order
+  size_t n;
+  size_t ArrayIndex(size_t t) const { return (t >> 1) + (t & 1) * n; }
+  const Vec3& operator[](size_t t) const { return c[ArrayIndex(t)]; }
+  size_t size() const { return 2 * n; }
+};
 
 // Neighbour search on a grid of cells a little larger than sigma / 2 (so
 // that two centers closer than sigma are never more than two cells apart per
@@ -124,10 +117,11 @@ struct SortedCenters {
   }
 };
 
-SortedCenters SortCenters(const std::vector<Vec3>& c, double sigma, bool allow_dense) {
+SortedCenters SortCenters(const Interleaved& c, double sigma, bool allow_dense) {
   const size_t m = c.size();
   Vec3 lo = m ? c[0] : Vec3{};
-  for (const Vec3& p : c) {
+  for (size_t t = 0; t < m; ++t) {
+    const Vec3& p = c[t];
     lo.x = std::min(lo.x, p.x);
     lo.y = std::min(lo.y, p.y);
     lo.z = std::min(lo.z, p.z);
@@ -186,7 +180,7 @@ SortedCenters SortCenters(const std::vector<Vec3>& c, double sigma, bool allow_d
   return s;
 }
 
-Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeometry& g,
+Result<SparseRows> BuildRows(const Interleaved& c, const CoefficientGeometry& g,
                              uint64_t max_pairs, bool allow_dense, uint64_t* tests_out) {
   const size_t m = c.size();
   const SortedCenters s = SortCenters(c, g.sigma, allow_dense);
@@ -409,13 +403,12 @@ Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uin
                                                int iterations, uint64_t max_pairs,
                                                uint64_t* pairs, bool dense_grid,
                                                uint64_t* candidate_tests) {
-  std::vector<Vec3> c;
-  std::vector<double> d;
-  CentersAndTargets(g, n, &c, &d);
+  const Interleaved c{g.centers, n};
   CSRBF_ASSIGN_OR_RETURN(SparseRows a, BuildRows(c, g, max_pairs, dense_grid, candidate_tests));
   if (pairs) *pairs = a.col.size();
   const size_t m = c.size();
-  std::vector<double> x(m, 0.0), r = d, z(m), w(m), p(m), q(m), acc(m);
+  std::vector<double> x(m, 0.0), r(m), z(m), w(m), p(m), q(m), acc(m);
+  for (size_t t = 0; t < m; ++t) r[t] = g.targets[c.ArrayIndex(t)];  // r = D
   Precondition(a, r, &w, &z);
   p = z;
   double rz = Dot(r, z);

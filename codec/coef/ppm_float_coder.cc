@@ -200,9 +200,8 @@ Result<std::vector<float>> DecodePredicted(ByteView payload, uint64_t offset, ui
 }  // namespace
 
 bool CoefficientGeometry::complete(size_t point_count) const {
-  return positions.size() == point_count && normals.size() == point_count &&
-         (halvings.empty() || halvings.size() == point_count) && std::isfinite(sigma) &&
-         sigma > 0 && std::isfinite(delta) && delta >= 0 && uint8_t(kernel) <= 3;
+  return centers.size() == 2 * point_count && targets.size() == 2 * point_count &&
+         std::isfinite(sigma) && sigma > 0 && uint8_t(kernel) <= 3;
 }
 
 Bytes EncodePpmFloats(std::span<const float> lambda, int order, const CoefficientGeometry& g,

@@ -73,11 +73,6 @@ Status StreamDecoder::Drain() {
         // the last Push): the file is complete once.
         if (done_) return Status::Ok();
         file_.chunks.push_back({kTagDone, 0});
-        // spec §5.3: rebuild the off-surface centers from what was decoded.
-        auto centers = BuildCenters(file_.positions, file_.normals, file_.header.delta,
-                                    file_.halvings);
-        if (!centers.ok()) return error_ = centers.status().WithContext("rebuilding centers");
-        file_.centers = std::move(centers).value();
         done_ = true;
         return Status::Ok();
       }
@@ -121,12 +116,19 @@ Status StreamDecoder::DecodeStream(const ChunkView& c) {
     return Status::Ok();
   }
   if (c.tag == kTagCoefficients) {  // spec §10
+    // spec §5.3: the centers and targets, built once from the decoded
+    // geometry (every stream before COEF, spec §3.3): the prediction of
+    // §10.12 and the evaluator (MakeImplicit) both use these.
+    auto centers = BuildCenters(file_.positions, file_.normals, h.delta, file_.halvings);
+    if (!centers.ok()) return centers.status().WithContext("rebuilding centers");
+    file_.centers = std::move(centers).value();
+    CSRBF_ASSIGN_OR_RETURN(std::vector<double> targets,
+                           BuildTargets(file_.positions.size(), h.delta, file_.halvings));
     CoefficientCoding coding{h.coefficient_mode, h.coefficient_bits, h.ppm_order};
     CSRBF_ASSIGN_OR_RETURN(file_.coefficients,
                            DecodeCoefficients(coding, h.point_count,
-                                              CoefficientGeometry(file_.positions, file_.normals,
-                                                                  file_.halvings, h.kernel,
-                                                                  h.sigma, h.delta),
+                                              CoefficientGeometry(file_.centers, targets,
+                                                                  h.kernel, h.sigma),
                                               c.payload, c.payload_offset));
     if (file_.coefficients.size() != h.center_count)
       return Status(ErrorCode::kCorrupt, "COEF: decoded count differs from center_count",

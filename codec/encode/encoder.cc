@@ -203,7 +203,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
                     "encoder: coefficient " + std::to_string(j) + " overflows float32");
   }
   std::vector<float> decoded_lambda;
-  const CoefficientGeometry coef_geometry(p_hat, n_hat, halvings, opt.kernel, h.sigma, h.delta);
+  const CoefficientGeometry coef_geometry(centers, targets, opt.kernel, h.sigma);
   rep.coefficients = opt.coefficients;
   Result<Bytes> coef = EncodeCoefficients(rep.coefficients, lambda32, coef_geometry,
                                           &decoded_lambda, &rep.prediction_pairs);

@@ -17,6 +17,8 @@
 #include <random>
 #include <vector>
 
+#include "csrbf/vec3.h"
+
 namespace csrbf::testing {
 
 // Seed from CSRBF_SEED when set (printed), else `fallback`.
@@ -27,6 +29,25 @@ inline uint64_t TestSeed(uint64_t fallback) {
     return v;
   }
   return fallback;
+}
+
+// The centers and targets of spec §5.3 in array order, as BuildCenters and
+// BuildTargets give them but without their argument checks, so that a test
+// can also hand the prediction a delta of 0 or halvings above 3. Refills
+// `c` and `d` in place (spans over them stay valid when N does not change).
+inline void ReferenceCenters(const std::vector<Vec3>& p, const std::vector<Vec3>& nn,
+                             const std::vector<uint8_t>& h, double delta, std::vector<Vec3>* c,
+                             std::vector<double>* d) {
+  const size_t n = p.size();
+  c->resize(2 * n);
+  d->resize(2 * n);
+  for (size_t i = 0; i < n; ++i) {
+    const double s = std::ldexp(delta, -int(h[i]));
+    (*c)[i] = p[i];
+    (*c)[n + i] = {p[i].x + s * nn[i].x, p[i].y + s * nn[i].y, p[i].z + s * nn[i].z};
+    (*d)[i] = 0;
+    (*d)[n + i] = s;
+  }
 }
 
 inline std::vector<float> SyntheticCoefficients(size_t n, uint64_t seed) {

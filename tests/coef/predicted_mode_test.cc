@@ -9,6 +9,7 @@
 
 #include "codec/coef/coef_prediction.h"
 #include "csrbf/coefficient_coder.h"
+#include "tests/coef/coef_test_data.h"
 
 namespace csrbf {
 namespace {
@@ -26,8 +27,11 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 struct Torus {
   std::vector<Vec3> positions, normals;
   std::vector<uint8_t> halvings;
+  mutable std::vector<Vec3> centers;
+  mutable std::vector<double> targets;
   CoefficientGeometry geometry(double sigma = 0.45) const {
-    return CoefficientGeometry(positions, normals, halvings, Kernel::kC2, sigma, 0.04);
+    testing::ReferenceCenters(positions, normals, halvings, 0.04, &centers, &targets);
+    return CoefficientGeometry(centers, targets, Kernel::kC2, sigma);
   }
   uint32_t n() const { return uint32_t(positions.size()); }
 };
@@ -161,7 +165,7 @@ TEST(PredictedMode, RejectsImpossibleStreams) {
   EXPECT_TRUE(ValidateCoefficientCoding(Predicted(-1)).ok());
   // The encoder needs the geometry.
   EXPECT_EQ(EncodeCoefficients(Predicted(8), std::vector<float>(2 * s.n()),
-                               CoefficientGeometry(s.positions), nullptr)
+                               CoefficientGeometry(), nullptr)
                 .status()
                 .code(),
             ErrorCode::kInvalidArgument);

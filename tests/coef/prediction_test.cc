@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "codec/coef/coef_prediction.h"
@@ -28,8 +29,12 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 struct Sphere {
   std::vector<Vec3> positions, normals;
   std::vector<uint8_t> halvings;
-  CoefficientGeometry geometry(double sigma = 0.5) const {
-    return CoefficientGeometry(positions, normals, halvings, Kernel::kC2, sigma, 0.05);
+  mutable std::vector<Vec3> centers;
+  mutable std::vector<double> targets;
+  CoefficientGeometry geometry(double sigma = 0.5, double delta = 0.05,
+                               Kernel kernel = Kernel::kC2) const {
+    testing::ReferenceCenters(positions, normals, halvings, delta, &centers, &targets);
+    return CoefficientGeometry(centers, targets, kernel, sigma);
   }
 };
 Sphere MakeSphere(uint32_t n) {
@@ -165,7 +170,7 @@ TEST(CoefPrediction, FallsBackToPlainCoding) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_LE(a->size(), b->size());
   const auto near = NearSolution(s, 3);
-  auto c = EncodeCoefficients(Ppm(1, 16), near, CoefficientGeometry(s.positions), nullptr);
+  auto c = EncodeCoefficients(Ppm(1, 16), near, CoefficientGeometry(), nullptr);
   ASSERT_TRUE(c.ok());
   EXPECT_EQ((*c)[0], 0);
 }
@@ -200,15 +205,8 @@ TEST(CoefPrediction, RejectsImpossibleStreams) {
 
 // The pairs of spec §10.12.1 counted by brute force over every {t, u}, with
 // the spec's own test (rho = sqrt((ex^2 + ey^2) + ez^2) / sigma < 1).
-uint64_t BruteForcePairs(const CoefficientGeometry& g, uint32_t n) {
-  std::vector<Vec3> c;
-  for (uint32_t i = 0; i < n; ++i) {
-    const Vec3& p = g.positions[i];
-    const Vec3& nn = g.normals[i];
-    const double s = std::ldexp(g.delta, -int(g.halvings.empty() ? 0 : g.halvings[i]));
-    c.push_back(p);
-    c.push_back(Vec3{p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z});
-  }
+uint64_t BruteForcePairs(const CoefficientGeometry& g) {
+  const std::span<const Vec3> c = g.centers;
   uint64_t pairs = 0;
   for (size_t t = 0; t < c.size(); ++t) {
     for (size_t u = t + 1; u < c.size(); ++u) {
@@ -246,7 +244,7 @@ TEST(CoefPrediction, GridFindsExactlyTheSpecPairs) {
     auto dense = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &dense_pairs, true);
     auto sorted = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &sorted_pairs, false);
     ASSERT_TRUE(dense.ok() && sorted.ok());
-    const uint64_t brute = BruteForcePairs(g, n);
+    const uint64_t brute = BruteForcePairs(g);
     EXPECT_GT(brute, 4u * n);
     EXPECT_EQ(dense_pairs, brute);
     EXPECT_EQ(sorted_pairs, brute);
@@ -288,8 +286,7 @@ TEST(CoefPrediction, CoincidentPartnersKeepThePreconditionerDefined) {
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
   EXPECT_EQ(Bits(*dec), Bits(lambda));
   Sphere flat = MakeSphere(100);
-  auto zero = PredictCoefficients(CoefficientGeometry(flat.positions, flat.normals, flat.halvings,
-                                                      Kernel::kC4, 0.5, 0.0),
+  auto zero = PredictCoefficients(flat.geometry(0.5, 0.0, Kernel::kC4),
                                   100, 8, ~uint64_t{0} >> 8);
   ASSERT_TRUE(zero.ok());  // d = 0: the iteration stops at once, P = 0
   for (float x : *zero) EXPECT_EQ(x, 0.0f);

@@ -70,7 +70,7 @@ inline Bytes ForgeFile(const ForgeSpec& s) {
     for (uint32_t i = 0; i < n; ++i) lambda[n + i] = -1.0f;
   }
   const CoefficientCoding coding{h.coefficient_mode, h.coefficient_bits, h.ppm_order};
-  auto coef = EncodeCoefficients(coding, lambda, CoefficientGeometry(p), nullptr);
+  auto coef = EncodeCoefficients(coding, lambda, {}, nullptr);
   if (!coef.ok()) return {};
 
   Bytes out(kMagic.begin(), kMagic.end());

@@ -31,6 +31,7 @@
 #include "csrbf/crc32c.h"
 #include "csrbf/decoder.h"
 #include "csrbf/mesh.h"
+#include "csrbf/offsurface.h"
 #include "csrbf/position_coder.h"
 #include "codec/coef/coef_prediction.h"
 #include "codec/geom/normal_neighbours.h"
@@ -360,8 +361,10 @@ TEST(WorkBounds, CoincidentPositionFilesDecodeWithinTheBounds) {
 TEST(WorkBounds, PredictionOnCoincidentCentersIsBoundedByItsBudget) {
   for (uint32_t n : {1u << 12, 1u << 16}) {
     std::vector<Vec3> p(n, Vec3{0.25, 0.25, 0.25}), nn(n, Vec3{0, 0, 1});
-    std::vector<uint8_t> h(n, 0);
-    const CoefficientGeometry g(p, nn, h, Kernel::kC2, 1.0, 0.01);
+    auto centers = BuildCenters(p, nn, 0.01);
+    auto targets = BuildTargets(n, 0.01);
+    ASSERT_TRUE(centers.ok() && targets.ok());
+    const CoefficientGeometry g(*centers, *targets, Kernel::kC2, 1.0);
     const uint64_t payload = (2 * uint64_t{n} + 3) / 4;  // the smallest K >= 1 payload
     const uint64_t budget = kPredictionPairsPerByte * payload;
     uint64_t tests = 0;

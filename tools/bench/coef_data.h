@@ -17,6 +17,7 @@
 
 #include "csrbf/decoder.h"
 #include "csrbf/encoder.h"
+#include "csrbf/offsurface.h"
 #include "csrbf/ply.h"
 #include "csrbf/vec3.h"
 
@@ -28,6 +29,7 @@ struct CoefData {
   std::vector<Vec3> normals;    // N decoded unit normals (spec §9)
   std::vector<uint8_t> halvings; // N off-surface halvings (spec §7)
   std::vector<Vec3> centers;    // 2N rebuilt centers: positions, then partners (spec §5.3)
+  std::vector<double> targets;  // 2N fit targets (spec §5.3)
   std::vector<float> lambda;    // 2N stored coefficients: surface, then partners
   double sigma = 0, delta = 0;
   Kernel kernel = Kernel::kC2;
@@ -35,7 +37,7 @@ struct CoefData {
 
   // What a file decoder hands the COEF coder (spec §10.4).
   CoefficientGeometry geometry() const {
-    return CoefficientGeometry(positions, normals, halvings, kernel, sigma, delta);
+    return CoefficientGeometry(centers, targets, kernel, sigma);
   }
 };
 
@@ -64,6 +66,8 @@ inline CoefData MakeBunnyCoefficients(const std::string& ply, size_t target) {
   d.sigma = dec->header.sigma;
   d.delta = dec->header.delta;
   d.kernel = dec->header.kernel;
+  auto targets = BuildTargets(d.positions.size(), d.delta, d.halvings);
+  if (targets.ok()) d.targets = std::move(targets).value();
   return d;
 }
 

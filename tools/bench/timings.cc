@@ -213,11 +213,11 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
       {"ours: predicted, 16 iterations (no values stored, spec §10.13)",
        {CoefficientMode::kPredicted, 0, 0}, false},
   };
+  CSRBF_ASSIGN_OR_RETURN(std::vector<double> targets,
+                         BuildTargets(d->positions.size(), d->header.delta, d->halvings));
   for (const Ours& k : ours) {
     auto bytes = EncodeCoefficients(
-        k.coding, lambda,
-        CoefficientGeometry(d->positions, d->normals, d->halvings, d->header.kernel,
-                            d->header.sigma, d->header.delta),
+        k.coding, lambda, CoefficientGeometry(d->centers, targets, d->header.kernel, d->header.sigma),
         nullptr);
     if (!bytes.ok()) {
       t.AddRow({k.name, "failed: " + bytes.status().ToString()});

@@ -93,30 +93,26 @@ Status ValidateCoefficientCoding(const CoefficientCoding& c, ErrorCode code = Er
 // them). Lets a caller choose the quantization from a target error.
 int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error);
 
-// The decoded geometry a COEF coder may use (spec §10.12: the lossless mode
-// predicts lambda by a few iterations of a decoder-side solve of
-// Phi lambda = d). All spans in decoded point order and must outlive the call.
-// A geometry made from positions alone (or empty) has no normals: the
-// lossless mode then codes without prediction (iteration count 0, spec
-// §10.3), which is also what the per-coder stream vectors use.
+// What a COEF coder may use of the reconstruction (spec §10.12: the lossless
+// mode predicts lambda by a few iterations of a decoder-side solve of
+// Phi lambda = d): the centers and targets of spec §5.3 as BuildCenters and
+// BuildTargets return them (csrbf/offsurface.h), built once from the decoded
+// geometry, and the header's kernel and sigma. The spans must outlive the
+// call. An empty geometry makes the lossless mode code without prediction
+// (iteration count 0, spec §10.3), which is also what the per-coder stream
+// vectors use.
 struct CoefficientGeometry {
   CoefficientGeometry() = default;
-  // Positions only (the form of the previous API): no prediction.
-  CoefficientGeometry(std::span<const Vec3> p) : positions(p) {}  // NOLINT: implicit on purpose
-  CoefficientGeometry(const std::vector<Vec3>& p) : positions(p) {}  // NOLINT: implicit on purpose
-  CoefficientGeometry(std::span<const Vec3> p, std::span<const Vec3> n,
-                      std::span<const uint8_t> h, Kernel k, double s, double d)
-      : positions(p), normals(n), halvings(h), kernel(k), sigma(s), delta(d) {}
-  // True when prediction is possible: N positions, N normals, halvings empty
-  // (all 0) or N, and finite sigma > 0, delta >= 0.
+  CoefficientGeometry(std::span<const Vec3> c, std::span<const double> d, Kernel k, double s)
+      : centers(c), targets(d), kernel(k), sigma(s) {}
+  // True when prediction is possible: 2N centers and targets, finite
+  // sigma > 0 and a defined kernel.
   bool complete(size_t point_count) const;
 
-  std::span<const Vec3> positions;  // N dequantized surface points (spec §5.2)
-  std::span<const Vec3> normals;    // N decoded unit normals (spec §9)
-  std::span<const uint8_t> halvings;  // N off-surface halvings (spec §7), empty = all 0
+  std::span<const Vec3> centers;   // 2N: [0, N) surface points, [N, 2N) partners
+  std::span<const double> targets;  // 2N: 0 for the surface, +s_i for partner N + i
   Kernel kernel = Kernel::kC2;
   double sigma = 0;  // header sigma
-  double delta = 0;  // header delta
 };
 
 // Encodes lambda (2N entries, N = lambda.size() / 2) into a COEF payload.
