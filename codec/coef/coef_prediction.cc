@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <span>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -40,17 +39,6 @@ struct SparseRows {
   std::vector<uint32_t> col;
   std::vector<double> val;
   double diagonal = 1;
-};
-
-// spec §10.12.1: position t of the interleaved order is surface center
-// t / 2 for even t and partner N + t / 2 for odd t, read in place from the
-// centers of spec §5.3 (the geometry's, in array order).
-struct Interleaved {
-  std::span<const Vec3> c;  // 2N, array order
-  size_t n;
-  size_t ArrayIndex(size_t t) const { return (t >> 1) + (t & 1) * n; }
-  const Vec3& operator[](size_t t) const { return c[ArrayIndex(t)]; }
-  size_t size() const { return 2 * n; }
 };
 
 // Neighbour search on a grid of cells a little larger than sigma / 2 (so
@@ -117,11 +105,10 @@ struct SortedCenters {
   }
 };
 
-SortedCenters SortCenters(const Interleaved& c, double sigma, bool allow_dense) {
+SortedCenters SortCenters(const std::vector<Vec3>& c, double sigma, bool allow_dense) {
   const size_t m = c.size();
   Vec3 lo = m ? c[0] : Vec3{};
-  for (size_t t = 0; t < m; ++t) {
-    const Vec3& p = c[t];
+  for (const Vec3& p : c) {
     lo.x = std::min(lo.x, p.x);
     lo.y = std::min(lo.y, p.y);
     lo.z = std::min(lo.z, p.z);
@@ -180,7 +167,7 @@ SortedCenters SortCenters(const Interleaved& c, double sigma, bool allow_dense) 
   return s;
 }
 
-Result<SparseRows> BuildRows(const Interleaved& c, const CoefficientGeometry& g,
+Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeometry& g,
                              uint64_t max_pairs, bool allow_dense, uint64_t* tests_out) {
   const size_t m = c.size();
   const SortedCenters s = SortCenters(c, g.sigma, allow_dense);
@@ -403,12 +390,18 @@ Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uin
                                                int iterations, uint64_t max_pairs,
                                                uint64_t* pairs, bool dense_grid,
                                                uint64_t* candidate_tests) {
-  const Interleaved c{g.centers, n};
+  // spec §10.12.1: C and D are the centers and targets of §5.3 reordered:
+  // t = 2i is surface center i, t = 2i + 1 its partner N + i. The copy
+  // keeps the pair search's reads contiguous.
+  const size_t m = 2 * size_t{n};
+  std::vector<Vec3> c(m);
+  std::vector<double> x(m, 0.0), r(m), z(m), w(m), p(m), q(m), acc(m);
+  for (size_t t = 0; t < m; ++t) {
+    c[t] = g.centers[(t >> 1) + (t & 1) * n];
+    r[t] = g.targets[(t >> 1) + (t & 1) * n];  // r = D
+  }
   CSRBF_ASSIGN_OR_RETURN(SparseRows a, BuildRows(c, g, max_pairs, dense_grid, candidate_tests));
   if (pairs) *pairs = a.col.size();
-  const size_t m = c.size();
-  std::vector<double> x(m, 0.0), r(m), z(m), w(m), p(m), q(m), acc(m);
-  for (size_t t = 0; t < m; ++t) r[t] = g.targets[c.ArrayIndex(t)];  // r = D
   Precondition(a, r, &w, &z);
   p = z;
   double rz = Dot(r, z);
