@@ -50,11 +50,7 @@ Result<std::vector<Vec3>> BuildCentersUnguarded(std::span<const Vec3> positions,
   centers.insert(centers.end(), positions.begin(), positions.end());
   for (size_t i = 0; i < n; ++i) {
     const double s = OffSurfaceDistance(delta, halvings.empty() ? 0 : halvings[i]);
-    const Vec3& p = positions[i];
-    const Vec3& nn = normals[i];
-    // One multiply then one add per axis (spec §5.3); volatile-free because
-    // the build forbids contraction.
-    centers.push_back({p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z});
+    centers.push_back(OffSurfaceCenter(positions[i], normals[i], s));
   }
   return centers;
 }

@@ -48,10 +48,8 @@ std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
   for (size_t i = 0; i < n; ++i) {
     uint8_t level = 0;
     for (; level <= kMaxOffSurfaceHalvings; ++level) {
-      const double s = OffSurfaceDistance(delta, level);
       const Vec3& p = positions[i];
-      const Vec3& nn = normals[i];
-      const Vec3 c{p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z};  // as BuildCenters
+      const Vec3 c = OffSurfaceCenter(p, normals[i], OffSurfaceDistance(delta, level));
       if (tree.Knn(c, 1, idx, d2) == 0) break;
       const double own = SquaredDistance(c, p);
       // Strictly nearer only: a tie keeps the point (its own is as near).

@@ -17,6 +17,8 @@
 #include <random>
 #include <vector>
 
+#include "csrbf/coefficient_coder.h"
+#include "csrbf/offsurface.h"
 #include "csrbf/vec3.h"
 
 namespace csrbf::testing {
@@ -31,24 +33,30 @@ inline uint64_t TestSeed(uint64_t fallback) {
   return fallback;
 }
 
-// The centers and targets of spec §5.3 in array order, as BuildCenters and
-// BuildTargets give them but without their argument checks, so that a test
-// can also hand the prediction a delta of 0 or halvings above 3. Refills
-// `c` and `d` in place (spans over them stay valid when N does not change).
-inline void ReferenceCenters(const std::vector<Vec3>& p, const std::vector<Vec3>& nn,
-                             const std::vector<uint8_t>& h, double delta, std::vector<Vec3>* c,
-                             std::vector<double>* d) {
-  const size_t n = p.size();
-  c->resize(2 * n);
-  d->resize(2 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const double s = std::ldexp(delta, -int(h[i]));
-    (*c)[i] = p[i];
-    (*c)[n + i] = {p[i].x + s * nn[i].x, p[i].y + s * nn[i].y, p[i].z + s * nn[i].z};
-    (*d)[i] = 0;
-    (*d)[n + i] = s;
+// Surface points with normals and halvings, and the centers and targets of
+// spec §5.3 built from them as BuildCenters and BuildTargets do, without
+// their argument checks, so that a test can also hand the prediction a delta
+// of 0 or halvings above 3. Geometry() refills them in place (spans over
+// them stay valid while N does not change).
+struct PointSet {
+  std::vector<Vec3> positions, normals;
+  std::vector<uint8_t> halvings;
+  mutable std::vector<Vec3> centers;
+  mutable std::vector<double> targets;
+  CoefficientGeometry Geometry(double sigma, double delta, Kernel kernel = Kernel::kC2) const {
+    const size_t n = positions.size();
+    centers.resize(2 * n);
+    targets.resize(2 * n);
+    for (size_t i = 0; i < n; ++i) {
+      const double s = std::ldexp(delta, -int(halvings[i]));
+      centers[i] = positions[i];
+      centers[n + i] = OffSurfaceCenter(positions[i], normals[i], s);
+      targets[i] = 0;
+      targets[n + i] = s;
+    }
+    return CoefficientGeometry(centers, targets, kernel, sigma);
   }
-}
+};
 
 inline std::vector<float> SyntheticCoefficients(size_t n, uint64_t seed) {
   std::mt19937_64 rng(seed);

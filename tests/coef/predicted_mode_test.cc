@@ -24,15 +24,8 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 // its analytic outward normals; positions rounded to 2^-20 so that the
 // libm's last bit cannot change the geometry. sigma = 0.45 gives each center
 // a few dozen neighbours, like the encoder's default support.
-struct Torus {
-  std::vector<Vec3> positions, normals;
-  std::vector<uint8_t> halvings;
-  mutable std::vector<Vec3> centers;
-  mutable std::vector<double> targets;
-  CoefficientGeometry geometry(double sigma = 0.45) const {
-    testing::ReferenceCenters(positions, normals, halvings, 0.04, &centers, &targets);
-    return CoefficientGeometry(centers, targets, Kernel::kC2, sigma);
-  }
+struct Torus : testing::PointSet {
+  CoefficientGeometry geometry(double sigma = 0.45) const { return Geometry(sigma, 0.04); }
   uint32_t n() const { return uint32_t(positions.size()); }
 };
 Torus MakeTorus(int rings, int sides) {

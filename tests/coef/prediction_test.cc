@@ -26,15 +26,10 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 
 // N points on a unit sphere (Fibonacci lattice), outward normals; with
 // sigma = 0.5 each center has ~50 neighbours, like a beta = 2 fit.
-struct Sphere {
-  std::vector<Vec3> positions, normals;
-  std::vector<uint8_t> halvings;
-  mutable std::vector<Vec3> centers;
-  mutable std::vector<double> targets;
+struct Sphere : testing::PointSet {
   CoefficientGeometry geometry(double sigma = 0.5, double delta = 0.05,
                                Kernel kernel = Kernel::kC2) const {
-    testing::ReferenceCenters(positions, normals, halvings, delta, &centers, &targets);
-    return CoefficientGeometry(centers, targets, kernel, sigma);
+    return Geometry(sigma, delta, kernel);
   }
 };
 Sphere MakeSphere(uint32_t n) {

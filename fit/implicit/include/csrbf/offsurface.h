@@ -28,6 +28,11 @@ inline constexpr uint8_t kMaxOffSurfaceHalvings = 3;
 // s_i = delta * 2^-h (exact: ldexp only changes the exponent).
 double OffSurfaceDistance(double delta, uint8_t halvings);
 
+// p + s * n, one multiply then one add per axis: c_{N+i} for s = s_i.
+inline Vec3 OffSurfaceCenter(const Vec3& p, const Vec3& n, double s) {
+  return {p.x + s * n.x, p.y + s * n.y, p.z + s * n.z};
+}
+
 // Returns the 2N centers above. `halvings` is empty (all h_i = 0, rule
 // kUniform) or has one entry per point, each <= kMaxOffSurfaceHalvings.
 // kInvalidArgument when the spans' sizes differ, a halving is out of range,
