@@ -1,9 +1,7 @@
-// The one definition of the Wendland kernels phi (spec §5.4), in the
-// operation order the spec fixes. Everything that computes phi includes it:
-// KernelValue (the evaluator and the fitter), the COEF prediction (spec
-// §10.12, whose values must be bit-exact in every decoder) and the
-// subsampler. Header-only so the prediction's per-kernel loops inline it.
-// Internal to the library.
+// The one definition of the Wendland kernels phi, in the operation order of
+// spec §5.4: KernelValue (evaluator, fitter), the COEF prediction (§10.12,
+// bit-exact in every decoder) and the subsampler use it. Header-only so that
+// their per-kernel loops inline it. Internal to the library.
 #ifndef CSRBF_FIT_IMPLICIT_KERNEL_PHI_H_
 #define CSRBF_FIT_IMPLICIT_KERNEL_PHI_H_
 

@@ -31,6 +31,7 @@
 #include "csrbf/coefficient_coder.h"
 #include "csrbf/implicit.h"
 #include "csrbf/psnr.h"
+#include "fit/implicit/kernel_phi.h"
 #include "fit/solve/assemble.h"
 #include "tools/bench/coef_data.h"
 
@@ -284,16 +285,10 @@ void BM_PredictionFloor(benchmark::State& state) {
   if (l.start.empty()) return state.SkipWithError("assembly failed");
   const size_t m = l.start.size() - 1, pairs = l.col.size();
   std::vector<double> val(pairs), x(m, 1.0), y(m);
-  for (size_t k = 0; k < pairs; ++k) {
-    const double a = 1 - l.rho[k], a2 = a * a;
-    val[k] = (a2 * a2) * (4 * l.rho[k] + 1);
-  }
+  for (size_t k = 0; k < pairs; ++k) val[k] = kernel_internal::Phi<Kernel::kC2>(l.rho[k]);
   for (auto _ : state) {
     if (state.range(0) == 0) {
-      for (size_t k = 0; k < pairs; ++k) {
-        const double a = 1 - l.rho[k], a2 = a * a;
-        val[k] = (a2 * a2) * (4 * l.rho[k] + 1);
-      }
+      for (size_t k = 0; k < pairs; ++k) val[k] = kernel_internal::Phi<Kernel::kC2>(l.rho[k]);
       benchmark::DoNotOptimize(val.data());
     } else if (state.range(0) == 1) {
       for (size_t t = 0; t < m; ++t) y[t] = x[t];
