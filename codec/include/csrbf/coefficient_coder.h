@@ -116,8 +116,8 @@ struct CoefficientGeometry {
 };
 
 // Encodes lambda (2N entries, N = lambda.size() / 2) into a COEF payload.
-// `geometry` is what the decoder will know before COEF (a file's decoded
-// positions, normals, halvings and header fields); with complete geometry the
+// `geometry` is what the decoder will know before COEF (the centers and
+// targets it builds, and header fields); with complete geometry the
 // lossless PPM mode predicts each value and codes the residual (spec §10.3),
 // choosing the iteration count that gives the smaller payload (0, no
 // prediction, included). Other modes ignore it. If `decoded` is not null it receives exactly
