@@ -8,31 +8,16 @@
 #include <tuple>
 #include <utility>
 
+#include "fit/implicit/kernel_phi.h"
+
 namespace csrbf {
 namespace {
 
-// spec §10.12.2: phi(rho) of kernel K, in the specified operation order.
-template <Kernel K>
-inline double KernelValue(double rho) {
-  const double a = 1.0 - rho;
-  const double a2 = a * a;
-  if constexpr (K == Kernel::kC0) {
-    return a2;
-  } else if constexpr (K == Kernel::kC2) {
-    return (a2 * a2) * (4.0 * rho + 1.0);
-  } else if constexpr (K == Kernel::kC4) {
-    return ((a2 * a2) * a2) * ((35.0 * rho * rho + 18.0 * rho) + 3.0);
-  } else {
-    const double a4 = a2 * a2;
-    return (a4 * a4) * (((32.0 * rho * rho * rho + 25.0 * rho * rho) + 8.0 * rho) + 1.0);
-  }
-}
-
-// Replaces every rho in `v` by phi(rho): one loop per kernel, without calls
-// or branches in it.
+// Replaces every rho in `v` (all < 1: pairs) by phi(rho) (spec §10.12.1,
+// §5.4): one loop per kernel, without calls or branches in it.
 template <Kernel K>
 void KernelValues(std::vector<double>* v) {
-  for (double& x : *v) x = KernelValue<K>(x);
+  for (double& x : *v) x = kernel_internal::Phi<K>(x);
 }
 void KernelValues(Kernel kernel, std::vector<double>* v) {
   switch (kernel) {
@@ -55,25 +40,6 @@ struct SparseRows {
   std::vector<double> val;
   double diagonal = 1;
 };
-
-// spec §10.12.1: the centers and targets in interleaved order.
-void CentersAndTargets(const CoefficientGeometry& g, uint32_t n, std::vector<Vec3>* c,
-                       std::vector<double>* d) {
-  c->resize(size_t{n} * 2);
-  d->assign(size_t{n} * 2, 0.0);
-  for (uint32_t i = 0; i < n; ++i) {
-    const Vec3& p = g.positions[i];
-    const Vec3& nn = g.normals[i];
-    const double s = std::ldexp(g.delta, -int(g.halvings.empty() ? 0 : g.halvings[i]));
-    (*c)[2 * size_t{i}] = p;
-    Vec3 off;
-    off.x = p.x + s * nn.x;
-    off.y = p.y + s * nn.y;
-    off.z = p.z + s * nn.z;
-    (*c)[2 * size_t{i} + 1] = off;
-    (*d)[2 * size_t{i} + 1] = s;
-  }
-}
 
 // Neighbour search on a grid of cells a little larger than sigma / 2 (so
 // that two centers closer than sigma are never more than two cells apart per
@@ -214,7 +180,7 @@ Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeomet
   uint64_t& tests = tests_out ? *tests_out : local_tests;
   tests = 0;
   SparseRows rows;
-  rows.diagonal = PredictionKernel(g.kernel, 0.0);
+  rows.diagonal = kernel_internal::Phi(g.kernel, 0.0);
   rows.start.assign(m + 1, 0);
   // A decoder's budget is known: reserving it (untouched pages cost nothing)
   // keeps the peak at 12 bytes per pair instead of the ~3x of regrowth.
@@ -420,27 +386,22 @@ double Dot(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-double PredictionKernel(Kernel kernel, double rho) {
-  switch (kernel) {
-    case Kernel::kC0: return KernelValue<Kernel::kC0>(rho);
-    case Kernel::kC2: return KernelValue<Kernel::kC2>(rho);
-    case Kernel::kC4: return KernelValue<Kernel::kC4>(rho);
-    case Kernel::kC6: return KernelValue<Kernel::kC6>(rho);
-  }
-  return 0;
-}
-
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,
                                                uint64_t* pairs, bool dense_grid,
                                                uint64_t* candidate_tests) {
-  std::vector<Vec3> c;
-  std::vector<double> d;
-  CentersAndTargets(g, n, &c, &d);
+  // spec §10.12.1: C and D are the centers and targets of §5.3 reordered:
+  // t = 2i is surface center i, t = 2i + 1 its partner N + i. The copy
+  // keeps the pair search's reads contiguous.
+  const size_t m = 2 * size_t{n};
+  std::vector<Vec3> c(m);
+  std::vector<double> x(m, 0.0), r(m), z(m), w(m), p(m), q(m), acc(m);
+  for (size_t t = 0; t < m; ++t) {
+    c[t] = g.centers[(t >> 1) + (t & 1) * n];
+    r[t] = g.targets[(t >> 1) + (t & 1) * n];  // r = D
+  }
   CSRBF_ASSIGN_OR_RETURN(SparseRows a, BuildRows(c, g, max_pairs, dense_grid, candidate_tests));
   if (pairs) *pairs = a.col.size();
-  const size_t m = c.size();
-  std::vector<double> x(m, 0.0), r = d, z(m), w(m), p(m), q(m), acc(m);
   Precondition(a, r, &w, &z);
   p = z;
   double rz = Dot(r, z);

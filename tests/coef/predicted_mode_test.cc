@@ -9,6 +9,7 @@
 
 #include "codec/coef/coef_prediction.h"
 #include "csrbf/coefficient_coder.h"
+#include "tests/coef/coef_test_data.h"
 
 namespace csrbf {
 namespace {
@@ -23,12 +24,8 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 // its analytic outward normals; positions rounded to 2^-20 so that the
 // libm's last bit cannot change the geometry. sigma = 0.45 gives each center
 // a few dozen neighbours, like the encoder's default support.
-struct Torus {
-  std::vector<Vec3> positions, normals;
-  std::vector<uint8_t> halvings;
-  CoefficientGeometry geometry(double sigma = 0.45) const {
-    return CoefficientGeometry(positions, normals, halvings, Kernel::kC2, sigma, 0.04);
-  }
+struct Torus : testing::PointSet {
+  CoefficientGeometry geometry(double sigma = 0.45) const { return Geometry(sigma, 0.04); }
   uint32_t n() const { return uint32_t(positions.size()); }
 };
 Torus MakeTorus(int rings, int sides) {
@@ -161,7 +158,7 @@ TEST(PredictedMode, RejectsImpossibleStreams) {
   EXPECT_TRUE(ValidateCoefficientCoding(Predicted(-1)).ok());
   // The encoder needs the geometry.
   EXPECT_EQ(EncodeCoefficients(Predicted(8), std::vector<float>(2 * s.n()),
-                               CoefficientGeometry(s.positions), nullptr)
+                               CoefficientGeometry(), nullptr)
                 .status()
                 .code(),
             ErrorCode::kInvalidArgument);

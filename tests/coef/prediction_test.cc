@@ -1,5 +1,5 @@
 // The decoder-side prediction of the lossless mode (spec §10.3, §10.4):
-// kernel values, bit-exact predicted round trips, the iteration byte, the
+// bit-exact predicted round trips, the iteration byte, the
 // pair budget, and robustness of predicted streams.
 #include <gtest/gtest.h>
 
@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "codec/coef/coef_prediction.h"
 #include "csrbf/coefficient_coder.h"
+#include "fit/implicit/kernel_phi.h"
 #include "tests/coef/coef_test_data.h"
 
 namespace csrbf {
@@ -24,11 +26,10 @@ std::vector<uint32_t> Bits(const std::vector<float>& v) {
 
 // N points on a unit sphere (Fibonacci lattice), outward normals; with
 // sigma = 0.5 each center has ~50 neighbours, like a beta = 2 fit.
-struct Sphere {
-  std::vector<Vec3> positions, normals;
-  std::vector<uint8_t> halvings;
-  CoefficientGeometry geometry(double sigma = 0.5) const {
-    return CoefficientGeometry(positions, normals, halvings, Kernel::kC2, sigma, 0.05);
+struct Sphere : testing::PointSet {
+  CoefficientGeometry geometry(double sigma = 0.5, double delta = 0.05,
+                               Kernel kernel = Kernel::kC2) const {
+    return Geometry(sigma, delta, kernel);
   }
 };
 Sphere MakeSphere(uint32_t n) {
@@ -67,22 +68,6 @@ CoefficientCoding Ppm(int k, int iterations) {
   return {CoefficientMode::kLosslessPpm, 0, k, iterations};
 }
 
-TEST(CoefPrediction, KernelsMatchTheirFormulas) {
-  EXPECT_EQ(PredictionKernel(Kernel::kC0, 0), 1.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC2, 0), 1.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC4, 0), 3.0);
-  EXPECT_EQ(PredictionKernel(Kernel::kC6, 0), 1.0);
-  for (double r = 0; r < 1; r += 1.0 / 64) {
-    const long double a = 1.0L - r;
-    EXPECT_NEAR(PredictionKernel(Kernel::kC0, r), double(a * a), 1e-15);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC2, r), double(a * a * a * a * (4 * r + 1)), 1e-15);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC4, r),
-                double(std::pow(a, 6) * (35.0L * r * r + 18 * r + 3)), 1e-14);
-    EXPECT_NEAR(PredictionKernel(Kernel::kC6, r),
-                double(std::pow(a, 8) * (32.0L * r * r * r + 25 * r * r + 8 * r + 1)), 1e-14);
-  }
-}
-
 // More iterations predict better: the mean log2 relative error against a
 // 32-iteration reference falls, and 1 iteration already beats lambda = 0.
 TEST(CoefPrediction, ConvergesTowardsTheSolution) {
@@ -119,7 +104,7 @@ TEST(CoefPrediction, BlockPreconditionerSolvesIsolatedDipolesInOneIteration) {
   ASSERT_TRUE(p.ok());
   for (int i = 0; i < 50; ++i) {
     const double step = std::ldexp(0.05, -(i % 3));
-    const double a = PredictionKernel(Kernel::kC2, step / 0.5);
+    const double a = kernel_internal::Phi(Kernel::kC2, step / 0.5);
     const double on = -a * step / (1 - a * a), off = step / (1 - a * a);
     EXPECT_NEAR((*p)[2 * i], on, 1e-6 * std::fabs(on)) << i;
     EXPECT_NEAR((*p)[2 * i + 1], off, 1e-6 * off) << i;
@@ -180,7 +165,7 @@ TEST(CoefPrediction, FallsBackToPlainCoding) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_LE(a->size(), b->size());
   const auto near = NearSolution(s, 3);
-  auto c = EncodeCoefficients(Ppm(1, 16), near, CoefficientGeometry(s.positions), nullptr);
+  auto c = EncodeCoefficients(Ppm(1, 16), near, CoefficientGeometry(), nullptr);
   ASSERT_TRUE(c.ok());
   EXPECT_EQ((*c)[0], 0);
 }
@@ -215,15 +200,8 @@ TEST(CoefPrediction, RejectsImpossibleStreams) {
 
 // The pairs of spec §10.12.1 counted by brute force over every {t, u}, with
 // the spec's own test (rho = sqrt((ex^2 + ey^2) + ez^2) / sigma < 1).
-uint64_t BruteForcePairs(const CoefficientGeometry& g, uint32_t n) {
-  std::vector<Vec3> c;
-  for (uint32_t i = 0; i < n; ++i) {
-    const Vec3& p = g.positions[i];
-    const Vec3& nn = g.normals[i];
-    const double s = std::ldexp(g.delta, -int(g.halvings.empty() ? 0 : g.halvings[i]));
-    c.push_back(p);
-    c.push_back(Vec3{p.x + s * nn.x, p.y + s * nn.y, p.z + s * nn.z});
-  }
+uint64_t BruteForcePairs(const CoefficientGeometry& g) {
+  const std::span<const Vec3> c = g.centers;
   uint64_t pairs = 0;
   for (size_t t = 0; t < c.size(); ++t) {
     for (size_t u = t + 1; u < c.size(); ++u) {
@@ -261,7 +239,7 @@ TEST(CoefPrediction, GridFindsExactlyTheSpecPairs) {
     auto dense = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &dense_pairs, true);
     auto sorted = PredictCoefficients(g, n, 4, ~uint64_t{0} >> 8, &sorted_pairs, false);
     ASSERT_TRUE(dense.ok() && sorted.ok());
-    const uint64_t brute = BruteForcePairs(g, n);
+    const uint64_t brute = BruteForcePairs(g);
     EXPECT_GT(brute, 4u * n);
     EXPECT_EQ(dense_pairs, brute);
     EXPECT_EQ(sorted_pairs, brute);
@@ -303,8 +281,7 @@ TEST(CoefPrediction, CoincidentPartnersKeepThePreconditionerDefined) {
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
   EXPECT_EQ(Bits(*dec), Bits(lambda));
   Sphere flat = MakeSphere(100);
-  auto zero = PredictCoefficients(CoefficientGeometry(flat.positions, flat.normals, flat.halvings,
-                                                      Kernel::kC4, 0.5, 0.0),
+  auto zero = PredictCoefficients(flat.geometry(0.5, 0.0, Kernel::kC4),
                                   100, 8, ~uint64_t{0} >> 8);
   ASSERT_TRUE(zero.ok());  // d = 0: the iteration stops at once, P = 0
   for (float x : *zero) EXPECT_EQ(x, 0.0f);
