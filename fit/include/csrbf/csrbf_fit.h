@@ -90,6 +90,41 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
                                        std::span<const double> targets,
                                        const FitOptions& options, FitReport* report);
 
+// Least-squares coefficients for the same centers: minimize over lambda
+//
+//   sum_k f(x_k)^2  +  w * sum_j (f(c_j) - d_j)^2,   w = center_weight,
+//
+// with x_k the data points (the encoder passes every input point) and
+// (c_j, d_j) the interpolation constraints SolveCsrbf satisfies exactly
+// (surface centers with 0, off-surface centers with their distance). So the
+// zero set follows all of the input, not only the kept points, while the
+// off-surface constraints keep f a signed distance near the surface;
+// w -> infinity gives SolveCsrbf's interpolation back. The file stores
+// lambda either way (spec §10, modes 0-3); what it loses is that f is no
+// longer exactly 0 at the surface centers.
+//
+// Solved by CG on the normal equations (Eigen LeastSquaresConjugateGradient,
+// A^T A never formed: memory is one kernel support per data point and per
+// center), from `initial` (SolveCsrbf's solution, or empty for zero), for
+// at most max_iterations steps; stopping there short of the tolerance is the
+// normal case, not an error. Deterministic (single-threaded).
+// kInvalidArgument: sizes differ, a non-finite value, sigma, center_weight,
+//   tolerance or max_iterations out of range, an unknown kernel.
+// kNumericalFailure: the iteration diverged, or ended with a larger
+//   residual than `initial` had.
+struct LeastSquaresOptions {
+  double center_weight = 1.0;
+  int max_iterations = 300;
+  double tolerance = 1e-7;  // on the normal equations' relative residual
+};
+Result<std::vector<double>> SolveCsrbfLeastSquares(std::span<const Vec3> centers,
+                                                   std::span<const double> targets,
+                                                   std::span<const Vec3> data,
+                                                   const FitOptions& fit,
+                                                   const LeastSquaresOptions& least_squares,
+                                                   std::span<const double> initial,
+                                                   FitReport* report);
+
 // Off-surface distance rule (encoder side; spec §5.3 stores the result in
 // the header): delta0 = min(0.5 * mean nearest-neighbour distance of the
 // surface points, 0.5 * sigma). Needs >= 2 distinct points; returns 0.5*sigma

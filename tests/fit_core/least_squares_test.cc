@@ -1,0 +1,154 @@
+// SolveCsrbfLeastSquares (csrbf_fit.h): a sparse set of centers on a torus,
+// fitted by least squares to a dense sampling of the same torus, must give a
+// zero set nearer the true torus than the interpolating fit of the centers
+// alone (the distance to a torus is known in closed form).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "csrbf/csrbf_fit.h"
+#include "csrbf/implicit.h"
+#include "csrbf/offsurface.h"
+#include "tests/fit_core/shapes.h"
+
+namespace csrbf {
+namespace {
+
+constexpr double kMajor = 1.0, kMinor = 0.4;
+
+double TorusDistance(const Vec3& p) {
+  const double ring = std::sqrt(p.x * p.x + p.y * p.y) - kMajor;
+  return std::fabs(std::sqrt(ring * ring + p.z * p.z) - kMinor);
+}
+
+struct Problem {
+  testing::Oriented centers_on, data;
+  std::vector<Vec3> centers;
+  std::vector<double> targets;
+  FitOptions fit;
+};
+
+Problem MakeProblem() {
+  Problem p;
+  p.centers_on = testing::Torus(24, 10, kMajor, kMinor, 7);
+  p.data = testing::Torus(120, 50, kMajor, kMinor, 8);
+  p.fit.kernel = Kernel::kC2;
+  p.fit.sigma = 2.0 * MeanKthNeighborDistance(p.centers_on.positions, 10);
+  p.fit.solver = SolverKind::kLdlt;
+  const double delta = DefaultDelta(p.centers_on.positions, p.fit.sigma);
+  p.centers = BuildCenters(p.centers_on.positions, p.centers_on.normals, delta).value();
+  p.targets = BuildTargets(p.centers_on.positions.size(), delta).value();
+  return p;
+}
+
+// Mean distance to the true torus of the data points moved onto f = 0 by
+// Newton steps along the gradient, and the mean f^2 at the data points.
+struct Errors {
+  double zero_set = 0, squared_value = 0;
+};
+
+Errors Measure(const Problem& p, const std::vector<double>& lambda) {
+  auto f = Implicit::Create(p.fit.kernel, p.fit.sigma, p.centers, lambda);
+  EXPECT_TRUE(f.ok());
+  Errors e;
+  for (const Vec3& x0 : p.data.positions) {
+    Vec3 g;
+    const double v0 = f->ValueAndGradient(x0, &g);
+    e.squared_value += v0 * v0;
+    Vec3 x = x0;
+    for (int step = 0; step < 8; ++step) {
+      const double v = f->ValueAndGradient(x, &g);
+      const double g2 = g.x * g.x + g.y * g.y + g.z * g.z;
+      if (!(g2 > 0)) break;
+      x = x - (v / g2) * g;
+    }
+    e.zero_set += TorusDistance(x);
+  }
+  e.zero_set /= double(p.data.positions.size());
+  e.squared_value /= double(p.data.positions.size());
+  return e;
+}
+
+TEST(LeastSquaresFit, ZeroSetFollowsTheDenseDataBetterThanInterpolation) {
+  const Problem p = MakeProblem();
+  const std::vector<double> interpolated = SolveCsrbf(p.centers, p.targets, p.fit, nullptr).value();
+  FitReport rep;
+  auto ls = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit,
+                                   LeastSquaresOptions(), interpolated, &rep);
+  ASSERT_TRUE(ls.ok()) << ls.status().ToString();
+  EXPECT_EQ(rep.solver, "least-squares-cg");
+  EXPECT_GT(rep.iterations, 0);
+  EXPECT_LE(rep.iterations, LeastSquaresOptions().max_iterations);
+  const Errors before = Measure(p, interpolated), after = Measure(p, *ls);
+  // Both figures fall by a wide margin, not by rounding.
+  EXPECT_LT(after.squared_value, 0.5 * before.squared_value);
+  EXPECT_LT(after.zero_set, 0.8 * before.zero_set)
+      << "interpolation " << before.zero_set << ", least squares " << after.zero_set;
+}
+
+TEST(LeastSquaresFit, AHeavyCenterWeightKeepsTheInterpolation) {
+  // w large: the center rows dominate, so f stays near the targets there.
+  const Problem p = MakeProblem();
+  const std::vector<double> interpolated = SolveCsrbf(p.centers, p.targets, p.fit, nullptr).value();
+  LeastSquaresOptions heavy, light;
+  heavy.center_weight = 1e4;
+  light.center_weight = 1e-2;
+  auto worst = [&](const std::vector<double>& lambda) {
+    auto f = Implicit::Create(p.fit.kernel, p.fit.sigma, p.centers, lambda).value();
+    double w = 0;
+    for (size_t j = 0; j < p.centers.size(); ++j)
+      w = std::max(w, std::fabs(f.Value(p.centers[j]) - p.targets[j]));
+    return w;
+  };
+  const double w_heavy = worst(SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions,
+                                                      p.fit, heavy, interpolated, nullptr)
+                                   .value());
+  const double w_light = worst(SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions,
+                                                      p.fit, light, interpolated, nullptr)
+                                   .value());
+  EXPECT_LT(w_heavy, 0.2 * w_light) << w_heavy << " vs " << w_light;
+}
+
+TEST(LeastSquaresFit, SameInputsGiveTheSameCoefficients) {
+  const Problem p = MakeProblem();
+  const std::vector<double> start = SolveCsrbf(p.centers, p.targets, p.fit, nullptr).value();
+  auto a = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, {}, start, nullptr);
+  auto b = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, {}, start, nullptr);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(*a, *b);
+}
+
+TEST(LeastSquaresFit, RejectsBadArguments) {
+  const Problem p = MakeProblem();
+  auto call = [&](std::span<const Vec3> centers, std::span<const double> targets,
+                  std::span<const Vec3> data, FitOptions fit, LeastSquaresOptions ls,
+                  std::span<const double> initial) {
+    return SolveCsrbfLeastSquares(centers, targets, data, fit, ls, initial, nullptr).status().code();
+  };
+  const LeastSquaresOptions ok;
+  EXPECT_EQ(call(p.centers, std::span(p.targets).first(3), p.data.positions, p.fit, ok, {}),
+            ErrorCode::kInvalidArgument);
+  const std::vector<double> short_initial(5, 0.0);
+  EXPECT_EQ(call(p.centers, p.targets, p.data.positions, p.fit, ok, short_initial),
+            ErrorCode::kInvalidArgument);
+  std::vector<Vec3> bad_data = p.data.positions;
+  bad_data[17].y = std::nan("");
+  EXPECT_EQ(call(p.centers, p.targets, bad_data, p.fit, ok, {}), ErrorCode::kInvalidArgument);
+  FitOptions no_sigma = p.fit;
+  no_sigma.sigma = 0;
+  EXPECT_EQ(call(p.centers, p.targets, p.data.positions, no_sigma, ok, {}),
+            ErrorCode::kInvalidArgument);
+  LeastSquaresOptions zero_weight, no_steps;
+  zero_weight.center_weight = 0;
+  no_steps.max_iterations = 0;
+  EXPECT_EQ(call(p.centers, p.targets, p.data.positions, p.fit, zero_weight, {}),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(call(p.centers, p.targets, p.data.positions, p.fit, no_steps, {}),
+            ErrorCode::kInvalidArgument);
+  // No data points at all is the interpolation problem in least squares.
+  EXPECT_EQ(call(p.centers, p.targets, {}, p.fit, ok, {}), ErrorCode::kOk);
+}
+
+}  // namespace
+}  // namespace csrbf
