@@ -65,6 +65,12 @@ Subsampling and reconstruction:
                       all input points, which removes scanner noise: +0.5 to
                       1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
+  --fit F             interpolate (default: f = 0 at every kept point, the
+                      paper's fit) | least-squares (then also fit f = 0 at
+                      every input point in the least-squares sense: the
+                      surface follows all of the input, not only the kept
+                      points; see BENCHMARKS.md "Least-squares
+                      coefficients"; not with --coef predicted)
 
 Input checks (what was found and done is printed, and in --json):
   --keep-outliers     encode gross outliers (points far outside the rest of
@@ -215,6 +221,15 @@ int Run(int argc, char** argv) {
       opt.density_exponent = args.Number(0, 4);
     } else if (a == "--kernel") {
       opt.kernel = ParseKernel(args, args.Value());
+    } else if (a == "--fit") {
+      std::string f = args.Value();
+      if (f == "interpolate") {
+        opt.fit = FitMethod::kInterpolate;
+      } else if (f == "least-squares") {
+        opt.fit = FitMethod::kLeastSquares;
+      } else {
+        args.Usage("--fit must be interpolate or least-squares, not '" + f + "'");
+      }
     } else if (a == "--pos-bits") {
       opt.position_bits = int(args.Integer(kSpecMinPositionBits, kSpecMaxPositionBits));
       opt.search_bit_depths = false;  // the user's choice, not the search's
@@ -260,6 +275,9 @@ int Run(int argc, char** argv) {
       args.Usage("--prediction-iterations applies to predicted and lossless coefficients only");
     opt.coefficients.prediction_iterations = iterations;
   }
+  if (opt.fit == FitMethod::kLeastSquares && opt.coefficients.mode == CoefficientMode::kPredicted)
+    args.Usage("--fit least-squares needs stored coefficients: the predicted mode's decoder "
+               "computes the interpolating ones (use another --coef)");
 
   // Refuse before the long work, not after it.
   OutputSet outputs(force);

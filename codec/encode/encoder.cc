@@ -24,6 +24,14 @@
 #include "format/api_guard.h"
 
 namespace csrbf {
+
+std::string_view FitMethodName(FitMethod m) {
+  switch (m) {
+    case FitMethod::kInterpolate: return "interpolate";
+    case FitMethod::kLeastSquares: return "least-squares";
+  }
+  return "unknown";
+}
 namespace {
 
 using encode_internal::Clock;
@@ -88,6 +96,14 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
                   "encoder: alpha must be finite and >= 0 (0 = automatic), beta finite and > 0");
   if (uint8_t(opt.kernel) > uint8_t(Kernel::kC6))
     return Status(ErrorCode::kInvalidArgument, "encoder: unknown kernel");
+  if (opt.fit != FitMethod::kInterpolate && opt.fit != FitMethod::kLeastSquares)
+    return Status(ErrorCode::kInvalidArgument, "encoder: unknown fit method");
+  if (opt.fit == FitMethod::kLeastSquares && opt.coefficients.mode == CoefficientMode::kPredicted)
+    return Status(ErrorCode::kInvalidArgument,
+                  "encoder: least-squares coefficients need a mode that stores them; the "
+                  "predicted mode's decoder computes the interpolating ones (spec §10.13)");
+  if (opt.fit == FitMethod::kLeastSquares && opt.least_squares_max_points == 0)
+    return Status(ErrorCode::kInvalidArgument, "encoder: least_squares_max_points must be > 0");
   return Status::Ok();
 }
 
@@ -190,6 +206,18 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   CSRBF_ASSIGN_OR_RETURN(std::vector<double> lambda, SolveCsrbf(centers, targets, fo, &fr));
   rep.fit_relative_residual = fr.relative_residual;
   rep.solver = fr.solver;
+  rep.fit = opt.fit;
+  if (opt.fit == FitMethod::kLeastSquares) {
+    std::vector<Vec3> data;
+    for (uint32_t i : UniformSubset(positions.size(), opt.least_squares_max_points))
+      data.push_back(positions[i]);
+    FitReport lr;
+    CSRBF_ASSIGN_OR_RETURN(lambda, SolveCsrbfLeastSquares(centers, targets, data, fo,
+                                                          opt.least_squares, lambda, &lr));
+    rep.least_squares_points = uint32_t(data.size());
+    rep.least_squares_iterations = lr.iterations;
+    rep.least_squares_relative_residual = lr.relative_residual;
+  }
   rep.t_fit = Since(t0);
 
   if (opt.progress) opt.progress("coefficients", kProgressCoefficients);

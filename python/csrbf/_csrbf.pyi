@@ -80,6 +80,10 @@ class EncodeReport:
     @property
     def solver(self) -> str: ...
     @property
+    def fit(self) -> str: ...
+    @property
+    def least_squares_iterations(self) -> int: ...
+    @property
     def seconds(self) -> Dict[str, float]: ...
     @property
     def choice(self) -> str: ...
@@ -174,6 +178,7 @@ def encode(
     beta: Optional[float] = None,
     smooth: bool = True,
     kernel: Optional[Literal["c0", "c2", "c4", "c6"]] = None,
+    fit: Optional[Literal["interpolate", "least-squares"]] = None,
     position_bits: Optional[int] = None,
     normal_bits: Optional[int] = None,
     scheme: Optional[Literal["default", "paper"]] = None,
@@ -204,6 +209,7 @@ def encode(
     beta: Optional[float] = None,
     smooth: bool = True,
     kernel: Optional[Literal["c0", "c2", "c4", "c6"]] = None,
+    fit: Optional[Literal["interpolate", "least-squares"]] = None,
     position_bits: Optional[int] = None,
     normal_bits: Optional[int] = None,
     scheme: Optional[Literal["default", "paper"]] = None,

@@ -60,7 +60,8 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
                   std::optional<double> ratio, bool min_density, std::optional<double> target_psnr,
                   std::optional<int64_t> target_size, std::optional<double> alpha,
                   std::optional<double> epsilon, std::optional<double> density_exponent,
-                  std::optional<double> beta, bool smooth, std::optional<std::string> kernel, std::optional<int> position_bits,
+                  std::optional<double> beta, bool smooth, std::optional<std::string> kernel,
+                  std::optional<std::string> fit, std::optional<int> position_bits,
                   std::optional<int> normal_bits, std::optional<std::string> scheme,
                   std::optional<std::string> coefficients, std::optional<int> coefficient_bits,
                   std::optional<int> ppm_order, std::optional<int> prediction_iterations,
@@ -102,6 +103,11 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
   if (beta) opt.beta = *beta;
   opt.smooth_centers = opt.smooth_normals = smooth;
   if (kernel) opt.kernel = KernelFromName(*kernel);
+  if (fit) {
+    Require(*fit == "interpolate" || *fit == "least-squares",
+            "fit must be 'interpolate' or 'least-squares', not '" + *fit + "'");
+    opt.fit = *fit == "least-squares" ? FitMethod::kLeastSquares : FitMethod::kInterpolate;
+  }
   // Bit depths the caller chose are not searched (as csrbf-enc --pos-bits).
   if (position_bits) opt.position_bits = *position_bits, opt.search_bit_depths = false;
   if (normal_bits) opt.normal_bits = *normal_bits, opt.search_bit_depths = false;
@@ -239,6 +245,11 @@ void RegisterEncode(py::module_& m) {
                              "relative residual of the CSRBF solve")
       .def_property_readonly("solver", Field(&EncodeReport::solver),
                              "the sparse solver that fitted the coefficients")
+      .def_property_readonly(
+          "fit", [](const EncodeReport& r) { return std::string(FitMethodName(r.fit)); },
+          "'interpolate' or 'least-squares'")
+      .def_property_readonly("least_squares_iterations", Field(&EncodeReport::least_squares_iterations),
+                             "iterations of the least-squares solve (0 without it)")
       .def_property_readonly("seconds", [](const EncodeResult& r) {
             const EncodeReport& e = r.report;
             py::dict d;
@@ -268,7 +279,8 @@ void RegisterEncode(py::module_& m) {
         py::arg("target_size") = py::none(), py::arg("alpha") = py::none(),
         py::arg("epsilon") = py::none(),
         py::arg("density_exponent") = py::none(), py::arg("beta") = py::none(), py::arg("smooth") = true,
-        py::arg("kernel") = py::none(), py::arg("position_bits") = py::none(),
+        py::arg("kernel") = py::none(), py::arg("fit") = py::none(),
+        py::arg("position_bits") = py::none(),
         py::arg("normal_bits") = py::none(), py::arg("scheme") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("coefficient_bits") = py::none(),
         py::arg("ppm_order") = py::none(), py::arg("prediction_iterations") = py::none(),
@@ -296,6 +308,9 @@ The options are csrbf-enc's, with its defaults when left at None:
   beta        reconstruction support factor (1.5)
   smooth      move kept points onto the MPU surface (True; --no-smooth)
   kernel      'c0' | 'c2' | 'c4' | 'c6' (c2)
+  fit         'interpolate' (f = 0 at the kept points, the paper's fit) |
+              'least-squares' (then f = 0 at every input point in the
+              least-squares sense; not with coefficients='predicted'; --fit)
   position_bits, normal_bits
               bits per axis (12) and per octahedral coordinate (8); giving
               either turns off the bit-depth search of the targets

@@ -32,6 +32,8 @@ OPTION_SETS = [
     (["--target-size", "2500", "--pos-bits", "11"], dict(target_size=2500, position_bits=11)),
     (["--points", "600", "--density-exponent", "0"], dict(points_kept=600, density_exponent=0)),
     (["--points", "600", "--density-exponent", "0.5"], dict(points_kept=600, density_exponent=0.5)),
+    (["--points", "300", "--fit", "least-squares", "--coef", "lossy-adaptive:12"],
+     dict(points_kept=300, fit="least-squares", coefficients="lossy-adaptive", coefficient_bits=12)),
     ([], dict()),
 ]
 

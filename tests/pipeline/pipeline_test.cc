@@ -66,6 +66,43 @@ TEST(Pipeline, DecodedFunctionIsTheEncodersFunction) {
   EXPECT_EQ(rep.holes, 0u);
 }
 
+TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
+  // The generated torus kept to 1,000 points: between the kept points the
+  // interpolating surface sags; least squares over every input point holds
+  // it to the whole input (82.3 against 90.7 dB at the full input).
+  auto all = Builtin("torus");
+  tools::InputCloud torus;  // every third point, for the test's time
+  for (size_t i = 0; i < all.positions.size(); i += 3) {
+    torus.positions.push_back(all.positions[i]);
+    torus.normals.push_back(all.normals[i]);
+  }
+  EncodeOptions o = SmallOptions(1000);
+  EncodeReport interpolated, fitted;
+  ASSERT_TRUE(Encode(torus.positions, torus.normals, o, &interpolated).ok());
+  o.fit = FitMethod::kLeastSquares;
+  auto file = Encode(torus.positions, torus.normals, o, &fitted);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  EXPECT_EQ(fitted.fit, FitMethod::kLeastSquares);
+  EXPECT_EQ(fitted.least_squares_points, torus.positions.size());
+  EXPECT_GT(fitted.least_squares_iterations, 0);
+  EXPECT_GT(fitted.psnr_db, interpolated.psnr_db + 3.0)
+      << "interpolate " << interpolated.psnr_db << " dB, least squares " << fitted.psnr_db;
+  auto dec = DecodeFile(*file);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  auto f = dec->MakeImplicit();
+  ASSERT_TRUE(f.ok());
+  QualityReport q = MeasureQuality(*f, torus.positions, BoundingBoxDiagonal(torus.positions), {});
+  EXPECT_EQ(q.psnr_db, fitted.psnr_db);
+  // The predicted mode computes the interpolating coefficients itself.
+  o.coefficients.mode = CoefficientMode::kPredicted;
+  EXPECT_EQ(Encode(torus.positions, torus.normals, o, nullptr).status().code(),
+            ErrorCode::kInvalidArgument);
+  o.coefficients = DefaultCoefficientCoding();
+  o.least_squares_max_points = 0;
+  EXPECT_EQ(Encode(torus.positions, torus.normals, o, nullptr).status().code(),
+            ErrorCode::kInvalidArgument);
+}
+
 // A Fibonacci sphere of n points with its analytic normals.
 tools::InputCloud FibonacciSphere(int n) {
   tools::InputCloud c;
@@ -343,7 +380,7 @@ void NoisySphere(int n, double noise, std::vector<Vec3>* p, std::vector<Vec3>* n
 
 // The encoder's smoothing step (EncodeOptions::smooth_centers): kept points
 // land on the MPU zero set, within the move bound, and nearer the true surface
-// than the noisy input points they came from.
+// than the torus input points they came from.
 TEST(Pipeline, SmoothedCentersLieOnTheMpuSurfaceAndNearerTheTruth) {
   std::vector<Vec3> p, nrm;
   NoisySphere(6000, 0.004, &p, &nrm);
@@ -411,7 +448,7 @@ TEST(Pipeline, SmoothedEncodeIsReproducedFromTheFile) {
   EncodeReport raw;
   ASSERT_TRUE(Encode(p, nrm, o, &raw).ok());
   EXPECT_EQ(raw.smoothed_points, 0u);
-  std::printf("noisy sphere 1500: between centers %.2f dB smoothed, %.2f raw; all %.2f vs %.2f\n",
+  std::printf("torus sphere 1500: between centers %.2f dB smoothed, %.2f raw; all %.2f vs %.2f\n",
               rep.psnr_between_centers_db, raw.psnr_between_centers_db, rep.psnr_db, raw.psnr_db);
   EXPECT_GT(rep.psnr_between_centers_db, raw.psnr_between_centers_db + 0.5)
       << rep.psnr_between_centers_db << " vs " << raw.psnr_between_centers_db;

@@ -82,6 +82,23 @@ TEST_F(CliOptions, PredictedCoefficientsAndTheirIterationCount) {
   EXPECT_FALSE(fs::exists(P("q.csrbf")));
 }
 
+TEST_F(CliOptions, LeastSquaresFitIsReportedAndNeedsStoredCoefficients) {
+  CmdResult ls = Sh(Enc() + " builtin:sphere -o " + P("ls.csrbf") +
+                    " --points 300 --fit least-squares --json");
+  ASSERT_EQ(ls.exit_code, 0) << ls.err;
+  EXPECT_NE(ls.out.find("\"fit\":\"least-squares\""), std::string::npos) << ls.out;
+  EXPECT_NE(ls.out.find("\"least_squares_iterations\""), std::string::npos) << ls.out;
+  CmdResult plain = Sh(Enc() + " builtin:sphere -o " + P("in.csrbf") + " --points 300 --json");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("\"fit\":\"interpolate\""), std::string::npos) << plain.out;
+  const std::string predicted = Enc() + " builtin:sphere -o " + P("q.csrbf") +
+                                " --fit least-squares --coef predicted";
+  ExpectUsage(Sh(predicted), predicted, {"--fit least-squares", "predicted"});
+  const std::string unknown = Enc() + " builtin:sphere -o " + P("q.csrbf") + " --fit cubic";
+  ExpectUsage(Sh(unknown), unknown, {"--fit", "cubic"});
+  EXPECT_FALSE(fs::exists(P("q.csrbf")));
+}
+
 TEST_F(CliOptions, RenderRefusesNamesOfOtherImageFormats) {
   for (const char* name : {"r.jpg", "r.JPEG", "r.png.gif", "dir.png/r.webp"}) {
     const std::string cmd = Dec() + " x.csrbf --render " + P(name);

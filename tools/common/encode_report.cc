@@ -67,6 +67,12 @@ std::string EncodeReportJson(const EncodeReport& r, const EncodeOptions& opt) {
   }
   j.Field("fit_relative_residual", r.fit_relative_residual);
   j.Field("solver", r.solver);
+  j.Field("fit", std::string(FitMethodName(r.fit)));
+  if (r.fit == FitMethod::kLeastSquares) {
+    j.Field("least_squares_points", r.least_squares_points);
+    j.Field("least_squares_iterations", r.least_squares_iterations);
+    j.Field("least_squares_relative_residual", r.least_squares_relative_residual);
+  }
   j.BeginObject("seconds");
   j.Field("screening", r.t_screening);
   j.Field("curvature", r.t_curvature);
@@ -117,6 +123,10 @@ void PrintEncodeSummary(FILE* out, const EncodeReport& r, const std::string& out
   if (verbose) {
     std::fprintf(out, "  PSNR between centers %.2f dB; sigma %.6g, delta %.6g; solver %s, residual %.2g\n",
                  r.psnr_between_centers_db, r.sigma, r.delta, r.solver.c_str(), r.fit_relative_residual);
+    if (r.fit == FitMethod::kLeastSquares)
+      std::fprintf(out, "  least squares over %u input points: %d iterations, residual %.2g\n",
+                   r.least_squares_points, r.least_squares_iterations,
+                   r.least_squares_relative_residual);
     std::fprintf(out,
                  "  seconds: screening %.3f, curvature %.3f, subsample %.3f, geometry %.3f, "
                  "fit %.3f, coefficients %.3f, quality %.3f, exact %.3f, total %.3f\n",

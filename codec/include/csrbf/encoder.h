@@ -23,10 +23,12 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "csrbf/bytes.h"
 #include "csrbf/coefficient_coder.h"
+#include "csrbf/csrbf_fit.h"
 #include "csrbf/container.h"
 #include "csrbf/exact_error.h"
 #include "csrbf/header.h"
@@ -34,6 +36,12 @@
 #include "csrbf/vec3.h"
 
 namespace csrbf {
+
+enum class FitMethod : uint8_t {
+  kInterpolate = 0,   // Phi lambda = d at the centers (paper eq. 2-4)
+  kLeastSquares = 1,  // and least squares over every input point
+};
+std::string_view FitMethodName(FitMethod m);  // "interpolate", "least-squares"
 
 struct EncodeOptions {
   // --- How many points to keep (the first that applies wins) ---
@@ -126,6 +134,23 @@ struct EncodeOptions {
   // --- Reconstruction ---
   Kernel kernel = Kernel::kC2;
   double beta = 1.5;              // sigma = beta * RecommendedSupportSize(kept points)
+  // How lambda is fitted to the centers (csrbf_fit.h). kInterpolate: the
+  // paper's Phi lambda = d, f exactly 0 at every kept point. kLeastSquares:
+  // then least squares over every input point too (SolveCsrbfLeastSquares
+  // with `least_squares`, from the interpolating solution), so the surface
+  // follows all of the input rather than the kept points alone; f is then
+  // only near 0 at the kept points. The file is an ordinary one (modes 0-3
+  // store lambda); kPredicted, whose decoder computes the interpolating
+  // lambda itself, refuses it (kInvalidArgument). At most
+  // least_squares_max_points input points take part (a fixed uniform random
+  // subset above that, as for selection_points), which bounds its time and
+  // memory: about 12 bytes per point and support center (a few hundred),
+  // some 200 MB at the cap; 50,000 by measurement (igea at 5,000 points:
+  // all 134k input points gain 0.5 dB more for 4x the fit time). Measured
+  // in BENCHMARKS.md, "Least-squares coefficients".
+  FitMethod fit = FitMethod::kInterpolate;
+  LeastSquaresOptions least_squares;
+  uint32_t least_squares_max_points = 50000;
 
   // --- Coding ---
   PositionScheme position_scheme = PositionScheme::kSet;
@@ -204,8 +229,14 @@ struct EncodeReport {
   double psnr_db = 0;
   double psnr_between_centers_db = 0;
   uint64_t holes = 0;
-  double fit_relative_residual = 0;
+  double fit_relative_residual = 0;  // of the interpolating solve
   std::string solver;
+  // The fit method used; with kLeastSquares the input points that took part,
+  // the iterations and |A lambda - b| / |b| of the least-squares system.
+  FitMethod fit = FitMethod::kInterpolate;
+  uint32_t least_squares_points = 0;
+  int least_squares_iterations = 0;
+  double least_squares_relative_residual = 0;
   // The exact error of the file as written, with measure_exact_error: valid
   // when exact_measured; otherwise exact_error_status says why not (the
   // encode itself still succeeded).
