@@ -85,8 +85,9 @@ Coding:
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
   --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
-                      most 0.01 dB against lossless on the bunny, at 12 to
-                      14 bits per coefficient instead of 21-22) | predicted
+                      most 0.01 dB against lossless on the bunny, at about
+                      12-14 bits per coefficient instead of 21-22; figures in
+                      BENCHMARKS.md) | predicted
                       (no coefficients stored: the decoder computes them by
                       the short solve of spec §10.13, about 1 bit per point
                       instead of 24; decoding takes ~10 ms per 1,000 points;
@@ -139,7 +140,7 @@ Kernel ParseKernel(Args& args, const std::string& v) {
 }
 
 // The PPM order measured best at every size once values are predicted by the
-// decoder-side solve (README "Coefficients", spec §10.11).
+// decoder-side solve (README "Coefficients"; BENCHMARKS.md, "Measurements behind the format").
 constexpr int kDefaultPpmOrder = 0;
 
 CoefficientCoding ParseCoef(Args& args, const std::string& v, int ppm_order) {

@@ -305,9 +305,8 @@ void Multiply(const SparseRows& a, const std::vector<double>& x, std::vector<dou
 }
 
 // spec §10.12.3: the relaxation factor omega of the block SSOR
-// preconditioner, chosen by measurement (0.5 .. 0.75 are within 0.15 bit of
-// each other on the fits of §10.11; 1, block Gauss-Seidel, is 0.6-0.9 bit
-// worse at K = 16). A power-of-two fraction, so it is exact in binary64.
+// preconditioner, chosen by measurement (BENCHMARKS.md, "Measurements behind
+// the format"). A power-of-two fraction, so it is exact in binary64.
 constexpr double kRelaxation = 0.625;
 
 // spec §10.12.3, z = M^-1 r, block symmetric SOR over the 2 x 2 blocks

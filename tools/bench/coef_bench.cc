@@ -199,7 +199,7 @@ CoefficientCoding CodingFor(int64_t id) {
     case 3: return {CoefficientMode::kLosslessZstd, 0, 0};
     case 4: return {CoefficientMode::kLossyUniform, 12, 0};
     case 5: return {CoefficientMode::kLossyAdaptive, 14, 0};
-    // The prediction's trade-off between rate and decode time (spec §10.11).
+    // The prediction's trade-off between rate and decode time (BENCHMARKS.md, "Measurements behind the format").
     case 6: return {CoefficientMode::kLosslessPpm, 0, 1, 8};
     default: return {CoefficientMode::kLosslessPpm, 0, 1, 12};
   }
@@ -238,7 +238,7 @@ void BM_Decode(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-// The floor under any K >= 1 decode (spec §10.11): the prediction's pairs
+// The floor under any K >= 1 decode (BENCHMARKS.md, "Measurements behind the format"): the prediction's pairs
 // (rho < 1 between the 2N interleaved centers of §10.12.1; the fitter's own
 // assembly finds them, outside the timing) and the cheapest passes over them.
 // Arg 0: the C2 kernel values from given rho; 1: one symmetric product

@@ -12,9 +12,8 @@
 namespace csrbf {
 
 CoefficientCoding DefaultCoefficientCoding() {
-  // Chosen by measurement (README "Coefficients", coef_bench, spec §10.2):
-  // on the bunny at N = 2,000 / 5,000 / 10,000, B = 16 costs at most 0.003 dB
-  // of PSNR for 11.1-11.5 bits per coefficient, against 24.9-25.9 lossless.
+  // Chosen by measurement: BENCHMARKS.md, "Measurements behind the format",
+  // Coefficient modes (the one source of the figures).
   return CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0};
 }
 

@@ -63,10 +63,8 @@ struct CoefficientCoding {
   friend bool operator==(const CoefficientCoding&, const CoefficientCoding&) = default;
 };
 
-// Chosen by measurement (spec §10.11): on the bunny (beta = 2) 16 iterations
-// give 21.4-22.0 bits per coefficient (k = 1) against 25.4-26.4 without
-// prediction, at ~5 ms of decode per 1,000 coefficients (8 iterations:
-// 23.7-24.5 bits at ~3.5 ms; most of the rest is finding the pairs).
+// Chosen by measurement of rate against decode time: BENCHMARKS.md,
+// "Measurements behind the format", Coefficient modes.
 inline constexpr int kDefaultPredictionIterations = 16;
 // kPredicted's iteration count when none is given, chosen by measurement on
 // every shared model (BENCHMARKS.md "Predicted coefficients").
@@ -77,8 +75,7 @@ CoefficientCoding DefaultCoefficientCoding();
 
 // What the encoder writes instead of kPredicted when the prediction would
 // exceed the mode's pair budget (spec §10.13): the fitted coefficients, mode 3
-// at B = 16 (at most 0.01 dB from lossless on every shared model,
-// BENCHMARKS.md "Predicted coefficients").
+// at B = 16, the default's (BENCHMARKS.md "Predicted coefficients").
 inline constexpr CoefficientCoding kPredictedModeFallback{CoefficientMode::kLossyAdaptive, 16, 0};
 
 // kOk, or kInvalidArgument (encoder side) / kCorrupt (decoder side, from a
