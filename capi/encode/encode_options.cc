@@ -133,6 +133,18 @@ csrbf_status csrbf_encode_options_set_coefficients(csrbf_encode_options* options
   });
 }
 
+csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_fit fit) {
+  const int f = csrbf::capi::EnumValue(fit);
+  return Setter(options, [&](csrbf_encode_options& o) {
+    if (f != CSRBF_FIT_INTERPOLATE && f != CSRBF_FIT_LEAST_SQUARES)
+      return InvalidArgument("fit " + std::to_string(f) +
+                             " is not interpolate (0) or least squares (1)");
+    o.options.fit = f == CSRBF_FIT_LEAST_SQUARES ? csrbf::FitMethod::kLeastSquares
+                                                 : csrbf::FitMethod::kInterpolate;
+    return csrbf::Status::Ok();
+  });
+}
+
 csrbf_status csrbf_encode_options_set_measure_quality(csrbf_encode_options* options, int on) {
   return Setter(options, [&](csrbf_encode_options& o) {
     o.options.measure_quality = on != 0;

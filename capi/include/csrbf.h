@@ -390,6 +390,14 @@ CSRBF_API csrbf_status csrbf_encode_options_set_normal_bits(csrbf_encode_options
  * for the lossless ones (PPM at order 0). */
 CSRBF_API csrbf_status csrbf_encode_options_set_coefficients(csrbf_encode_options* options,
                                                              csrbf_coefficient_mode mode, int bits);
+/* How the coefficients are fitted to the kept points' centers. */
+typedef enum csrbf_fit {
+  CSRBF_FIT_INTERPOLATE = 0,  /* f = 0 at every kept point (the paper's fit; default) */
+  CSRBF_FIT_LEAST_SQUARES = 1 /* and f = 0 at every input point in the least-squares
+                                 sense: smaller error for a slower fit (README,
+                                 "Least-squares coefficients") */
+} csrbf_fit;
+CSRBF_API csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_fit fit);
 /* Whether to measure the PSNR of the written file against the input (on by
  * default; off saves time; a target_psnr search measures regardless). */
 CSRBF_API csrbf_status csrbf_encode_options_set_measure_quality(csrbf_encode_options* options,

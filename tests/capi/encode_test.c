@@ -160,6 +160,28 @@ static void TestCodingOptions(const double* p, const double* n) {
   csrbf_encode_options_free(o);
 }
 
+/* Kept to 200 of the sphere's points, the least-squares fit over all of
+ * them must measure better than interpolating the 200. */
+static void TestLeastSquaresFit(const double* p, const double* n) {
+  csrbf_encode_options* o = NULL;
+  csrbf_encode_report interpolated, fitted;
+  csrbf_decoded* d;
+  CHECK_STATUS(csrbf_encode_options_create(&o), CSRBF_OK, "options");
+  CHECK_STATUS(csrbf_encode_options_set_point_count(o, 200), CSRBF_OK, "200 points");
+  d = RoundTrip(p, n, o, &interpolated, "interpolate");
+  csrbf_decoded_free(d);
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, CSRBF_FIT_LEAST_SQUARES), CSRBF_OK, "fit");
+  d = RoundTrip(p, n, o, &fitted, "least squares");
+  CheckDecodedSphere(d, p, "least squares");
+  csrbf_decoded_free(d);
+  CHECK(fitted.psnr_db > interpolated.psnr_db + 1, "least squares follows every point");
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)2), CSRBF_INVALID_ARGUMENT, "fit 2");
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)-1), CSRBF_INVALID_ARGUMENT, "fit -1");
+  CHECK_STATUS(csrbf_encode_options_set_fit(NULL, CSRBF_FIT_INTERPOLATE), CSRBF_INVALID_ARGUMENT,
+               "NULL options");
+  csrbf_encode_options_free(o);
+}
+
 static void TestGoals(const double* p, const double* n) {
   csrbf_encode_options* o = NULL;
   csrbf_encode_report r, first;
@@ -300,6 +322,7 @@ int main(void) {
   MakeSphere(positions, normals);
   TestDefaults(positions, normals);
   TestCodingOptions(positions, normals);
+  TestLeastSquaresFit(positions, normals);
   TestGoals(positions, normals);
   TestBadArguments(positions, normals);
   printf("capi_encode_test: %d failures\n", g_failures);
