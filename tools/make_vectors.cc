@@ -1,9 +1,12 @@
-// csrbf-make-vectors DIR: writes the conformance vectors of spec §12 into DIR
-// (normally spec/vectors). Run deliberately, when the format or the encoder's
-// choices change on purpose; the test suite only reads the vectors.
+// csrbf-make-vectors DIR: writes the conformance vectors of spec §12 into DIR.
+// The vectors in spec/vectors are frozen (spec §2.3, SHA256SUMS): never
+// regenerate them there. Write into another folder and copy in only the new
+// vectors of a new mode or scheme (spec/vectors/README.md). Files the
+// encoder writes today may differ from the frozen ones (the encoder's choices
+// are informative), which is why they are never replaced.
 //
 //   cmake --build build/release --target csrbf-make-vectors
-//   build/release/tools/csrbf-make-vectors spec/vectors
+//   build/release/tools/csrbf-make-vectors /tmp/vectors
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -123,7 +126,9 @@ void FixCrc(Bytes* b, size_t offset) {
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: csrbf-make-vectors DIR   (normally spec/vectors)\n");
+    std::fprintf(stderr,
+                 "usage: csrbf-make-vectors DIR   (not spec/vectors: those are frozen, "
+                 "spec/vectors/README.md)\n");
     return 2;
   }
   fs::path root = argv[1];
