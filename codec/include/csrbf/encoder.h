@@ -144,10 +144,12 @@ struct EncodeOptions {
   // lambda itself, refuses it (kInvalidArgument). At most
   // least_squares_max_points input points take part (a fixed uniform random
   // subset above that, as for selection_points), which bounds its time and
-  // memory: about 12 bytes per point and support center (a few hundred),
-  // some 200 MB at the cap; 50,000 by measurement (igea at 5,000 points:
-  // all 134k input points gain 0.5 dB more for 4x the fit time). Measured
-  // in BENCHMARKS.md, "Least-squares coefficients".
+  // memory; 50,000 by measurement (igea at 5,000 points: all 134k input
+  // points gain 0.5 dB more for 4x the fit time). Memory peaks at about 28
+  // bytes per (row, center in its support) pair, the rows being these input
+  // points and the 2N centers: about 200 MB for the bunny kept to 5,000
+  // points (82k rows, 7.1M pairs), over 1 GB at 50,000 kept points.
+  // Measured in BENCHMARKS.md, "Least-squares coefficients".
   FitMethod fit = FitMethod::kInterpolate;
   LeastSquaresOptions least_squares;
   uint32_t least_squares_max_points = 50000;

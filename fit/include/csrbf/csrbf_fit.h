@@ -104,8 +104,9 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 // longer exactly 0 at the surface centers.
 //
 // Solved by CG on the normal equations (Eigen LeastSquaresConjugateGradient,
-// A^T A never formed: memory is one kernel support per data point and per
-// center), from `initial` (SolveCsrbf's solution, or empty for zero), for
+// A^T A never formed: memory is A, one kernel support per data point and
+// per center, built from (row, column, value) triplets of 16 bytes each
+// plus the matrix's 12), from `initial` (SolveCsrbf's solution, or empty for zero), for
 // at most max_iterations steps; stopping there short of the tolerance is the
 // normal case, not an error. Deterministic (single-threaded).
 // kInvalidArgument: sizes differ, a non-finite value, sigma, center_weight,
