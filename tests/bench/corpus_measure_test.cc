@@ -17,15 +17,20 @@
 namespace csrbf::bench {
 namespace {
 
-TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
-  auto shape = tools::GenerateShape("adaptive", 2000);
+// A generated shape of 2,000 vertices as the corpus loads a model.
+void GeneratedModel(const std::string& name, CorpusModel* model) {
+  auto shape = tools::GenerateShape(name, 2000);
   ASSERT_TRUE(shape.ok()) << shape.status().ToString();
+  model->entry = {name, "builtin:" + name, ""};
+  model->positions = shape->positions;
+  model->normals = shape->normals;
+  model->triangles = shape->triangles;
+  model->peak = BoundingBoxDiagonal(model->positions);
+}
+
+TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
   CorpusModel model;
-  model.entry = {"adaptive", "builtin:adaptive", ""};
-  model.positions = shape->positions;
-  model.normals = shape->normals;
-  model.triangles = shape->triangles;
-  model.peak = BoundingBoxDiagonal(model.positions);
+  ASSERT_NO_FATAL_FAILURE(GeneratedModel("adaptive", &model));
   CorpusConfig config;
   config.quick = true;  // coarse metric: this test is about the file
   config.threads = 1;
@@ -64,14 +69,8 @@ TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
 // 0.06 at 1e6 (about 47 dB on this torus) and measure float32, not Draco.
 TEST(CorpusMeasure, DracoMeshFarFromTheOriginIsNotLimitedByFloat32) {
   if (std::system("command -v draco_encoder >/dev/null 2>&1") != 0) GTEST_SKIP() << "no draco_encoder";
-  auto shape = tools::GenerateShape("far", 2000);
-  ASSERT_TRUE(shape.ok()) << shape.status().ToString();
   CorpusModel model;
-  model.entry = {"far", "builtin:far", ""};
-  model.positions = shape->positions;
-  model.normals = shape->normals;
-  model.triangles = shape->triangles;
-  model.peak = BoundingBoxDiagonal(model.positions);
+  ASSERT_NO_FATAL_FAILURE(GeneratedModel("far", &model));
   CorpusConfig config;
   config.quick = true;
   config.threads = 1;
