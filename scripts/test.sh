@@ -19,7 +19,8 @@
 #  6. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the tests again under it, but for the model-scale encodes listed in
 #     scripts/sanitizer-excluded-tests.txt.
-#  7. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20).
+#  7. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20),
+#     one per core side by side.
 #
 # CSRBF_QUICK=1 runs only stages 1 to 3 (for a fast local check).
 set -euo pipefail
