@@ -15,6 +15,10 @@
 //                              supports, where f = 0 and grad f = 0 exactly (as on the
 //                              surface) but say nothing; the sign of f (< 0 inside)
 //                              means something only where coverage >= 1
+//   decoder.evaluate(queries, { maxCenterTests })
+//                              the batch's work limit: center tests in all (default
+//                              16,384 per query, as csrbf-dec --eval); past it a
+//                              CsrbfError with code 8 (limit exceeded)
 //   decoder.mesh(resolution)   the zero set f = 0 meshed at `resolution` grid cells along
 //                              the longest side (default 128); returns { positions, normals
 //                              (Float32Array, 3 per vertex), indices (Uint32Array, 3 per
@@ -123,6 +127,9 @@ var CsrbfDecoder = (function () {
           queries.length % 3 !== 0)
         throw argumentError('evaluate() takes a Float32Array or Float64Array of x, y, z triples');
       var withCoverage = !!(options && options.coverage);
+      var maxCenterTests = options && options.maxCenterTests !== undefined ? options.maxCenterTests : 0;
+      if (!Number.isSafeInteger(maxCenterTests) || maxCenterTests < 0)
+        throw argumentError('maxCenterTests must be a non-negative integer');
       return this._run(() => {
         var model = this._requireModel();
         var m = this._m;
@@ -133,7 +140,7 @@ var CsrbfDecoder = (function () {
         var coverage = withCoverage ? this._alloc(Math.max(4 * count, 4)) : 0;
         try {
           m.HEAPF64.set(queries, q >> 3);
-          this._check(m._csrbf_evaluate(model, q, count, values, gradients, coverage));
+          this._check(m._csrbf_evaluate(model, q, count, values, gradients, coverage, maxCenterTests));
           var out = {
             values: this._copy(Float64Array, values, count),
             gradients: this._copy(Float64Array, gradients, 3 * count),

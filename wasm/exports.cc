@@ -8,6 +8,7 @@
 #include <emscripten.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <new>
 #include <span>
@@ -93,12 +94,19 @@ EMSCRIPTEN_KEEPALIVE void csrbf_release_dump() { std::string().swap(g_dump); }
 // values[i] = f(queries[i]) and gradients[3i..3i+2] = grad f, for `count`
 // query points of 3 doubles; and coverage[i] = the number of centers within
 // sigma of queries[i] unless coverage is null (Implicit::EvaluateMany).
+// max_center_tests: the work limit of the batch (a double from JavaScript,
+// an integer up to 2^53); 0 takes csrbf-dec --eval's, kDefaultCenterTestsPerQuery
+// per query, so that a file whose sigma spans the model cannot make a batch
+// of queries cost more than it would cost the native tool.
 EMSCRIPTEN_KEEPALIVE int csrbf_evaluate(const DecodedModel* m, const double* queries,
                                         uint32_t count, double* values, double* gradients,
-                                        uint32_t* coverage) {
+                                        uint32_t* coverage, double max_center_tests) {
   std::span<const Vec3> q(reinterpret_cast<const Vec3*>(queries), count);
+  const uint64_t limit = max_center_tests > 0
+                             ? uint64_t(max_center_tests)
+                             : csrbf::kDefaultCenterTestsPerQuery * std::max<uint64_t>(count, 1);
   Status s = m->f.EvaluateMany(q, {values, count}, {reinterpret_cast<Vec3*>(gradients), count},
-                               {coverage, coverage ? count : 0});
+                               {coverage, coverage ? count : 0}, 1, limit);
   return s.ok() ? 0 : Fail(std::move(s));
 }
 

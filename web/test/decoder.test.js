@@ -221,6 +221,12 @@ test('limits: maxPoints and the mesh limits are limit-exceeded errors', async ()
   decoder.decode(valid[2].bytes);
   assert.throws(() => decoder.mesh(64, { maxTriangles: 1000 }), (e) => e.code === 8);
   assert.throws(() => decoder.mesh(64, { maxCells: 10 }), (e) => e.code === 8);
+  // evaluate(): the batch's center tests, by default 16,384 per query.
+  const near = new Float64Array(decoder.decode(valid[2].bytes).centers.slice(0, 30));
+  assert.throws(() => decoder.evaluate(near, { maxCenterTests: 1 }), (e) => e.code === 8);
+  assert.equal(decoder.evaluate(near, { maxCenterTests: 2 ** 40 }).values.length, 10);
+  assert.equal(decoder.evaluate(near).values.length, 10);
+  assert.throws(() => decoder.evaluate(near, { maxCenterTests: -1 }), (e) => e.code === 9);
   await assert.rejects(CsrbfDecoder.create({ maxPoints: 0 }), (e) => e.code === 9);
 });
 
