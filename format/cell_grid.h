@@ -1,0 +1,116 @@
+// Internal: the library's one spatial index over a point set, a uniform grid
+// of cubic cells with a fixed visiting order. It serves every search the
+// decoder does: the exact nearest neighbours of the normal predictor (spec
+// §9.4.1, codec/geom/normal_grid.cc), the pair search of the coefficient
+// prediction (spec §10.12.1, codec/coef/coef_prediction.cc), the centers
+// within sigma of an evaluation point (spec §5.5, fit/implicit/implicit.cc),
+// and the fitter's matrix assembly (fit/solve/assemble.cc).
+//
+// Cells. The grid's origin is the points' componentwise minimum and its cell
+// edge is the caller's `cell`. The cell coordinate of a value v on axis a is
+// floor((v - origin[a]) / cell) in binary64, clamped to [0, dims(a) - 1]
+// (NaN and negative values to 0); dims(a) is one more than the largest
+// coordinate of a point, capped at kMaxCells. Rounding is monotone, so the
+// coordinate is monotone in v: the points of cells [x0, x1] are exactly the
+// points whose coordinate is in [x0, x1], and a query that needs every point
+// within r of q scans the cells of Coord(q - r) .. Coord(q + r) per axis.
+//
+// Visiting order. Rank q = 0 .. size() - 1 orders the points by cell, z
+// slowest and x fastest, and within a cell by ascending point index. The
+// points of cells (x0 .. x1, y, z) are one run of ranks [first, last). A
+// search that visits rows in ascending (z, y) therefore visits points in a
+// fixed order that depends only on the points and the cell edge, which is
+// what makes a sum over them reproducible (implicit.h).
+//
+// Dense or sparse. When dims(x) * dims(y) * dims(z) is at most the caller's
+// `dense_cells`, a table of run starts (4 bytes per cell) finds a row in
+// O(1); otherwise the points' cell coordinates, sorted, are searched in
+// O(log N) per row (24 bytes per point), so memory never depends on the
+// span of the points, only on their number. Both give the same runs.
+//
+// Cost: Build is O(N + cells) dense and O(N log N) sparse; memory 4 bytes
+// per point plus the table or the keys. Not thread-safe to build; every
+// const method may be called concurrently.
+#ifndef CSRBF_FORMAT_CELL_GRID_H_
+#define CSRBF_FORMAT_CELL_GRID_H_
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "csrbf/vec3.h"
+
+namespace csrbf {
+
+class CellGrid {
+ public:
+  // The largest number of cells along one axis (so a cell index and every
+  // product of three of them stay far inside int64 and double).
+  static constexpr int64_t kMaxCells = int64_t{1} << 40;
+
+  // `cell` > 0 and finite; `points` at most 2^32 - 1. A non-finite
+  // coordinate is placed in cell 0 of its axis (it only costs candidates).
+  // `dense_cells` = 0 forces the sparse lookup.
+  CellGrid(std::span<const Vec3> points, double cell, uint64_t dense_cells);
+  CellGrid() = default;
+
+  // The edge to use for a search radius `reach` over points spanning
+  // [lo, hi] (m points): reach grown by factors of 1.25 until the grid has at
+  // most max(4 m, 4096) cells, so that the 3 x 3 x 3 cells around a point
+  // hold every point within reach while the table stays O(m). A degenerate
+  // set (a few points over a huge box) gets larger cells, never more of them.
+  // Precondition: reach > 0, hi - lo finite.
+  static double SupportCell(double reach, const Vec3& lo, const Vec3& hi, size_t m);
+
+  const Vec3& origin() const { return origin_; }
+  double cell() const { return cell_; }
+  int64_t dims(int axis) const { return dims_[axis]; }
+  size_t size() const { return order_.size(); }
+  bool dense() const { return !start_.empty(); }
+
+  // The clamped cell coordinate of v on `axis` (see the header comment).
+  int64_t Coord(double v, int axis) const {
+    const double k = std::floor((v - origin_[axis]) / cell_);
+    if (!(k > 0)) return 0;  // also NaN
+    return k < double(dims_[axis] - 1) ? int64_t(k) : dims_[axis] - 1;
+  }
+  // The point index at each rank (the visiting order).
+  std::span<const uint32_t> order() const { return order_; }
+  // Ranks [*first, *last) of the points in cells (x0 .. x1, y, z); empty when
+  // x0 > x1 or the row is outside the grid. x0 and x1 are clamped.
+  // Inline: the searches call it for every cell they visit.
+  void Row(int64_t x0, int64_t x1, int64_t y, int64_t z, uint32_t* first, uint32_t* last) const {
+    x0 = std::max<int64_t>(x0, 0);
+    x1 = std::min<int64_t>(x1, dims_[0] - 1);
+    if (x0 > x1 || y < 0 || z < 0 || y >= dims_[1] || z >= dims_[2]) {
+      *first = *last = 0;
+    } else if (!start_.empty()) {
+      const size_t row = size_t((z * dims_[1] + y) * dims_[0]);
+      *first = start_[row + size_t(x0)];
+      *last = start_[row + size_t(x1) + 1];
+    } else {
+      SparseRow(x0, x1, y, z, first, last);
+    }
+  }
+
+ private:
+  // Row's search of the sorted keys; x0 .. x1, y and z inside the grid.
+  void SparseRow(int64_t x0, int64_t x1, int64_t y, int64_t z, uint32_t* first,
+                 uint32_t* last) const;
+
+  Vec3 origin_;
+  double cell_ = 1;
+  int64_t dims_[3] = {1, 1, 1};
+  std::vector<uint32_t> order_;
+  // Dense: the first rank of cell (x, y, z) at (z * dims_y + y) * dims_x + x,
+  // and size() at the end.
+  std::vector<uint32_t> start_;
+  // Sparse: the cell coordinates of the point at each rank.
+  std::vector<int64_t> kx_, ky_, kz_;
+};
+
+}  // namespace csrbf
+
+#endif  // CSRBF_FORMAT_CELL_GRID_H_
