@@ -16,6 +16,7 @@
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
 #include "format/api_guard.h"
+#include "format/cell_grid.h"
 #include "format/parallel.h"
 
 namespace csrbf {
@@ -87,87 +88,42 @@ Result<Implicit> Implicit::Build(Kernel kernel, double sigma, std::vector<Vec3> 
                     "Implicit: the centers span more than the largest double on one axis");
     }
   }
-  f.origin_ = lo;
-  // Cell edge: sigma, grown until the grid fits the cell budget (degenerate
-  // inputs: a few centers spread over a huge box). The spans are finite, so
-  // every count is finite or +inf, never NaN, and the loop ends once the cell
-  // reaches span / 15 (at most 16 cells per axis, 4,096 in all): after at most
-  // about 6,500 steps even from the smallest sigma, and with a finite cell,
-  // since span / 15 is far below the largest double. (A subnormal cell of a
-  // few units in the last place rounds a 1.25 step back to itself; it then
-  // grows by one unit.)
-  const double budget = std::max<double>(4.0 * static_cast<double>(m), 4096.0);
-  double cell = sigma;
-  double dims[3];
-  for (;;) {
-    double total = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims[a] = std::floor((hi[a] - lo[a]) / cell) + 1.0;
-      total *= dims[a];
-    }
-    if (total <= budget) break;
-    const double grown = cell * 1.25;
-    cell = grown > cell ? grown : std::nextafter(cell, std::numeric_limits<double>::infinity());
-  }
-  f.cell_ = cell;
-  f.nx_ = static_cast<int>(dims[0]);
-  f.ny_ = static_cast<int>(dims[1]);
-  f.nz_ = static_cast<int>(dims[2]);
-  const size_t cells = static_cast<size_t>(f.nx_) * f.ny_ * f.nz_;
-
-  auto cell_of = [&f](const Vec3& c) {
-    int idx[3];
-    const int n[3] = {f.nx_, f.ny_, f.nz_};
-    for (int a = 0; a < 3; ++a) {
-      const double v = std::floor((c[a] - f.origin_[a]) / f.cell_);
-      idx[a] = static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n[a] - 1)));
-    }
-    return (static_cast<size_t>(idx[2]) * f.ny_ + idx[1]) * f.nx_ + idx[0];
-  };
-  // Counting sort of the centers by cell: stable, so the order within a cell
-  // is the input order (part of the reproducibility contract).
-  std::vector<uint32_t> cell_index(m);
-  f.cell_start_.assign(cells + 1, 0);
-  for (size_t j = 0; j < m; ++j) {
-    cell_index[j] = static_cast<uint32_t>(cell_of(f.centers_[j]));
-    ++f.cell_start_[cell_index[j] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) f.cell_start_[c + 1] += f.cell_start_[c];
+  // Cells of edge >= sigma (grown when the box would need more than
+  // max(4 M, 4096) of them), so a query scans at most 3 x 3 x 3 cells.
+  const double cell = CellGrid::SupportCell(sigma, lo, hi, m);
+  f.grid_ = std::make_shared<const CellGrid>(f.centers_, cell, std::max<uint64_t>(4 * m, 4096));
   f.packed_.resize(m);
-  std::vector<uint32_t> fill(f.cell_start_.begin(), f.cell_start_.end() - 1);
-  for (size_t j = 0; j < m; ++j) {
+  for (size_t q = 0; q < m; ++q) {
+    const uint32_t j = f.grid_->order()[q];
     const Vec3& c = f.centers_[j];
-    f.packed_[fill[cell_index[j]]++] = {c.x, c.y, c.z, f.lambda_[j]};
+    f.packed_[q] = {c.x, c.y, c.z, f.lambda_[j]};
   }
   return f;
 }
 
-bool Implicit::AxisRange(double v, double origin, int cells, double reach, int* lo,
-                         int* hi) const {
-  const double a = std::floor((v - reach - origin) / cell_);
-  const double b = std::floor((v + reach - origin) / cell_);
-  if (b < 0.0 || a > static_cast<double>(cells - 1)) return false;
-  *lo = static_cast<int>(std::max(a, 0.0));
-  *hi = static_cast<int>(std::min(b, static_cast<double>(cells - 1)));
+bool Implicit::AxisRange(double v, int axis, int64_t* lo, int64_t* hi) const {
+  const double origin = grid_->origin()[axis], last = static_cast<double>(grid_->dims(axis) - 1);
+  const double a = std::floor((v - sigma_ - origin) / grid_->cell());
+  const double b = std::floor((v + sigma_ - origin) / grid_->cell());
+  if (b < 0.0 || a > last) return false;
+  *lo = static_cast<int64_t>(std::max(a, 0.0));
+  *hi = static_cast<int64_t>(std::min(b, last));
   return true;
 }
 
 template <typename Visit>
 uint64_t Implicit::ForEachNear(const Vec3& x, Visit&& visit) const {
   if (packed_.empty()) return 0;
-  int i0, i1, j0, j1, k0, k1;
-  if (!AxisRange(x.x, origin_.x, nx_, sigma_, &i0, &i1) ||
-      !AxisRange(x.y, origin_.y, ny_, sigma_, &j0, &j1) ||
-      !AxisRange(x.z, origin_.z, nz_, sigma_, &k0, &k1)) {
-    return 0;
+  int64_t lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    if (!AxisRange(x[a], a, &lo[a], &hi[a])) return 0;
   }
   const double s2 = sigma_ * sigma_;
   uint64_t tested = 0;
-  for (int k = k0; k <= k1; ++k) {
-    for (int j = j0; j <= j1; ++j) {
-      const size_t row = (static_cast<size_t>(k) * ny_ + j) * nx_;
-      const uint32_t begin = cell_start_[row + i0];
-      const uint32_t end = cell_start_[row + i1 + 1];
+  for (int64_t k = lo[2]; k <= hi[2]; ++k) {
+    for (int64_t j = lo[1]; j <= hi[1]; ++j) {
+      uint32_t begin = 0, end = 0;
+      grid_->Row(lo[0], hi[0], j, k, &begin, &end);
       tested += end - begin;
       for (uint32_t q = begin; q < end; ++q) {
         const Packed& p = packed_[q];
@@ -278,19 +234,21 @@ size_t Implicit::CountCentersInSupport(const Vec3& x, uint64_t* center_tests) co
 double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
   if (packed_.empty()) return std::numeric_limits<double>::infinity();
-  const int n[3] = {nx_, ny_, nz_};
-  int base[3];
+  // The grid has at most max(4 M, 4096) cells (Build), so int holds each count.
+  const CellGrid& grid = *grid_;
+  int n[3], base[3];
   for (int a = 0; a < 3; ++a) {
-    const double v = std::floor((x[a] - origin_[a]) / cell_);
-    base[a] = static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n[a] - 1)));
+    n[a] = static_cast<int>(grid.dims(a));
+    base[a] = static_cast<int>(grid.Coord(x[a], a));
   }
-  const int max_ring = std::max({nx_, ny_, nz_});
+  const int max_ring = std::max({n[0], n[1], n[2]});
   double best2 = std::numeric_limits<double>::infinity();
   uint64_t visited = 0;
   auto scan_cell = [&](int i, int j, int k) {
-    const size_t c = (static_cast<size_t>(k) * ny_ + j) * nx_ + i;
-    visited += 1 + (cell_start_[c + 1] - cell_start_[c]);
-    for (uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
+    uint32_t begin = 0, end = 0;
+    grid.Row(i, i, j, k, &begin, &end);
+    visited += 1 + (end - begin);
+    for (uint32_t q = begin; q < end; ++q) {
       const Packed& p = packed_[q];
       const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
       best2 = std::min(best2, Dot(d, d));
@@ -334,11 +292,11 @@ double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
     double bound = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       if (base[a] - ring > 0) {
-        const double face = origin_[a] + (base[a] - ring) * cell_;
+        const double face = grid.origin()[a] + (base[a] - ring) * grid.cell();
         bound = std::min(bound, std::max(0.0, x[a] - face));
       }
       if (base[a] + ring < n[a] - 1) {
-        const double face = origin_[a] + (base[a] + ring + 1) * cell_;
+        const double face = grid.origin()[a] + (base[a] + ring + 1) * grid.cell();
         bound = std::min(bound, std::max(0.0, face - x[a]));
       }
     }

@@ -19,7 +19,7 @@
 // Thread-safety: an Implicit is immutable after Create; every const method may
 // be called concurrently from any number of threads.
 //
-// Memory: about 48 bytes per center plus 4 bytes per grid cell; the grid has at
+// Memory: about 52 bytes per center plus 4 bytes per grid cell; the grid has at
 // most max(4 * M, 4096) cells (the cell edge grows beyond sigma when the
 // centers' bounding box would need more).
 //
@@ -48,6 +48,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -56,6 +57,8 @@
 #include "csrbf/vec3.h"
 
 namespace csrbf {
+
+class CellGrid;  // format/cell_grid.h (internal)
 
 // The default work limit per query for callers that evaluate a file's
 // function at points of their own (csrbf-dec --eval, csrbf-info --psnr):
@@ -147,9 +150,9 @@ class Implicit {
   Implicit() = default;
   static Result<Implicit> Build(Kernel kernel, double sigma, std::vector<Vec3> centers,
                                 std::vector<double> lambda);
-  // Inclusive cell range on one axis covering [v - reach, v + reach];
+  // Inclusive cell range on one axis covering [v - sigma, v + sigma];
   // false when it misses the grid.
-  bool AxisRange(double v, double origin, int cells, double reach, int* lo, int* hi) const;
+  bool AxisRange(double v, int axis, int64_t* lo, int64_t* hi) const;
   // Calls visit for every center within sigma of x; returns the number of
   // centers tested.
   template <typename Visit>
@@ -159,12 +162,9 @@ class Implicit {
   double sigma_ = 1;
   std::vector<Vec3> centers_;
   std::vector<double> lambda_;
-  // Grid: cell (i, j, k) holds packed_[cell_start_[c] .. cell_start_[c + 1]),
-  // c = (k * ny_ + j) * nx_ + i.
-  Vec3 origin_;
-  double cell_ = 1;
-  int nx_ = 1, ny_ = 1, nz_ = 1;
-  std::vector<uint32_t> cell_start_;
+  // The centers' grid (immutable, so copies share it); packed_[q] is the
+  // center at rank q of its visiting order.
+  std::shared_ptr<const CellGrid> grid_;
   std::vector<Packed> packed_;
 };
 
