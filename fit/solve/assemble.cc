@@ -9,6 +9,7 @@
 
 #include "csrbf/kernel.h"
 #include "fit/solve/parallel.h"
+#include "format/cell_grid.h"
 
 namespace csrbf {
 
@@ -24,38 +25,11 @@ Status AssembleColumns(std::span<const Vec3> centers, Kernel kernel, double sigm
                        std::span<const uint32_t> names) {
   const size_t m = centers.size();
   const Box box = BoundingBox(centers);
-  const Vec3 lo = box.lo, hi = box.hi;  // plain variables: the lambdas below capture them
   // Cell edge >= sigma so the 27 cells around a center hold all its
   // neighbours; grown when the box would need too many cells.
-  const double budget = std::max<double>(4.0 * static_cast<double>(m), 4096.0);
-  double cell = sigma;
-  long dims[3];
-  for (;;) {
-    double total = 1;
-    for (int a = 0; a < 3; ++a) {
-      const double d = std::floor((hi[a] - lo[a]) / cell) + 1.0;
-      dims[a] = static_cast<long>(std::min(d, 1e12));
-      total *= d;
-    }
-    if (total <= budget) break;
-    cell *= 1.25;
-  }
-  auto coord = [&](const Vec3& c, int a) {
-    const double v = std::floor((c[a] - lo[a]) / cell);
-    return static_cast<long>(std::clamp(v, 0.0, static_cast<double>(dims[a] - 1)));
-  };
-  const size_t cells = static_cast<size_t>(dims[0] * dims[1] * dims[2]);
-  std::vector<uint32_t> start(cells + 1, 0), cell_of(m), order(m);
-  for (size_t i = 0; i < m; ++i) {
-    const Vec3& c = centers[i];
-    cell_of[i] = static_cast<uint32_t>((coord(c, 2) * dims[1] + coord(c, 1)) * dims[0] + coord(c, 0));
-    ++start[cell_of[i] + 1];
-  }
-  for (size_t k = 0; k < cells; ++k) start[k + 1] += start[k];
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < m; ++i) order[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
-  }
+  const CellGrid grid(centers, CellGrid::SupportCell(sigma, box.lo, box.hi, m),
+                      std::max<uint64_t>(4 * m, 4096));
+  const std::span<const uint32_t> order = grid.order();
   // Positions in cell order: the inner loop reads contiguous memory.
   std::vector<Vec3> sorted(m);
   for (size_t k = 0; k < m; ++k) sorted[k] = centers[order[k]];
@@ -116,14 +90,13 @@ Status AssembleColumns(std::span<const Vec3> centers, Kernel kernel, double sigm
     std::vector<std::pair<int, double>> col;
     for (size_t j = j0; j < j1; ++j) {
       const Vec3& cj = centers[j];
-      const long x = coord(cj, 0), y = coord(cj, 1), z = coord(cj, 2);
+      const int64_t x = grid.Coord(cj.x, 0), y = grid.Coord(cj.y, 1), z = grid.Coord(cj.z, 2);
       col.clear();
       col.emplace_back(static_cast<int>(j), diag);
-      for (long zz = std::max(z - 1, 0L); zz <= std::min(z + 1, dims[2] - 1); ++zz) {
-        for (long yy = std::max(y - 1, 0L); yy <= std::min(y + 1, dims[1] - 1); ++yy) {
-          const size_t row = static_cast<size_t>((zz * dims[1] + yy) * dims[0]);
-          const uint32_t b = start[row + static_cast<size_t>(std::max(x - 1, 0L))];
-          const uint32_t e = start[row + static_cast<size_t>(std::min(x + 1, dims[0] - 1)) + 1];
+      for (int64_t zz = z - 1; zz <= z + 1; ++zz) {
+        for (int64_t yy = y - 1; yy <= y + 1; ++yy) {
+          uint32_t b = 0, e = 0;
+          grid.Row(x - 1, x + 1, yy, zz, &b, &e);
           for (uint32_t q = b; q < e; ++q) {
             const uint32_t i = order[q];
             if (i == j || (lower_only && i < j)) continue;
