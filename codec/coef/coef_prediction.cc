@@ -5,10 +5,10 @@
 #include <cfloat>
 #include <cmath>
 #include <string>
-#include <tuple>
 #include <utility>
 
 #include "fit/implicit/kernel_phi.h"
+#include "format/cell_grid.h"
 
 namespace csrbf {
 namespace {
@@ -45,132 +45,29 @@ struct SparseRows {
 // that two centers closer than sigma are never more than two cells apart per
 // axis, whatever the rounding of the cell coordinates). The pair test itself
 // is the spec's; the grid only decides which pairs are tested. Each pair is
-// tested and stored once, in the row of its lower position.
-//
-// The centers are sorted by (cell x, cell y, cell z, t), so the five cells
-// (x, y, z - 2 .. z + 2) of one grid column are one contiguous run. When the
-// bounding box holds few enough cells (kDenseCellsPerCenter per center) a
-// dense table of run starts, filled by a counting sort, finds each run in
-// O(1); otherwise (a sparse, possibly hostile, set) two binary searches do.
-// Both give the same runs, so the same candidates, pairs and test counts.
+// tested and stored once, in the row of its lower position. The grid keeps a
+// table of run starts when the bounding box holds few enough cells
+// (kDenseCellsPerCenter per center) and sorted cell keys otherwise (a sparse,
+// possibly hostile, set); both give the same runs, so the same candidates,
+// pairs and test counts.
 constexpr uint64_t kDenseCellsPerCenter = 8;
-
-struct SortedCenters {
-  std::vector<int64_t> kx, ky, kz;  // cell of each center, by t
-  std::vector<uint32_t> t;          // sorted order: the center at rank q
-  std::vector<double> x, y, z;      // its coordinates, by rank (contiguous scans)
-  // Dense table (empty when sparse): run start of cell (a, b, c) at
-  // (a * ny + b) * nz + c, with one extra entry at the end.
-  std::vector<uint32_t> cell_start;
-  int64_t ny = 0, nz = 0;
-  Vec3 lo;           // the grid origin
-  double cell = 1;   // the cell size
-
-  // The ranks [*first, *last) of the centers in cells (a, b, z0 .. z1); empty
-  // when z0 > z1 or the column is outside the grid.
-  void Run(int64_t a, int64_t b, int64_t z0, int64_t z1, size_t* first, size_t* last) const {
-    if (!cell_start.empty()) {
-      if (a < 0 || b < 0 || b >= ny || size_t((a * ny + b) * nz) >= cell_start.size() - 1) {
-        *first = *last = 0;
-        return;
-      }
-      z0 = std::max<int64_t>(z0, 0);
-      z1 = std::min<int64_t>(z1, nz - 1);
-      if (z0 > z1) {
-        *first = *last = 0;
-        return;
-      }
-      const int64_t base = (a * ny + b) * nz;
-      *first = cell_start[size_t(base + z0)];
-      *last = cell_start[size_t(base + z1 + 1)];
-      return;
-    }
-    auto less = [&](size_t q, int64_t ka, int64_t kb, int64_t kc) {
-      const uint32_t u = t[q];
-      return std::tie(kx[u], ky[u], kz[u]) < std::tie(ka, kb, kc);
-    };
-    size_t lo = 0, hi = t.size();
-    while (lo < hi) {  // first rank with cell >= (a, b, z0)
-      const size_t mid = lo + (hi - lo) / 2;
-      if (less(mid, a, b, z0)) lo = mid + 1; else hi = mid;
-    }
-    *first = lo;
-    hi = t.size();
-    while (lo < hi) {  // first rank with cell > (a, b, z1)
-      const size_t mid = lo + (hi - lo) / 2;
-      const uint32_t u = t[mid];
-      if (!(std::tie(a, b, z1) < std::tie(kx[u], ky[u], kz[u]))) lo = mid + 1; else hi = mid;
-    }
-    *last = lo;
-  }
-};
-
-SortedCenters SortCenters(const std::vector<Vec3>& c, double sigma, bool allow_dense) {
-  const size_t m = c.size();
-  Vec3 lo = m ? c[0] : Vec3{};
-  for (const Vec3& p : c) {
-    lo.x = std::min(lo.x, p.x);
-    lo.y = std::min(lo.y, p.y);
-    lo.z = std::min(lo.z, p.z);
-  }
-  const double cell = 0.5 * sigma * (1.0 + 1.0 / 1024.0);
-  constexpr double kMaxCell = double(int64_t{1} << 40);
-  auto coord = [&](double v, double o) {
-    const double k = std::floor((v - o) / cell);
-    if (!(k > 0)) return int64_t{0};  // also NaN: a hostile center only costs candidates
-    return int64_t(std::min(k, kMaxCell));
-  };
-  SortedCenters s;
-  s.lo = lo;
-  s.cell = cell;
-  s.kx.resize(m);
-  s.ky.resize(m);
-  s.kz.resize(m);
-  int64_t nx = 1, ny = 1, nz = 1;
-  for (size_t t = 0; t < m; ++t) {
-    s.kx[t] = coord(c[t].x, lo.x);
-    s.ky[t] = coord(c[t].y, lo.y);
-    s.kz[t] = coord(c[t].z, lo.z);
-    nx = std::max(nx, s.kx[t] + 1);
-    ny = std::max(ny, s.ky[t] + 1);
-    nz = std::max(nz, s.kz[t] + 1);
-  }
-  s.t.resize(m);
-  // Dense when nx * ny * nz <= the cell budget (checked without overflow:
-  // every factor is at most 2^40 + 1).
-  const double cells = double(nx) * double(ny) * double(nz);
-  const uint64_t budget = kDenseCellsPerCenter * uint64_t(m) + 64;
-  if (allow_dense && cells <= double(budget)) {
-    s.ny = ny;
-    s.nz = nz;
-    const size_t total = size_t(nx * ny * nz);
-    s.cell_start.assign(total + 1, 0);
-    auto index = [&](size_t t) { return size_t((s.kx[t] * ny + s.ky[t]) * nz + s.kz[t]); };
-    for (size_t t = 0; t < m; ++t) ++s.cell_start[index(t) + 1];
-    for (size_t k = 0; k < total; ++k) s.cell_start[k + 1] += s.cell_start[k];
-    std::vector<uint32_t> fill(s.cell_start.begin(), s.cell_start.end() - 1);
-    for (size_t t = 0; t < m; ++t) s.t[fill[index(t)]++] = uint32_t(t);  // stable: t ascending
-  } else {
-    for (size_t t = 0; t < m; ++t) s.t[t] = uint32_t(t);
-    std::sort(s.t.begin(), s.t.end(), [&](uint32_t a, uint32_t b) {
-      return std::tie(s.kx[a], s.ky[a], s.kz[a], a) < std::tie(s.kx[b], s.ky[b], s.kz[b], b);
-    });
-  }
-  s.x.resize(m);
-  s.y.resize(m);
-  s.z.resize(m);
-  for (size_t q = 0; q < m; ++q) {
-    s.x[q] = c[s.t[q]].x;
-    s.y[q] = c[s.t[q]].y;
-    s.z[q] = c[s.t[q]].z;
-  }
-  return s;
-}
 
 Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeometry& g,
                              uint64_t max_pairs, bool allow_dense, uint64_t* tests_out) {
   const size_t m = c.size();
-  const SortedCenters s = SortCenters(c, g.sigma, allow_dense);
+  const double cell = 0.5 * g.sigma * (1.0 + 1.0 / 1024.0);
+  const CellGrid grid(c, cell, allow_dense ? kDenseCellsPerCenter * uint64_t(m) + 64 : 0);
+  // Coordinates by rank: the scans read contiguous memory.
+  std::vector<double> sx(m), sy(m), sz(m);
+  for (size_t q = 0; q < m; ++q) {
+    const Vec3& p = c[grid.order()[q]];
+    sx[q] = p.x;
+    sy[q] = p.y;
+    sz[q] = p.z;
+  }
+  auto cell_of = [&grid](const Vec3& p, int64_t* k) {
+    for (int a = 0; a < 3; ++a) k[a] = grid.Coord(p[a], a);
+  };
 
   // Squared distances above this are surely not pairs (a shortcut only).
   const double reject = g.sigma * g.sigma * (1.0 + 1.0 / 4096.0);
@@ -193,51 +90,56 @@ Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeomet
   // the same cell and share almost all neighbours, so they share one scan and
   // one sort; otherwise (and for a last odd position) each scans alone.
   for (size_t t = 0; t < m;) {
-    const size_t group = t + 1 < m && s.kx[t] == s.kx[t + 1] && s.ky[t] == s.ky[t + 1] &&
-                                 s.kz[t] == s.kz[t + 1]
-                             ? 2
-                             : 1;
+    int64_t k[3], k1[3] = {-1, -1, -1};
+    cell_of(c[t], k);
+    if (t + 1 < m) cell_of(c[t + 1], k1);
+    const size_t group = k[0] == k1[0] && k[1] == k1[1] && k[2] == k1[2] ? 2 : 1;
     const Vec3 c0 = c[t], c1 = c[t + group - 1];
     // Every pair of c1 is within sigma + |c1 - c0| of c0.
-    const double sx = c1.x - c0.x, sy = c1.y - c0.y, sz = c1.z - c0.z;
-    const double spread = std::sqrt(sx * sx + sy * sy + sz * sz);
+    const double ux = c1.x - c0.x, uy = c1.y - c0.y, uz = c1.z - c0.z;
+    const double spread = std::sqrt(ux * ux + uy * uy + uz * uz);
     // In cell units the pair radius is below 2 (the cell is a little larger
     // than sigma / 2); the margin absorbs the rounding of the cell arithmetic.
-    const double radius_cells = (g.sigma + spread) / s.cell + 1.0 / 256.0;
+    const double radius_cells = (g.sigma + spread) / cell + 1.0 / 256.0;
     // The center's position in cell units, to skip the cells of the 5 x 5 x 5
     // block that lie farther than the radius (a shortcut only: with a
     // non-finite or far-out position every cell of the block is scanned).
-    const double fx = (c0.x - s.lo.x) / s.cell - double(s.kx[t]);
-    const double fy = (c0.y - s.lo.y) / s.cell - double(s.ky[t]);
-    const double fz = (c0.z - s.lo.z) / s.cell - double(s.kz[t]);
-    const bool trim = fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1 && fz >= 0 && fz <= 1 &&
-                      std::isfinite(radius_cells);
+    double f[3];
+    bool trim = std::isfinite(radius_cells);
+    for (int a = 0; a < 3; ++a) {
+      f[a] = (c0[a] - grid.origin()[a]) / cell - double(k[a]);
+      trim = trim && f[a] >= 0 && f[a] <= 1;
+    }
+    // Gap from the center to the slab of cells at offset d on one axis, in
+    // cell units.
+    auto gap = [&f](int a, int64_t d) {
+      return d < 0 ? f[a] + double(-d - 1) : d > 0 ? double(d) - f[a] : 0.0;
+    };
     cand.clear();
-    for (int64_t dx = -2; dx <= 2; ++dx) {
-      // Gap from the center to the column's slab, in cell units.
-      const double gx = dx < 0 ? fx + double(-dx - 1) : dx > 0 ? double(dx) - fx : 0.0;
+    for (int64_t dz = -2; dz <= 2; ++dz) {
+      const double gz = gap(2, dz);
       for (int64_t dy = -2; dy <= 2; ++dy) {
-        const double gy = dy < 0 ? fy + double(-dy - 1) : dy > 0 ? double(dy) - fy : 0.0;
-        int64_t z0 = s.kz[t] - 2, z1 = s.kz[t] + 2;
+        const double gy = gap(1, dy);
+        int64_t x0 = k[0] - 2, x1 = k[0] + 2;
         if (trim) {
-          const double left = radius_cells * radius_cells - (gx * gx + gy * gy);
+          const double left = radius_cells * radius_cells - (gz * gz + gy * gy);
           if (left < 0) continue;
-          const double rz = std::sqrt(left);
-          z0 = std::max(z0, s.kz[t] + int64_t(std::floor(fz - rz)));
-          z1 = std::min(z1, s.kz[t] + int64_t(std::floor(fz + rz)));
+          const double rx = std::sqrt(left);
+          x0 = std::max(x0, k[0] + int64_t(std::floor(f[0] - rx)));
+          x1 = std::min(x1, k[0] + int64_t(std::floor(f[0] + rx)));
         }
-        size_t b = 0, e = 0;
-        s.Run(s.kx[t] + dx, s.ky[t] + dy, z0, z1, &b, &e);
+        uint32_t b = 0, e = 0;
+        grid.Row(x0, x1, k[1] + dy, k[2] + dz, &b, &e);
         // Branch-free scan: whether a candidate is later than t and close
         // enough is unpredictable, so both only decide whether the slot is kept.
         size_t kept = cand.size();
         cand.resize(kept + (e - b));
         uint32_t* out = cand.data();
         uint64_t later = 0;
-        for (size_t q = b; q < e; ++q) {
-          const uint32_t u = s.t[q];
-          const double ex = s.x[q] - c0.x, ey = s.y[q] - c0.y, ez = s.z[q] - c0.z;
-          const double fx1 = s.x[q] - c1.x, fy1 = s.y[q] - c1.y, fz1 = s.z[q] - c1.z;
+        for (uint32_t q = b; q < e; ++q) {
+          const uint32_t u = grid.order()[q];
+          const double ex = sx[q] - c0.x, ey = sy[q] - c0.y, ez = sz[q] - c0.z;
+          const double fx1 = sx[q] - c1.x, fy1 = sy[q] - c1.y, fz1 = sz[q] - c1.z;
           const bool near = (ex * ex + ey * ey + ez * ez <= reject) |
                             (fx1 * fx1 + fy1 * fy1 + fz1 * fz1 <= reject);
           out[kept] = u;

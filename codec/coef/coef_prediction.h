@@ -44,7 +44,7 @@ inline constexpr uint64_t kPredictedModePairsPerCoefficient = 96;
 // sets use; it finds the same pairs (tests compare the two).
 // `candidate_tests` (may be null) receives the candidates the pair search
 // tested, also when it fails: at most 64 x (max_pairs + 2N) plus one grid
-// column (spec §10.12.4), whatever the geometry.
+// row (spec §10.12.4), whatever the geometry.
 Result<std::vector<float>> PredictCoefficients(const CoefficientGeometry& g, uint32_t n,
                                                int iterations, uint64_t max_pairs,
                                                uint64_t* pairs = nullptr, bool dense_grid = true,
