@@ -14,6 +14,7 @@
 
 #include "codec/geom/knn_best.h"
 #include "codec/geom/normal_neighbours.h"
+#include "format/cell_grid.h"
 
 namespace csrbf::geom {
 namespace {
@@ -86,45 +87,34 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
     const double mid = std::sqrt(inv_lo * inv_hi);
     (CellCount(e, mid) <= budget ? inv_lo : inv_hi) = mid;
   }
-  const double inv = inv_lo, h = 1.0 / inv;
-  uint32_t g[3];
+  const double h = 1.0 / inv_lo;
+  // Dense for every set the bisection sizes (the margin covers the rounding
+  // of floor(e / h) against floor(e * inv)).
+  const CellGrid grid(positions, h, 2 * uint64_t(budget) + 64);
+  int64_t g[3];
   double eps[3];
   for (int a = 0; a < 3; ++a) {
-    g[a] = static_cast<uint32_t>(std::floor(e[a] * inv)) + 1;
+    g[a] = grid.dims(a);
     // The index boundaries in space are lo + c h up to a few rounding errors
     // of |lo| + |hi|; this margin is ~10^4 times larger.
     eps[a] = 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]);
   }
-  const size_t cells = size_t{g[0]} * g[1] * g[2];
-  auto index = [&](const Vec3& p, int a) {
-    const double t = (p[a] - lo[a]) * inv;  // >= 0; monotone in p[a]
-    const uint32_t c = t < static_cast<double>(g[a]) ? static_cast<uint32_t>(t) : g[a] - 1;
-    return std::min(c, g[a] - 1);
-  };
-  // Counting sort by cell (x fastest), stable in j.
-  std::vector<uint32_t> start(cells + 1, 0);
-  std::vector<uint32_t> cell_of(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = positions[i];
-    cell_of[i] = static_cast<uint32_t>((size_t{index(p, 2)} * g[1] + index(p, 1)) * g[0] + index(p, 0));
-    ++start[cell_of[i] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) {
-    if (start[c + 1] > kMaxGridCellPoints) {
-      if (work) *work += cells;
+  // The points by rank with their cells; a cell's points are one run.
+  std::vector<GridPoint> pts(n);
+  std::vector<std::array<int64_t, 3>> cell_of(n);
+  uint32_t run = 0;
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t j = grid.order()[q];
+    const Vec3& p = positions[j];
+    pts[q] = {{p.x, p.y, p.z}, j};
+    for (int a = 0; a < 3; ++a) cell_of[q][a] = grid.Coord(p[a], a);
+    run = q > 0 && cell_of[q] == cell_of[q - 1] ? run + 1 : 1;
+    if (run > kMaxGridCellPoints) {
+      if (work) *work += q;
       return false;
     }
-    start[c + 1] += start[c];
   }
-  counted += cells;
-  std::vector<GridPoint> pts(n);
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3& p = positions[i];
-      pts[fill[cell_of[i]]++] = {{p.x, p.y, p.z}, static_cast<uint32_t>(i)};
-    }
-  }
+  counted += n;
   unresolved->clear();
   // Candidates of the current cell's 3x3x3 block, gathered once for all its
   // queries (structure of arrays: the distance loop vectorizes).
@@ -138,20 +128,18 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
   bd.resize(block_max);
   bi.resize(block_max);
   double last_worst = kInf;
-  for (size_t cell = 0; cell < cells; ++cell) {
-    if (start[cell] == start[cell + 1]) continue;
-    const int64_t c[3] = {static_cast<int64_t>(cell % g[0]), static_cast<int64_t>((cell / g[0]) % g[1]),
-                          static_cast<int64_t>(cell / (size_t{g[0]} * g[1]))};
+  for (size_t first = 0, last = 0; first < n; first = last) {
+    const int64_t* c = cell_of[first].data();
+    for (last = first + 1; last < n && cell_of[last] == cell_of[first];) ++last;
     bx.clear();
     by.clear();
     bz.clear();
     bj.clear();
     // Own cell first, then faces, edges, corners: the k-th best falls early.
     for (const Offset& off : kBlockOrder) {
-      const int64_t x = c[0] + off.o[0], y = c[1] + off.o[1], z = c[2] + off.o[2];
-      if (x < 0 || y < 0 || z < 0 || x >= g[0] || y >= g[1] || z >= g[2]) continue;
-      const size_t nc = (static_cast<size_t>(z) * g[1] + static_cast<size_t>(y)) * g[0] + static_cast<size_t>(x);
-      for (uint32_t s = start[nc]; s < start[nc + 1]; ++s) {
+      uint32_t b = 0, end = 0;
+      grid.Row(c[0] + off.o[0], c[0] + off.o[0], c[1] + off.o[1], c[2] + off.o[2], &b, &end);
+      for (uint32_t s = b; s < end; ++s) {
         bx.push_back(pts[s].c[0]);
         by.push_back(pts[s].c[1]);
         bz.push_back(pts[s].c[2]);
@@ -159,8 +147,8 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
     }
     const size_t m = bj.size();
-    counted += 27 + m * (start[cell + 1] - start[cell]);
-    for (uint32_t t = start[cell]; t < start[cell + 1]; ++t) {
+    counted += 27 + m * (last - first);
+    for (size_t t = first; t < last; ++t) {
       const GridPoint& q = pts[t];
       const double qx = q.c[0], qy = q.c[1], qz = q.c[2];
       for (size_t s = 0; s < m; ++s) {
@@ -209,12 +197,19 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
           const int64_t z0 = std::max<int64_t>(0, c[2] - r), z1 = std::min<int64_t>(g[2] - 1, c[2] + r);
           for (int64_t z = z0; z <= z1; ++z) {
             for (int64_t y = y0; y <= y1; ++y) {
-              const size_t row = (static_cast<size_t>(z) * g[1] + static_cast<size_t>(y)) * g[0];
+              uint32_t b = 0, end = 0;
               if (std::abs(z - c[2]) == r || std::abs(y - c[1]) == r) {
-                scan(start[row + x0], start[row + x1 + 1]);
+                grid.Row(x0, x1, y, z, &b, &end);
+                scan(b, end);
               } else {
-                if (c[0] - r >= 0) scan(start[row + c[0] - r], start[row + c[0] - r + 1]);
-                if (c[0] + r < g[0]) scan(start[row + c[0] + r], start[row + c[0] + r + 1]);
+                if (c[0] - r >= 0) {
+                  grid.Row(c[0] - r, c[0] - r, y, z, &b, &end);
+                  scan(b, end);
+                }
+                if (c[0] + r < g[0]) {
+                  grid.Row(c[0] + r, c[0] + r, y, z, &b, &end);
+                  scan(b, end);
+                }
               }
             }
           }
