@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -75,6 +76,50 @@ class CellGrid {
     const double k = std::floor((v - origin_[axis]) / cell_);
     if (!(k > 0)) return 0;  // also NaN
     return k < double(dims_[axis] - 1) ? int64_t(k) : dims_[axis] - 1;
+  }
+  // Calls visit(first, last, cells) for the rows of the cells at Chebyshev
+  // distance r >= 0 from cell c, clipped to the grid: ranks [first, last)
+  // of `cells` cells, rows in ascending (z, y). A search in growing rings
+  // r = 0, 1, ... visits every cell and point at most once.
+  template <typename Visit>
+  void ForEachRingRow(const int64_t* c, int64_t r, Visit&& visit) const {
+    const int64_t x0 = std::max<int64_t>(0, c[0] - r), x1 = std::min(dims_[0] - 1, c[0] + r);
+    const int64_t y0 = std::max<int64_t>(0, c[1] - r), y1 = std::min(dims_[1] - 1, c[1] + r);
+    const int64_t z0 = std::max<int64_t>(0, c[2] - r), z1 = std::min(dims_[2] - 1, c[2] + r);
+    uint32_t b = 0, e = 0;
+    for (int64_t z = z0; z <= z1; ++z) {
+      for (int64_t y = y0; y <= y1; ++y) {
+        if (z - c[2] == r || c[2] - z == r || y - c[1] == r || c[1] - y == r) {
+          Row(x0, x1, y, z, &b, &e);  // a whole row of the shell
+          visit(b, e, uint64_t(x1 - x0 + 1));
+          continue;
+        }
+        if (c[0] - r >= 0) {  // its two ends
+          Row(c[0] - r, c[0] - r, y, z, &b, &e);
+          visit(b, e, uint64_t{1});
+        }
+        if (c[0] + r < dims_[0]) {
+          Row(c[0] + r, c[0] + r, y, z, &b, &e);
+          visit(b, e, uint64_t{1});
+        }
+      }
+    }
+  }
+  // The distance from q to the nearest face of the box of cells within
+  // Chebyshev distance r of cell c that has cells beyond it (+inf when the
+  // box covers the grid); negative when q lies outside that face. Every
+  // point in a cell beyond the box differs from q by at least this on one
+  // axis, up to the rounding of the cell coordinate (callers add a margin
+  // or compare with <=).
+  double RingGap(const Vec3& q, const int64_t* c, int64_t r) const {
+    double gap = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] - r > 0) gap = std::min(gap, q[a] - (origin_[a] + double(c[a] - r) * cell_));
+      if (c[a] + r + 1 < dims_[a]) {
+        gap = std::min(gap, (origin_[a] + double(c[a] + r + 1) * cell_) - q[a]);
+      }
+    }
+    return gap;
   }
   // The point index at each rank (the visiting order).
   std::span<const uint32_t> order() const { return order_; }

@@ -91,14 +91,10 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
   // Dense for every set the bisection sizes (the margin covers the rounding
   // of floor(e / h) against floor(e * inv)).
   const CellGrid grid(positions, h, 2 * uint64_t(budget) + 64);
-  int64_t g[3];
-  double eps[3];
-  for (int a = 0; a < 3; ++a) {
-    g[a] = grid.dims(a);
-    // The index boundaries in space are lo + c h up to a few rounding errors
-    // of |lo| + |hi|; this margin is ~10^4 times larger.
-    eps[a] = 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]);
-  }
+  // The index boundaries in space are lo + c h up to a few rounding errors
+  // of |lo| + |hi|; this margin is ~10^4 times larger.
+  double eps = 0;
+  for (int a = 0; a < 3; ++a) eps = std::max(eps, 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]));
   // The points by rank with their cells; a cell's points are one run.
   std::vector<GridPoint> pts(n);
   std::vector<std::array<int64_t, 3>> cell_of(n);
@@ -191,43 +187,11 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       bool resolved = false;
       for (int64_t r = 1; r <= kMaxGridRing && !resolved; ++r) {
         if (r >= 2) {
-          // Ring r: the cells at Chebyshev distance r from c, row by row.
-          const int64_t x0 = std::max<int64_t>(0, c[0] - r), x1 = std::min<int64_t>(g[0] - 1, c[0] + r);
-          const int64_t y0 = std::max<int64_t>(0, c[1] - r), y1 = std::min<int64_t>(g[1] - 1, c[1] + r);
-          const int64_t z0 = std::max<int64_t>(0, c[2] - r), z1 = std::min<int64_t>(g[2] - 1, c[2] + r);
-          for (int64_t z = z0; z <= z1; ++z) {
-            for (int64_t y = y0; y <= y1; ++y) {
-              uint32_t b = 0, end = 0;
-              if (std::abs(z - c[2]) == r || std::abs(y - c[1]) == r) {
-                grid.Row(x0, x1, y, z, &b, &end);
-                scan(b, end);
-              } else {
-                if (c[0] - r >= 0) {
-                  grid.Row(c[0] - r, c[0] - r, y, z, &b, &end);
-                  scan(b, end);
-                }
-                if (c[0] + r < g[0]) {
-                  grid.Row(c[0] + r, c[0] + r, y, z, &b, &end);
-                  scan(b, end);
-                }
-              }
-            }
-          }
+          grid.ForEachRingRow(c, r, [&](uint32_t b, uint32_t end, uint64_t) { scan(b, end); });
         }
         // The gap from q to the cells beyond ring r, lowered by the margin.
-        double gap = kInf;
-        bool more = false;
-        for (int a = 0; a < 3; ++a) {
-          if (c[a] - r > 0) {
-            more = true;
-            gap = std::min(gap, (q.c[a] - (lo[a] + static_cast<double>(c[a] - r) * h)) - eps[a]);
-          }
-          if (c[a] + r + 1 < g[a]) {
-            more = true;
-            gap = std::min(gap, ((lo[a] + static_cast<double>(c[a] + r + 1) * h) - q.c[a]) - eps[a]);
-          }
-        }
-        resolved = !more || (gap > 0 && gap * gap > best.Worst());
+        const double gap = grid.RingGap(positions[q.j], c, r) - eps;
+        resolved = gap == kInf || (gap > 0 && gap * gap > best.Worst());
       }
       if (std::isfinite(best.Worst())) last_worst = best.Worst();
       if (resolved) {

@@ -234,72 +234,23 @@ size_t Implicit::CountCentersInSupport(const Vec3& x, uint64_t* center_tests) co
 double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
   if (packed_.empty()) return std::numeric_limits<double>::infinity();
-  // The grid has at most max(4 M, 4096) cells (Build), so int holds each count.
   const CellGrid& grid = *grid_;
-  int n[3], base[3];
-  for (int a = 0; a < 3; ++a) {
-    n[a] = static_cast<int>(grid.dims(a));
-    base[a] = static_cast<int>(grid.Coord(x[a], a));
-  }
-  const int max_ring = std::max({n[0], n[1], n[2]});
+  int64_t base[3];
+  for (int a = 0; a < 3; ++a) base[a] = grid.Coord(x[a], a);
+  const int64_t max_ring = std::max({grid.dims(0), grid.dims(1), grid.dims(2)});
   double best2 = std::numeric_limits<double>::infinity();
   uint64_t visited = 0;
-  auto scan_cell = [&](int i, int j, int k) {
-    uint32_t begin = 0, end = 0;
-    grid.Row(i, i, j, k, &begin, &end);
-    visited += 1 + (end - begin);
-    for (uint32_t q = begin; q < end; ++q) {
-      const Packed& p = packed_[q];
-      const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
-      best2 = std::min(best2, Dot(d, d));
-    }
-  };
-  for (int ring = 0; ring <= max_ring; ++ring) {
-    int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(base[a] - ring, 0);
-      hi[a] = std::min(base[a] + ring, n[a] - 1);
-    }
-    // Only the cells at Chebyshev distance `ring` (the shell of the box), as
-    // its two z faces, then its two y faces without their z edges, then its
-    // two x faces without either: no loop runs over cells seen in an
-    // earlier ring, so a query costs at most one visit per cell and per
-    // center in all, whatever the grid's shape.
-    auto faces = [&](int a, auto&& visit) {
-      if (base[a] - ring >= 0) visit(base[a] - ring);
-      if (ring > 0 && base[a] + ring < n[a]) visit(base[a] + ring);
-    };
-    const int k_in0 = std::max(lo[2], base[2] - ring + 1), k_in1 = std::min(hi[2], base[2] + ring - 1);
-    const int j_in0 = std::max(lo[1], base[1] - ring + 1), j_in1 = std::min(hi[1], base[1] + ring - 1);
-    faces(2, [&](int k) {
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i) scan_cell(i, j, k);
+  for (int64_t ring = 0; ring <= max_ring; ++ring) {
+    grid.ForEachRingRow(base, ring, [&](uint32_t begin, uint32_t end, uint64_t cells) {
+      visited += cells + (end - begin);
+      for (uint32_t q = begin; q < end; ++q) {
+        const Packed& p = packed_[q];
+        const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
+        best2 = std::min(best2, Dot(d, d));
+      }
     });
-    auto has_face = [&](int a) { return base[a] - ring >= 0 || (ring > 0 && base[a] + ring < n[a]); };
-    if (has_face(1)) {
-      for (int k = k_in0; k <= k_in1; ++k) {
-        faces(1, [&](int j) {
-          for (int i = lo[0]; i <= hi[0]; ++i) scan_cell(i, j, k);
-        });
-      }
-    }
-    if (has_face(0)) {
-      for (int k = k_in0; k <= k_in1; ++k)
-        for (int j = j_in0; j <= j_in1; ++j) faces(0, [&](int i) { scan_cell(i, j, k); });
-    }
-    // Every unvisited cell lies beyond one face of the visited box; the
-    // nearest such face bounds the distance of everything not yet seen.
-    double bound = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      if (base[a] - ring > 0) {
-        const double face = grid.origin()[a] + (base[a] - ring) * grid.cell();
-        bound = std::min(bound, std::max(0.0, x[a] - face));
-      }
-      if (base[a] + ring < n[a] - 1) {
-        const double face = grid.origin()[a] + (base[a] + ring + 1) * grid.cell();
-        bound = std::min(bound, std::max(0.0, face - x[a]));
-      }
-    }
+    // Every unvisited center lies beyond one face of the visited box.
+    const double bound = std::max(0.0, grid.RingGap(x, base, ring));
     if (best2 <= bound * bound) break;
   }
   if (work) *work += visited;

@@ -137,6 +137,39 @@ TEST(CellGridTest, OutsideRowsAreEmptyAndCoordinatesClamp) {
   EXPECT_EQ(e - b, 1u);
 }
 
+// Rings 0, 1, ... around any cell visit every cell and point exactly once,
+// and RingGap bounds the distance to every point not yet visited.
+TEST(CellGridTest, RingsVisitEachCellOnceAndTheGapBoundsTheRest) {
+  for (const std::vector<Vec3>& p : Sets()) {
+    for (const uint64_t dense_cells : {uint64_t{1} << 22, uint64_t{0}}) {
+      const CellGrid g(p, 0.2, dense_cells);
+      const double cells = double(g.dims(0)) * double(g.dims(1)) * double(g.dims(2));
+      if (cells > 1e5) continue;  // a huge-span set: too many rings to walk here
+      for (size_t i = 0; i < p.size(); i += 17) {
+        const Vec3 q = p[i] + Vec3{0.05, -0.03, 0.01};
+        const int64_t c[3] = {g.Coord(q.x, 0), g.Coord(q.y, 1), g.Coord(q.z, 2)};
+        std::vector<int> seen(p.size(), 0);
+        uint64_t visited_cells = 0;
+        const int64_t rings = std::max({g.dims(0), g.dims(1), g.dims(2)});
+        for (int64_t r = 0; r <= rings; ++r) {
+          g.ForEachRingRow(c, r, [&](uint32_t b, uint32_t e, uint64_t n) {
+            visited_cells += n;
+            for (uint32_t s = b; s < e; ++s) ++seen[g.order()[s]];
+          });
+          const double gap = g.RingGap(q, c, r);
+          for (size_t j = 0; j < p.size(); ++j) {
+            if (seen[j]) continue;
+            const Vec3 d = p[j] - q;
+            ASSERT_GE(std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}), gap - 1e-9);
+          }
+        }
+        EXPECT_EQ(visited_cells, uint64_t(cells));
+        for (size_t j = 0; j < p.size(); ++j) ASSERT_EQ(seen[j], 1) << j;
+      }
+    }
+  }
+}
+
 TEST(CellGridTest, SupportCellBoundsTheTableForEverySpan) {
   const Vec3 lo{0, 0, 0};
   for (const double span : {1.0, 1e3, 1e300}) {
