@@ -13,17 +13,20 @@ namespace csrbf {
 
 CellGrid::CellGrid(std::span<const Vec3> points, double cell, uint64_t dense_cells) : cell_(cell) {
   const size_t n = points.size();
-  if (n > 0) origin_ = points[0];
+  Vec3 top;
+  if (n > 0) origin_ = top = points[0];
   for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) origin_[a] = std::min(origin_[a], p[a]);
+    for (int a = 0; a < 3; ++a) {
+      origin_[a] = std::min(origin_[a], p[a]);
+      top[a] = std::max(top[a], p[a]);
+    }
   }
-  // Coord clamps to dims_ - 1: open the axes fully while the extent is found.
-  for (int a = 0; a < 3; ++a) dims_[a] = kMaxCells;
-  int64_t top[3] = {0, 0, 0};
-  for (const Vec3& p : points) {
-    for (int a = 0; a < 3; ++a) top[a] = std::max(top[a], Coord(p[a], a));
+  // Coord is monotone, so the largest coordinate is that of the largest
+  // value (found with the axes fully open: Coord clamps to dims_ - 1).
+  for (int a = 0; a < 3; ++a) {
+    dims_[a] = kMaxCells;
+    dims_[a] = Coord(top[a], a) + 1;
   }
-  for (int a = 0; a < 3; ++a) dims_[a] = top[a] + 1;
   order_.resize(n);
   // Compared as doubles: each factor is at most 2^40, so the product is exact
   // enough to compare and cannot overflow.

@@ -73,9 +73,37 @@ class CellGrid {
 
   // The clamped cell coordinate of v on `axis` (see the header comment).
   int64_t Coord(double v, int axis) const {
-    const double k = std::floor((v - origin_[axis]) / cell_);
-    if (!(k > 0)) return 0;  // also NaN
-    return k < double(dims_[axis] - 1) ? int64_t(k) : dims_[axis] - 1;
+    // floor(t) without the call: for t > 0 truncation is floor, and floor(t)
+    // is below the integer dims_ - 1 exactly when t is.
+    const double t = (v - origin_[axis]) / cell_;
+    if (!(t >= 1)) return 0;  // also NaN
+    return t < double(dims_[axis] - 1) ? int64_t(t) : dims_[axis] - 1;
+  }
+  // Calls visit(c, first, last) for every occupied cell in rank order: c its
+  // coordinates (int64_t[3]), [first, last) the ranks of its points.
+  template <typename Visit>
+  void ForEachCell(Visit&& visit) const {
+    if (dense()) {
+      size_t i = 0;  // the table index of cell c
+      int64_t c[3];
+      for (c[2] = 0; c[2] < dims_[2]; ++c[2]) {
+        for (c[1] = 0; c[1] < dims_[1]; ++c[1]) {
+          for (c[0] = 0; c[0] < dims_[0]; ++c[0], ++i) {
+            if (start_[i] != start_[i + 1])
+              visit(static_cast<const int64_t*>(c), start_[i], start_[i + 1]);
+          }
+        }
+      }
+      return;
+    }
+    for (size_t q = 0, e = 0; q < order_.size(); q = e) {
+      for (e = q + 1;
+           e < order_.size() && kx_[e] == kx_[q] && ky_[e] == ky_[q] && kz_[e] == kz_[q];) {
+        ++e;
+      }
+      const int64_t c[3] = {kx_[q], ky_[q], kz_[q]};
+      visit(c, uint32_t(q), uint32_t(e));
+    }
   }
   // Calls visit(first, last, cells) for the rows of the cells at Chebyshev
   // distance r >= 0 from cell c, clipped to the grid: ranks [first, last)

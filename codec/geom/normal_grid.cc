@@ -8,7 +8,6 @@
 // there (about 55 candidates; the fullest cell holds 12 points); the block is
 // gathered once per cell for all its queries.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -27,22 +26,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // this (neighbouring queries have similar spacing).
 constexpr double kGuessWiden = 1.5;
 
-// The 27 cells of the 3x3x3 block by rank (number of nonzero offsets: 0 own,
-// 1 face, 2 edge, 3 corner).
-struct Offset {
-  int o[3];
-  int rank;
-};
-constexpr std::array<Offset, 27> kBlockOrder = [] {
-  std::array<Offset, 27> t{};
-  int n = 0;
-  for (int rank = 0; rank <= 3; ++rank)
-    for (int z = -1; z <= 1; ++z)
-      for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
-          if ((x != 0) + (y != 0) + (z != 0) == rank) t[n++] = {{x, y, z}, rank};
-  return t;
-}();
+// The 9 rows (dy, dz) of the 3x3x3 block, the point's own row first, then
+// those sharing a face with it, then the others: the k-th best falls early.
+constexpr int kBlockRows[9][2] = {{0, 0},  {-1, 0}, {1, 0},  {0, -1}, {0, 1},
+                                  {-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
 
 struct GridPoint {
   double c[3];
@@ -95,22 +82,20 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
   // of |lo| + |hi|; this margin is ~10^4 times larger.
   double eps = 0;
   for (int a = 0; a < 3; ++a) eps = std::max(eps, 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]));
-  // The points by rank with their cells; a cell's points are one run.
   std::vector<GridPoint> pts(n);
-  std::vector<std::array<int64_t, 3>> cell_of(n);
-  uint32_t run = 0;
   for (size_t q = 0; q < n; ++q) {
     const uint32_t j = grid.order()[q];
-    const Vec3& p = positions[j];
-    pts[q] = {{p.x, p.y, p.z}, j};
-    for (int a = 0; a < 3; ++a) cell_of[q][a] = grid.Coord(p[a], a);
-    run = q > 0 && cell_of[q] == cell_of[q - 1] ? run + 1 : 1;
-    if (run > kMaxGridCellPoints) {
-      if (work) *work += q;
-      return false;
-    }
+    pts[q] = {{positions[j].x, positions[j].y, positions[j].z}, j};
   }
+  bool crowded = false;
+  grid.ForEachCell([&](const int64_t*, uint32_t first, uint32_t last) {
+    crowded = crowded || last - first > kMaxGridCellPoints;
+  });
   counted += n;
+  if (crowded) {
+    if (work) *work += counted;
+    return false;
+  }
   unresolved->clear();
   // Candidates of the current cell's 3x3x3 block, gathered once for all its
   // queries (structure of arrays: the distance loop vectorizes).
@@ -124,17 +109,14 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
   bd.resize(block_max);
   bi.resize(block_max);
   double last_worst = kInf;
-  for (size_t first = 0, last = 0; first < n; first = last) {
-    const int64_t* c = cell_of[first].data();
-    for (last = first + 1; last < n && cell_of[last] == cell_of[first];) ++last;
+  grid.ForEachCell([&](const int64_t* c, uint32_t first, uint32_t last) {
     bx.clear();
     by.clear();
     bz.clear();
     bj.clear();
-    // Own cell first, then faces, edges, corners: the k-th best falls early.
-    for (const Offset& off : kBlockOrder) {
+    for (const auto& [dy, dz] : kBlockRows) {
       uint32_t b = 0, end = 0;
-      grid.Row(c[0] + off.o[0], c[0] + off.o[0], c[1] + off.o[1], c[2] + off.o[2], &b, &end);
+      grid.Row(c[0] - 1, c[0] + 1, c[1] + dy, c[2] + dz, &b, &end);
       for (uint32_t s = b; s < end; ++s) {
         bx.push_back(pts[s].c[0]);
         by.push_back(pts[s].c[1]);
@@ -143,7 +125,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
     }
     const size_t m = bj.size();
-    counted += 27 + m * (last - first);
+    counted += 9 + m * (last - first);
     for (size_t t = first; t < last; ++t) {
       const GridPoint& q = pts[t];
       const double qx = q.c[0], qy = q.c[1], qz = q.c[2];
@@ -190,7 +172,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
           grid.ForEachRingRow(c, r, [&](uint32_t b, uint32_t end, uint64_t) { scan(b, end); });
         }
         // The gap from q to the cells beyond ring r, lowered by the margin.
-        const double gap = grid.RingGap(positions[q.j], c, r) - eps;
+        const double gap = grid.RingGap(Vec3{qx, qy, qz}, c, r) - eps;
         resolved = gap == kInf || (gap > 0 && gap * gap > best.Worst());
       }
       if (std::isfinite(best.Worst())) last_worst = best.Worst();
@@ -200,7 +182,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
         unresolved->push_back(q.j);
       }
     }
-  }
+  });
   std::sort(unresolved->begin(), unresolved->end());
   if (work) *work += counted;
   return true;
