@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <ranges>
 #include <tuple>
 
 namespace csrbf {
@@ -84,11 +83,16 @@ double CellGrid::SupportCell(double reach, const Vec3& lo, const Vec3& hi, size_
 
 void CellGrid::SparseRow(int64_t x0, int64_t x1, int64_t y, int64_t z, uint32_t* first,
                          uint32_t* last) const {
-  // The ranks whose key (z, y, x) is below (z, y, x_end), as a partition point.
-  const auto ranks = std::views::iota(size_t{0}, order_.size());
+  // The first rank whose key (z, y, x) is not below (z, y, x_end).
   auto end_of = [&](int64_t x_end) {
-    auto below = [&](size_t q) { return std::tie(kz_[q], ky_[q], kx_[q]) < std::tie(z, y, x_end); };
-    return uint32_t(std::ranges::partition_point(ranks, below) - ranks.begin());
+    size_t lo = 0, hi = order_.size();
+    while (lo < hi) {
+      const size_t mid = lo + (hi - lo) / 2;
+      const bool below = std::tie(kz_[mid], ky_[mid], kx_[mid]) < std::tie(z, y, x_end);
+      lo = below ? mid + 1 : lo;
+      hi = below ? hi : mid;
+    }
+    return uint32_t(lo);
   };
   *first = end_of(x0);
   *last = end_of(x1 + 1);
