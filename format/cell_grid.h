@@ -51,11 +51,10 @@ class CellGrid {
   // product of three of them stay far inside int64 and double).
   static constexpr int64_t kMaxCells = int64_t{1} << 40;
 
-  // `cell` > 0 and finite; `points` at most 2^32 - 1. A non-finite
-  // coordinate is placed in cell 0 of its axis (it only costs candidates).
-  // `dense_cells` = 0 forces the sparse lookup.
+  // `cell` > 0 and finite; `points` at most 2^32 - 1. A NaN coordinate is
+  // placed in cell 0 of its axis and an infinite one at an end (it only
+  // costs candidates). `dense_cells` = 0 forces the sparse lookup.
   CellGrid(std::span<const Vec3> points, double cell, uint64_t dense_cells);
-  CellGrid() = default;
 
   // The edge to use for a search radius `reach` over points spanning
   // [lo, hi] (m points): reach grown by factors of 1.25 until the grid has at
