@@ -8,12 +8,12 @@
 // there (about 55 candidates; the fullest cell holds 12 points); the block is
 // gathered once per cell for all its queries.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 #include "codec/geom/knn_best.h"
 #include "codec/geom/normal_neighbours.h"
+#include "format/cell_grid.h"
 
 namespace csrbf::geom {
 namespace {
@@ -26,22 +26,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // this (neighbouring queries have similar spacing).
 constexpr double kGuessWiden = 1.5;
 
-// The 27 cells of the 3x3x3 block by rank (number of nonzero offsets: 0 own,
-// 1 face, 2 edge, 3 corner).
-struct Offset {
-  int o[3];
-  int rank;
-};
-constexpr std::array<Offset, 27> kBlockOrder = [] {
-  std::array<Offset, 27> t{};
-  int n = 0;
-  for (int rank = 0; rank <= 3; ++rank)
-    for (int z = -1; z <= 1; ++z)
-      for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
-          if ((x != 0) + (y != 0) + (z != 0) == rank) t[n++] = {{x, y, z}, rank};
-  return t;
-}();
+// The 9 rows (dy, dz) of the 3x3x3 block, the point's own row first, then
+// those sharing a face with it, then the others: the k-th best falls early.
+constexpr int kBlockRows[9][2] = {{0, 0},  {-1, 0}, {1, 0},  {0, -1}, {0, 1},
+                                  {-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
 
 struct GridPoint {
   double c[3];
@@ -86,44 +74,27 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
     const double mid = std::sqrt(inv_lo * inv_hi);
     (CellCount(e, mid) <= budget ? inv_lo : inv_hi) = mid;
   }
-  const double inv = inv_lo, h = 1.0 / inv;
-  uint32_t g[3];
-  double eps[3];
-  for (int a = 0; a < 3; ++a) {
-    g[a] = static_cast<uint32_t>(std::floor(e[a] * inv)) + 1;
-    // The index boundaries in space are lo + c h up to a few rounding errors
-    // of |lo| + |hi|; this margin is ~10^4 times larger.
-    eps[a] = 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]);
-  }
-  const size_t cells = size_t{g[0]} * g[1] * g[2];
-  auto index = [&](const Vec3& p, int a) {
-    const double t = (p[a] - lo[a]) * inv;  // >= 0; monotone in p[a]
-    const uint32_t c = t < static_cast<double>(g[a]) ? static_cast<uint32_t>(t) : g[a] - 1;
-    return std::min(c, g[a] - 1);
-  };
-  // Counting sort by cell (x fastest), stable in j.
-  std::vector<uint32_t> start(cells + 1, 0);
-  std::vector<uint32_t> cell_of(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = positions[i];
-    cell_of[i] = static_cast<uint32_t>((size_t{index(p, 2)} * g[1] + index(p, 1)) * g[0] + index(p, 0));
-    ++start[cell_of[i] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) {
-    if (start[c + 1] > kMaxGridCellPoints) {
-      if (work) *work += cells;
-      return false;
-    }
-    start[c + 1] += start[c];
-  }
-  counted += cells;
+  const double h = 1.0 / inv_lo;
+  // Dense for every set the bisection sizes (the margin covers the rounding
+  // of floor(e / h) against floor(e * inv)).
+  const CellGrid grid(positions, h, 2 * uint64_t(budget) + 64);
+  // The index boundaries in space are lo + c h up to a few rounding errors
+  // of |lo| + |hi|; this margin is ~10^4 times larger.
+  double eps = 0;
+  for (int a = 0; a < 3; ++a) eps = std::max(eps, 1e-12 * ((std::fabs(lo[a]) + std::fabs(hi[a])) + e[a]));
   std::vector<GridPoint> pts(n);
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3& p = positions[i];
-      pts[fill[cell_of[i]]++] = {{p.x, p.y, p.z}, static_cast<uint32_t>(i)};
-    }
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t j = grid.order()[q];
+    pts[q] = {{positions[j].x, positions[j].y, positions[j].z}, j};
+  }
+  bool crowded = false;
+  grid.ForEachCell([&](const int64_t*, uint32_t first, uint32_t last) {
+    crowded = crowded || last - first > kMaxGridCellPoints;
+  });
+  counted += n;
+  if (crowded) {
+    if (work) *work += counted;
+    return false;
   }
   unresolved->clear();
   // Candidates of the current cell's 3x3x3 block, gathered once for all its
@@ -138,20 +109,15 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
   bd.resize(block_max);
   bi.resize(block_max);
   double last_worst = kInf;
-  for (size_t cell = 0; cell < cells; ++cell) {
-    if (start[cell] == start[cell + 1]) continue;
-    const int64_t c[3] = {static_cast<int64_t>(cell % g[0]), static_cast<int64_t>((cell / g[0]) % g[1]),
-                          static_cast<int64_t>(cell / (size_t{g[0]} * g[1]))};
+  grid.ForEachCell([&](const int64_t* c, uint32_t first, uint32_t last) {
     bx.clear();
     by.clear();
     bz.clear();
     bj.clear();
-    // Own cell first, then faces, edges, corners: the k-th best falls early.
-    for (const Offset& off : kBlockOrder) {
-      const int64_t x = c[0] + off.o[0], y = c[1] + off.o[1], z = c[2] + off.o[2];
-      if (x < 0 || y < 0 || z < 0 || x >= g[0] || y >= g[1] || z >= g[2]) continue;
-      const size_t nc = (static_cast<size_t>(z) * g[1] + static_cast<size_t>(y)) * g[0] + static_cast<size_t>(x);
-      for (uint32_t s = start[nc]; s < start[nc + 1]; ++s) {
+    for (const auto& [dy, dz] : kBlockRows) {
+      uint32_t b = 0, end = 0;
+      grid.Row(c[0] - 1, c[0] + 1, c[1] + dy, c[2] + dz, &b, &end);
+      for (uint32_t s = b; s < end; ++s) {
         bx.push_back(pts[s].c[0]);
         by.push_back(pts[s].c[1]);
         bz.push_back(pts[s].c[2]);
@@ -159,8 +125,8 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
     }
     const size_t m = bj.size();
-    counted += 27 + m * (start[cell + 1] - start[cell]);
-    for (uint32_t t = start[cell]; t < start[cell + 1]; ++t) {
+    counted += 9 + m * (last - first);
+    for (size_t t = first; t < last; ++t) {
       const GridPoint& q = pts[t];
       const double qx = q.c[0], qy = q.c[1], qz = q.c[2];
       for (size_t s = 0; s < m; ++s) {
@@ -203,36 +169,11 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       bool resolved = false;
       for (int64_t r = 1; r <= kMaxGridRing && !resolved; ++r) {
         if (r >= 2) {
-          // Ring r: the cells at Chebyshev distance r from c, row by row.
-          const int64_t x0 = std::max<int64_t>(0, c[0] - r), x1 = std::min<int64_t>(g[0] - 1, c[0] + r);
-          const int64_t y0 = std::max<int64_t>(0, c[1] - r), y1 = std::min<int64_t>(g[1] - 1, c[1] + r);
-          const int64_t z0 = std::max<int64_t>(0, c[2] - r), z1 = std::min<int64_t>(g[2] - 1, c[2] + r);
-          for (int64_t z = z0; z <= z1; ++z) {
-            for (int64_t y = y0; y <= y1; ++y) {
-              const size_t row = (static_cast<size_t>(z) * g[1] + static_cast<size_t>(y)) * g[0];
-              if (std::abs(z - c[2]) == r || std::abs(y - c[1]) == r) {
-                scan(start[row + x0], start[row + x1 + 1]);
-              } else {
-                if (c[0] - r >= 0) scan(start[row + c[0] - r], start[row + c[0] - r + 1]);
-                if (c[0] + r < g[0]) scan(start[row + c[0] + r], start[row + c[0] + r + 1]);
-              }
-            }
-          }
+          grid.ForEachRingRow(c, r, [&](uint32_t b, uint32_t end, uint64_t) { scan(b, end); });
         }
         // The gap from q to the cells beyond ring r, lowered by the margin.
-        double gap = kInf;
-        bool more = false;
-        for (int a = 0; a < 3; ++a) {
-          if (c[a] - r > 0) {
-            more = true;
-            gap = std::min(gap, (q.c[a] - (lo[a] + static_cast<double>(c[a] - r) * h)) - eps[a]);
-          }
-          if (c[a] + r + 1 < g[a]) {
-            more = true;
-            gap = std::min(gap, ((lo[a] + static_cast<double>(c[a] + r + 1) * h) - q.c[a]) - eps[a]);
-          }
-        }
-        resolved = !more || (gap > 0 && gap * gap > best.Worst());
+        const double gap = grid.RingGap(Vec3{qx, qy, qz}, c, r) - eps;
+        resolved = gap == kInf || (gap > 0 && gap * gap > best.Worst());
       }
       if (std::isfinite(best.Worst())) last_worst = best.Worst();
       if (resolved) {
@@ -241,7 +182,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
         unresolved->push_back(q.j);
       }
     }
-  }
+  });
   std::sort(unresolved->begin(), unresolved->end());
   if (work) *work += counted;
   return true;
