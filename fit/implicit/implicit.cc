@@ -194,6 +194,21 @@ double Implicit::Value(const Vec3& x, uint64_t* center_tests, uint32_t* coverage
   return f;
 }
 
+double Implicit::ValueAndSupportWeight(const Vec3& x, double* support_weight,
+                                       uint64_t* center_tests) const {
+  *support_weight = 0;
+  if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
+  double f = 0.0, w = 0.0;
+  const uint64_t tested = ForEachNear(x, [&](const Packed& p, const Vec3&, double d2) {
+    const double phi = KernelValue(kernel_, std::sqrt(d2) / sigma_);
+    f += p.lambda * phi;
+    w += phi;
+  });
+  if (center_tests) *center_tests += tested;
+  *support_weight = w / KernelValue(kernel_, 0.0);
+  return f;
+}
+
 double Implicit::ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests,
                                   uint32_t* coverage) const {
   if (coverage) *coverage = 0;

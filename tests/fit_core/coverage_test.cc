@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "csrbf/implicit.h"
+#include "csrbf/kernel.h"
 #include "tests/codec/test_seed.h"
 
 namespace csrbf {
@@ -146,6 +147,53 @@ TEST(CoverageTest, IsZeroForNonFiniteAndFarQueriesAndWithoutCenters) {
   c = 5;
   EXPECT_EQ(empty->Value({0, 0, 0}, nullptr, &c), 0.0);
   EXPECT_EQ(c, 0u);
+}
+
+// The support weight (implicit.h): sum of phi(|x - c| / sigma) / phi(0) over
+// the centers, found in the value's own pass. Checked against a sum over
+// every center for each kernel (C4's phi(0) is 3), and the value against
+// Value bit for bit.
+TEST(SupportWeightTest, IsTheNormalizedKernelSumAndLeavesTheValueUnchanged) {
+  const Scene s = MakeScene(2000, 3000, static_cast<uint32_t>(testing::TestSeed()));
+  for (Kernel k : {Kernel::kC0, Kernel::kC2, Kernel::kC4, Kernel::kC6}) {
+    for (double sigma : {0.02, 0.15, 5.0}) {
+      auto f = Implicit::Create(k, sigma, s.centers, s.lambda);
+      ASSERT_TRUE(f.ok());
+      size_t zero = 0;
+      for (const Vec3& x : s.queries) {
+        double brute = 0;
+        for (const Vec3& c : s.centers) brute += KernelValue(k, std::sqrt(SquaredDistance(x, c)) / sigma);
+        brute /= KernelValue(k, 0.0);
+        double w = -1;
+        uint64_t tests = 0, value_tests = 0;
+        const double v = f->ValueAndSupportWeight(x, &w, &tests);
+        EXPECT_EQ(v, f->Value(x, &value_tests));
+        EXPECT_EQ(tests, value_tests);
+        EXPECT_NEAR(w, brute, 1e-12 * std::max(1.0, brute));
+        zero += w == 0;
+      }
+      if (sigma == 0.02) {
+        EXPECT_GT(zero, 0u);  // queries outside every support
+      }
+    }
+  }
+}
+
+TEST(SupportWeightTest, IsOneAtALoneCenterAndZeroOutsideItsSupport) {
+  for (Kernel k : {Kernel::kC2, Kernel::kC4}) {
+    auto f = Implicit::Create(k, 0.5, {{0, 0, 0}}, std::vector<double>{-2});
+    ASSERT_TRUE(f.ok());
+    double w = -1;
+    EXPECT_EQ(f->ValueAndSupportWeight({0, 0, 0}, &w), -2 * KernelValue(k, 0.0));
+    EXPECT_EQ(w, 1.0);
+    (void)f->ValueAndSupportWeight({0.2, 0, 0}, &w);
+    EXPECT_DOUBLE_EQ(w, KernelValue(k, 0.4) / KernelValue(k, 0.0));
+    (void)f->ValueAndSupportWeight({0.5, 0, 0}, &w);
+    EXPECT_EQ(w, 0.0);
+    w = -1;
+    EXPECT_TRUE(std::isnan(f->ValueAndSupportWeight({0, NAN, 0}, &w)));
+    EXPECT_EQ(w, 0.0);
+  }
 }
 
 }  // namespace

@@ -35,8 +35,17 @@
 // the union, where f = 0 carries no information; >= 1 says f is the fitted
 // function there (which can still be 0 by chance, on the surface or not).
 // Coverage comes from the same grid lookup as f, at no extra center tests;
-// it is 0 for a non-finite x. ExtractMesh (mesh.h) uses f == 0 as its test
-// for "outside the union" and leaves the mesh open where the union ends.
+// it is 0 for a non-finite x.
+//
+// Support weight: W(x) = sum_j phi(|x - c_j| / sigma) / phi(0), the
+// kernel-weighted count of the centers near x (each center counts 1 at its
+// own position, less with distance, 0 beyond sigma). On the surface of a
+// file the encoder wrote, W is a few or more (every point has several
+// centers close by); it falls to 0 towards the edge of the union of the
+// supports, where f fades to 0 and its sign is set by the last few centers'
+// tails rather than by the data. ExtractMesh (mesh.h) takes a grid point
+// with W below MeshOptions::min_support_weight as outside the union and
+// leaves the mesh open there.
 //
 // Work: a query tests the centers of the grid cells within sigma of it, its
 // "center tests": a few times the centers in its support, and all M when
@@ -98,6 +107,11 @@ class Implicit {
   // f(x) and grad f(x) (written to *grad, which must not be null).
   double ValueAndGradient(const Vec3& x, Vec3* grad, uint64_t* center_tests = nullptr,
                           uint32_t* coverage = nullptr) const;
+  // f(x) and x's support weight W(x) (see the top of this file; 0 outside
+  // the union of the supports) in one pass over the centers near x: the
+  // value is bit-identical to Value(x). Non-finite x gives NaN and W = 0.
+  double ValueAndSupportWeight(const Vec3& x, double* support_weight,
+                               uint64_t* center_tests = nullptr) const;
   // f, grad f and the Hessian of f. For kernel C0 the Hessian is a
   // distribution at the centers and the value returned there uses phi'' = 2
   // and psi(0) = 0 (see kernel.h).
