@@ -69,6 +69,16 @@ class Mesher {
     ++work_->evaluations;
     return f_.Value(x, &work_->center_tests);
   }
+  // f at a grid point, or NaN where the point is unsupported: f exactly 0,
+  // or a support weight below the option's.
+  double SupportedValue(const Vec3& x) {
+    if (work_->center_tests > limits_.center_tests) return std::numeric_limits<double>::quiet_NaN();
+    ++work_->evaluations;
+    double weight;
+    const double v = f_.ValueAndSupportWeight(x, &weight, &work_->center_tests);
+    if (v == 0 || weight < options_.min_support_weight) return std::numeric_limits<double>::quiet_NaN();
+    return v;
+  }
 
   Status CheckTests() const {
     if (work_->center_tests <= limits_.center_tests) return Status::Ok();
@@ -140,13 +150,12 @@ class Mesher {
     return Status::Ok();
   }
 
-  // f at a grid point, cached; NaN for "no support" (f exactly 0: no center
-  // within sigma) and for a NaN f. The outer layer is forced outside (>= 0).
+  // f at a grid point, cached; NaN where it is unsupported (SupportedValue)
+  // and for a NaN f. The outer layer is forced outside (>= 0).
   double PointValue(int i, int j, int k) {
     auto [index, inserted] = point_index_.FindOrInsert(PointKey(i, j, k), uint32_t(values_.size()));
     if (!inserted) return values_[index];
-    double v = Value(PointPosition(i, j, k));
-    if (v == 0) v = std::numeric_limits<double>::quiet_NaN();
+    double v = SupportedValue(PointPosition(i, j, k));
     if (i == 0 || j == 0 || k == 0 || i == n_[0] || j == n_[1] || k == n_[2]) v = std::fabs(v);
     values_.push_back(v);
     return v;
@@ -317,6 +326,9 @@ Result<TriangleMesh> ExtractMesh(const Implicit& f, std::span<const Vec3> surfac
   if (options.max_cells > kMaxMeshCells || options.max_triangles > kMaxMeshTriangles ||
       options.max_center_tests > kMaxMeshCenterTests)
     return Status(ErrorCode::kInvalidArgument, "mesh: a work limit is above its cap");
+  if (!(options.min_support_weight >= 0) || !std::isfinite(options.min_support_weight))
+    return Status(ErrorCode::kInvalidArgument,
+                  "mesh: min_support_weight must be finite and >= 0");
   if (surface_points.empty()) surface_points = f.centers();
   if (surface_points.empty()) return TriangleMesh{};
   for (const Vec3& p : surface_points)

@@ -357,6 +357,7 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
                                            const ExactErrorOptions& o) {
   MeshOptions mo;
   mo.resolution = o.mesh_resolution;
+  mo.min_support_weight = o.min_support_weight;
   // Every use of the mesh ends with a projection onto f = 0, so its vertices
   // need not be root-found (which costs 4x the extraction).
   mo.refine_vertices = false;

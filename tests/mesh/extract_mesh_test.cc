@@ -141,6 +141,52 @@ TEST(ExtractMesh, InsideBeyondSigmaIsNotWrapped) {
   EXPECT_TRUE(m->triangles.empty());
 }
 
+TEST(ExtractMesh, SheetsWhereTheSupportFadesAreNotMeshed) {
+  // A negative bump at the origin and a weak positive one at x = 0.9 whose
+  // supports just overlap: f changes sign near x = 0.47, where only the two
+  // kernels' last tails reach (support weight about 2e-3). That zero is an
+  // artefact of the tails, not data: meshed at min_support_weight 0, not by
+  // default.
+  auto f = Implicit::Create(Kernel::kC2, 0.5, {{0, 0, 0}, {0.9, 0, 0}},
+                            std::vector<double>{-1, 0.01});
+  ASSERT_TRUE(f.ok());
+  // Seeds at the crossing, and at the corners of a box around both
+  // supports so that the grid's outer layer (forced outside) is far away.
+  std::vector<Vec3> seeds = {{0.47, 0, 0}, {-0.6, -0.6, -0.6}, {1.5, 0.6, 0.6}};
+  MeshOptions all;
+  all.min_support_weight = 0;
+  auto fringe = ExtractMesh(*f, seeds, all);
+  ASSERT_TRUE(fringe.ok());
+  ASSERT_FALSE(fringe->triangles.empty());
+  for (const Vec3& v : fringe->vertices) {
+    double w;
+    (void)f->ValueAndSupportWeight(v, &w);
+    // In the lens where both supports meet.
+    EXPECT_LT(w, 0.01);
+    EXPECT_GT(v.x, 0.4);
+    EXPECT_LT(v.x, 0.5);
+  }
+  auto by_default = ExtractMesh(*f, seeds, {});
+  ASSERT_TRUE(by_default.ok());
+  EXPECT_TRUE(by_default->triangles.empty());
+}
+
+TEST(ExtractMesh, WellSupportedSurfacesAreUntouchedByTheSupportWeight) {
+  // Every grid point near a fitted sphere or torus has a support weight far
+  // above 1, so the default mesh is the mesh of every supported point.
+  const testing_mesh::FittedShape torus = FitTorus();
+  for (const auto* shape : {&Sphere(), &torus}) {
+    MeshOptions all, by_default;
+    all.resolution = by_default.resolution = 48;
+    all.min_support_weight = 0;
+    auto a = ExtractMesh(shape->f, shape->points, all);
+    auto b = ExtractMesh(shape->f, shape->points, by_default);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(a->triangles, b->triangles);
+    EXPECT_EQ(a->vertices.size(), b->vertices.size());
+  }
+}
+
 TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   const auto& s = Sphere();
   MeshOptions o;
@@ -156,6 +202,11 @@ TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   o.max_cells = uint64_t{1} << 20;
   o.max_triangles = 100;
   EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kLimitExceeded);
+  o = MeshOptions{};
+  for (double w : {-1.0, std::nan(""), HUGE_VAL}) {
+    o.min_support_weight = w;
+    EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument) << w;
+  }
   std::vector<Vec3> bad = {{0, 0, std::nan("")}};
   EXPECT_EQ(ExtractMesh(s.f, bad, {}).status().code(), ErrorCode::kInvalidArgument);
 }

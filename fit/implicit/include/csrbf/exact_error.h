@@ -57,9 +57,10 @@
 // (larger) of the two RMS; the Hausdorff distance is the larger of the two
 // maxima. Units: the field's (model units for a decoded file); dB for PSNR.
 //
-// The mesh (Implicit overload) is ExtractMesh at `mesh_resolution` with
-// linearly interpolated vertices (no root finding: every use of it ends
-// with a projection onto f = 0), so `forward_mesh` measures that mesh.
+// The mesh (Implicit overload) is ExtractMesh at `mesh_resolution` and
+// `min_support_weight` with linearly interpolated vertices (no root finding:
+// every use of it ends with a projection onto f = 0), so `forward_mesh`
+// measures that mesh, and the reverse direction the surface a user meshes.
 //
 // Cost: the mesh, plus per forward point about 5 field evaluations on a
 // scan (bounded: kMaxLineEvaluations per projection, at most 16 accepted
@@ -110,6 +111,8 @@ struct ExactErrorOptions {
   // Grid cells along the longest side of the surface points' box for the
   // extracted mesh (MeshOptions::resolution; Implicit overload only).
   int mesh_resolution = 256;
+  // MeshOptions::min_support_weight of that mesh (Implicit overload only).
+  double min_support_weight = MeshOptions{}.min_support_weight;
   // Area-uniform samples of the decoded surface for the reverse direction.
   uint64_t reverse_samples = 100000;
   uint64_t seed = 1;

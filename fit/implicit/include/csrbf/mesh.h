@@ -8,14 +8,20 @@
 // (continuation), so its work and memory grow with the surface area in cells,
 // not with the grid volume.
 //
-// Sign convention: f < 0 is inside, f > 0 outside. A grid point where f is
-// exactly 0 (no center within sigma: f has no support there) or NaN is
-// "unsupported": it is never inside, and no triangle is made in a
-// tetrahedron that has an unsupported corner, since a sign change there is
-// the edge of the data's support (a hole in the scan, or the inside of the
-// model farther than sigma from every center), not the surface. So the mesh
-// is closed where the surface is closed and well supported (sigma spanning a
-// couple of cells or more), and open at holes of the data instead of wrapping
+// Sign convention: f < 0 is inside, f > 0 outside. A grid point is
+// "unsupported" where f is NaN, exactly 0 (no center within sigma: f has no
+// support there), or where its support weight W (implicit.h: the
+// kernel-weighted count of the centers near it) is below
+// MeshOptions::min_support_weight. An unsupported point is never inside, and
+// no triangle is made in a tetrahedron that has an unsupported corner, since
+// a sign change there is the edge of the data's support (a hole in the scan,
+// the inside of the model farther than about sigma from every center, the
+// far side of an open scan's boundary), not the surface: there f fades to 0
+// and its sign is decided by the tails of a few kernels, which on thick
+// closed models makes sheets parallel to the surface inside it, and on open
+// scans skirts beyond the data's boundary. So the mesh is closed where the
+// surface is closed and well supported (sigma spanning a couple of cells or
+// more), and open at holes and boundaries of the data instead of wrapping
 // around the support. Grid points on the grid's outer layer are forced
 // outside, so the mesh is closed even where the surface leaves the grid.
 //
@@ -78,6 +84,13 @@ struct MeshOptions {
   uint64_t max_cells = 0;
   uint64_t max_triangles = 0;
   uint64_t max_center_tests = 0;
+  // Grid points whose support weight W is below this are unsupported (see
+  // the top of this file). W is at least 2.7 on the surface of every model
+  // of ../shared/data encoded with the defaults, so the default 1 (one
+  // center's own weight) keeps the surface and removes the fringe sheets
+  // (BENCHMARKS.md, "Mesh extraction at the edge of the support"). 0 keeps
+  // every point with a center within sigma. Must be finite and >= 0.
+  double min_support_weight = 1.0;
   // Root-find f = 0 along each edge rather than interpolate linearly.
   bool refine_vertices = true;
   // Fill TriangleMesh::normals from grad f.
