@@ -57,11 +57,12 @@ Outputs (at least one):
                       f = 0 (marching tetrahedra over the cells near the
                       decoded points), with normals from grad f: closed
                       where the surface is closed and well supported, open
-                      (boundary edges) at holes of the scan and where no
-                      center reaches (a grid point with f exactly 0, outside
-                      the union of the supports, is neither inside nor
+                      (boundary edges) at holes of the scan and where the
+                      support fades (a grid point whose support weight is
+                      below --min-support-weight is neither inside nor
                       outside, and no triangle is made next to it, so the
-                      mesh stops there instead of wrapping the support);
+                      mesh stops there instead of wrapping the support or
+                      following the sign of a few kernels' tails);
                       the format follows the extension
                       (.obj or .ply);
                       coordinates as float (OBJ: 9 digits), or double (OBJ:
@@ -69,6 +70,12 @@ Outputs (at least one):
                       grid cell
   --resolution R      mesh grid cells along the longest side of the model
                       (default 128, 8..2048; memory and time grow as R^2)
+  --min-support-weight W
+                      for --mesh and --render: the least support weight
+                      (the sum over the centers of phi(|x - c| / sigma) /
+                      phi(0): about 1 per center close by) at which a grid
+                      point is meshed (default 1; 0 meshes every point
+                      that any center reaches)
   --render OUT.png    a shaded 800x800 PNG picture of the surface (of the
                       --mesh mesh, else of one extracted at --resolution);
                       a name with another extension (.jpg) is refused
@@ -134,6 +141,7 @@ int Run(int argc, char** argv) {
   Args args(argc, argv, "csrbf-dec", {{"-o", "--output"}});
   std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
   int resolution = 128;
+  double min_support_weight = MeshOptions{}.min_support_weight;
   uint64_t work_limit = 1;
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
   while (!args.Done()) {
@@ -150,6 +158,8 @@ int Run(int argc, char** argv) {
       mesh_out = args.Value();
     } else if (a == "--resolution") {
       resolution = int(args.Integer(kMinMeshResolution, kMaxMeshResolution));
+    } else if (a == "--min-support-weight") {
+      min_support_weight = args.Number(0, 1e6);
     } else if (a == "--work-limit") {
       work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
     } else if (a == "--render") {
@@ -278,7 +288,8 @@ int Run(int argc, char** argv) {
   if (!mesh_out.empty() || !render_out.empty()) {
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-dec", fx.status());
-    const MeshOptions mo = ScaledMeshOptions(resolution, work_limit);
+    MeshOptions mo = ScaledMeshOptions(resolution, work_limit);
+    mo.min_support_weight = min_support_weight;
     MeshWork work;
     auto mesh = ExtractMesh(*fx, f.positions, mo, &work);
     if (!mesh.ok())

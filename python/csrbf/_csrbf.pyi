@@ -151,6 +151,7 @@ class Decoded:
         max_triangles: Optional[int] = None,
         max_center_tests: Optional[int] = None,
         normals: Literal[False] = False,
+        min_support_weight: float = 1.0,
     ) -> Tuple[_Float64Array, npt.NDArray[np.uint32]]: ...
     @overload
     def mesh(
@@ -162,6 +163,7 @@ class Decoded:
         max_triangles: Optional[int] = None,
         max_center_tests: Optional[int] = None,
         normals: Literal[True],
+        min_support_weight: float = 1.0,
     ) -> Tuple[_Float64Array, npt.NDArray[np.uint32], _Float64Array]: ...
     def render(self, width: int = 800, height: int = 800, *, resolution: int = 128) -> npt.NDArray[np.uint8]:
         """The shaded picture of csrbf-dec --render, (height, width, 3) uint8."""

@@ -120,10 +120,12 @@ py::object Evaluate(const Decoded& d, py::handle queries, int threads, EvaluateO
 
 MeshOptions MakeMeshOptions(int resolution, bool refine, std::optional<uint64_t> max_cells,
                             std::optional<uint64_t> max_triangles,
-                            std::optional<uint64_t> max_center_tests, bool normals) {
+                            std::optional<uint64_t> max_center_tests, bool normals,
+                            double min_support_weight = MeshOptions{}.min_support_weight) {
   MeshOptions mo;
   mo.resolution = resolution;
   mo.refine_vertices = refine;
+  mo.min_support_weight = min_support_weight;
   // None (or 0): the library's default for the resolution (MeshLimitsFor).
   if (max_cells) mo.max_cells = *max_cells;
   if (max_triangles) mo.max_triangles = *max_triangles;
@@ -143,9 +145,10 @@ TriangleMesh ExtractMeshNoGil(const Decoded& d, const MeshOptions& mo) {
 
 py::tuple Mesh(const Decoded& d, int resolution, bool refine, std::optional<uint64_t> max_cells,
                std::optional<uint64_t> max_triangles, std::optional<uint64_t> max_center_tests,
-               bool normals) {
-  TriangleMesh mesh = ExtractMeshNoGil(
-      d, MakeMeshOptions(resolution, refine, max_cells, max_triangles, max_center_tests, normals));
+               bool normals, double min_support_weight) {
+  TriangleMesh mesh = ExtractMeshNoGil(d, MakeMeshOptions(resolution, refine, max_cells,
+                                                          max_triangles, max_center_tests,
+                                                          normals, min_support_weight));
   py::array vertices = MoveToArray(std::move(mesh.vertices));
   py::array faces = MoveToArray(std::move(mesh.triangles));
   if (!normals) return py::make_tuple(vertices, faces);
@@ -249,9 +252,13 @@ void RegisterDecode(py::module_& m) {
            py::arg("refine") = MeshOptions{}.refine_vertices, py::arg("max_cells") = py::none(),
            py::arg("max_triangles") = py::none(), py::arg("max_center_tests") = py::none(),
            py::arg("normals") = false,
+           py::arg("min_support_weight") = MeshOptions{}.min_support_weight,
            "A triangle mesh of the zero set (csrbf-dec --mesh): (vertices (V, 3) float64,\n"
            "faces (F, 3) uint32), counter-clockwise seen from outside, closed where the\n"
-           "surface is closed and well supported. resolution: grid cells along the longest\n"
+           "surface is closed and well supported, open where the support weight (about 1\n"
+           "per center close by) is below min_support_weight (csrbf-dec\n"
+           "--min-support-weight; 0 meshes wherever a center reaches; InvalidArgumentError\n"
+           "if negative or not finite). resolution: grid cells along the longest\n"
            "side (8..2048); refine: root-find each vertex rather than interpolate;\n"
            "max_cells / max_triangles / max_center_tests: work limits (LimitExceededError\n"
            "past them; None: the defaults for the resolution, as csrbf-dec --mesh);\n"

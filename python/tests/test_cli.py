@@ -145,6 +145,13 @@ def test_mesh_equals_csrbf_dec_mesh(tools, torus_file, tmp_path):
     assert np.array_equal(cpp.points, vertices.astype(np.float32))  # the PLY stores float
     assert np.array_equal(cpp.faces, faces)
     np.testing.assert_allclose(cpp.normals, normals, atol=1e-6)
+    # The support-weight floor is the same option in both.
+    run_tool(tools["dec"], [str(torus_file), "--mesh", str(tmp_path / "m0.ply"), "--resolution", "40",
+                            "--min-support-weight", "0", "-f"])
+    cpp0 = csrbf.read_ply(tmp_path / "m0.ply", faces=True)
+    vertices0, faces0 = d.mesh(40, min_support_weight=0)
+    assert np.array_equal(cpp0.points, vertices0.astype(np.float32))
+    assert np.array_equal(cpp0.faces, faces0)
 
 
 def read_png_rgb(data: bytes) -> np.ndarray:

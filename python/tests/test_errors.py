@@ -160,6 +160,8 @@ def test_evaluate_mesh_render_reject_bad_input(sphere_decoded):
         d.evaluate(np.zeros((1, 3)), threads=0)
     with pytest.raises(csrbf.InvalidArgumentError, match="resolution"):
         d.mesh(4)
+    with pytest.raises(csrbf.InvalidArgumentError, match="min_support_weight"):
+        d.mesh(16, min_support_weight=-1)
     with pytest.raises(csrbf.LimitExceededError):
         d.mesh(64, max_cells=10)
     with pytest.raises(csrbf.LimitExceededError):

@@ -99,6 +99,13 @@ TEST_F(CliOptions, LeastSquaresFitIsReportedAndNeedsStoredCoefficients) {
   EXPECT_FALSE(fs::exists(P("q.csrbf")));
 }
 
+TEST_F(CliOptions, MinSupportWeightMustBeANonNegativeNumber) {
+  for (const char* v : {"-1", "abc", "nan", "1e7"}) {
+    const std::string cmd = Dec() + " x.csrbf --mesh " + P("m.obj") + " --min-support-weight " + v;
+    ExpectUsage(Sh(cmd), cmd, {"--min-support-weight", v});
+  }
+}
+
 TEST_F(CliOptions, RenderRefusesNamesOfOtherImageFormats) {
   for (const char* name : {"r.jpg", "r.JPEG", "r.png.gif", "dir.png/r.webp"}) {
     const std::string cmd = Dec() + " x.csrbf --render " + P(name);
