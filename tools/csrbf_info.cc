@@ -55,6 +55,11 @@ Options:
                        distance (a few seconds: about 4 s of CPU and 250 MB
                        for the bunny; the caps above bound it for larger
                        inputs)
+  --min-support-weight W
+                       the support-weight floor of the mesh that the exact
+                       distances measure (default 1, as csrbf-dec --mesh;
+                       0 meshes every point a center reaches, sheets where
+                       the support fades included)
   --work-limit F       multiply the work limits of --psnr by F (1..1048576,
                        default 1): the file chooses sigma, and each
                        evaluation of f tests the centers near it, a few
@@ -105,6 +110,7 @@ int Run(int argc, char** argv) {
   std::string input, original;
   bool json = false;
   uint64_t work_limit = 1;
+  double min_support_weight = MeshOptions{}.min_support_weight;
   while (!args.Done()) {
     std::string a = args.Next();
     if (PrintedHelpOrVersion(a, "csrbf-info", kHelp)) {
@@ -115,6 +121,8 @@ int Run(int argc, char** argv) {
       original = args.Value();
     } else if (a == "--work-limit") {
       work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
+    } else if (a == "--min-support-weight") {
+      min_support_weight = args.Number(0, 1e6);
     } else {
       args.Operand(a, &input, "more than one input file");
     }
@@ -162,9 +170,10 @@ int Run(int argc, char** argv) {
                                cloud->normals);
     have_quality = true;
     const auto t0 = std::chrono::steady_clock::now();
+    ExactErrorOptions eo = ScaledExactErrorOptions(cloud->positions.size(), work_limit);
+    eo.min_support_weight = min_support_weight;
     exact = MeasureExactError(*fx, f.positions,
-                              {cloud->positions, cloud->normals, cloud->triangles},
-                              ScaledExactErrorOptions(cloud->positions.size(), work_limit));
+                              {cloud->positions, cloud->normals, cloud->triangles}, eo);
     // Past its work limit the measurement stops the tool like the others;
     // any other failure leaves the remaining figures to be printed.
     if (!exact.ok() && exact.status().code() == ErrorCode::kLimitExceeded)

@@ -392,6 +392,7 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
                       std::to_string(f.size()) +
                       " centers (raise ExactErrorOptions::max_center_tests)");
   r.mesh_resolution = o.mesh_resolution;
+  r.mesh_min_support_weight = o.min_support_weight;
   r.center_tests = used.load();
   r.max_center_tests = limit;
   return r;

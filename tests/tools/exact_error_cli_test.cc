@@ -22,7 +22,7 @@ const char* const kKeys[] = {
     "exact_unreachable_points", "exact_reverse_psnr_db", "exact_reverse_rms_psnr_db",
     "exact_reverse_rms", "exact_reverse_mean", "exact_reverse_p99", "exact_reverse_max",
     "exact_reverse_samples", "exact_symmetric_psnr_db", "exact_symmetric_rms", "hausdorff",
-    "exact_mesh_resolution"};
+    "exact_mesh_resolution", "exact_mesh_min_support_weight"};
 
 TEST_F(Cli, ExactErrorInBothToolsAgrees) {
   CmdResult e = Sh(Enc() + " builtin:torus -o " + P("t.csrbf") + " --points 1500 --json");
@@ -36,6 +36,7 @@ TEST_F(Cli, ExactErrorInBothToolsAgrees) {
     EXPECT_EQ(a, b);  // one file, one input, one metric
   }
   EXPECT_EQ(JsonNumber(e.out, "exact_mesh_resolution"), 256);
+  EXPECT_EQ(JsonNumber(e.out, "exact_mesh_min_support_weight"), 1);
   EXPECT_EQ(JsonNumber(e.out, "exact_unreachable_points"), 0);
   EXPECT_EQ(JsonNumber(e.out, "exact_reverse_samples"), 100000);
   // The mean-based figure is the paper's definition, so it sits beside the
@@ -47,7 +48,8 @@ TEST_F(Cli, ExactErrorInBothToolsAgrees) {
   CmdResult text = Sh(Info() + " " + P("t.csrbf") + " --psnr builtin:torus");
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("PSNR (paper, Taubin distance)"), std::string::npos);
-  EXPECT_NE(text.out.find("exact distances (mesh of the zero set at resolution 256"),
+  EXPECT_NE(text.out.find("exact distances (mesh of the zero set at resolution 256, support "
+                          "weight >= 1"),
             std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("symmetric PSNR"), std::string::npos);
@@ -61,6 +63,29 @@ TEST_F(Cli, PlainEncodeSkipsTheExactError) {
   CmdResult v = Sh(Enc() + " builtin:sphere -f -o " + P("s.csrbf") + " --points 300 -v");
   ASSERT_EQ(v.exit_code, 0) << v.err;
   EXPECT_NE(v.out.find("exact forward PSNR"), std::string::npos) << v.out;
+}
+
+TEST_F(Cli, InfoMeasuresTheMeshOfTheSupportWeightFloorItIsGiven) {
+  // The cow at a quarter of its points grows sheets where the support fades
+  // (BENCHMARKS.md, "Mesh extraction at the edge of the support"): without
+  // the floor the reverse error counts them, with it (the default) not; the
+  // forward figure is measured on f and does not move.
+  const std::string cow = std::string(CSRBF_SHARED_DATA_DIR) + "/cow.ply";
+  CmdResult e = Sh(Enc() + " " + cow + " -o " + P("c.csrbf") + " --ratio 0.25");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  CmdResult floor = Sh(Info() + " " + P("c.csrbf") + " --json --psnr " + cow);
+  CmdResult none =
+      Sh(Info() + " " + P("c.csrbf") + " --json --psnr " + cow + " --min-support-weight 0");
+  ASSERT_EQ(floor.exit_code, 0) << floor.err;
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  EXPECT_EQ(JsonNumber(floor.out, "exact_mesh_min_support_weight"), 1);
+  EXPECT_EQ(JsonNumber(none.out, "exact_mesh_min_support_weight"), 0);
+  EXPECT_GT(JsonNumber(floor.out, "exact_reverse_rms_psnr_db"),
+            JsonNumber(none.out, "exact_reverse_rms_psnr_db") + 3);
+  EXPECT_NEAR(JsonNumber(floor.out, "exact_forward_rms_psnr_db"),
+              JsonNumber(none.out, "exact_forward_rms_psnr_db"), 0.05);
+  CmdResult bad = Sh(Info() + " " + P("c.csrbf") + " --psnr " + cow + " --min-support-weight -2");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
 }
 
 }  // namespace

@@ -41,13 +41,17 @@ void WriteExactErrorJson(JsonWriter& j, const ExactErrorReport& r) {
   j.Field("exact_peak", r.peak);
   j.Field("exact_mesh_resolution", r.mesh_resolution);
   j.Field("exact_mesh_triangles", r.mesh_triangles);
+  j.Field("exact_mesh_min_support_weight", r.mesh_min_support_weight);
   j.Field("exact_center_tests", r.center_tests);
   j.Field("exact_center_test_limit", r.max_center_tests);
 }
 
 void PrintExactError(FILE* out, const ExactErrorReport& r, const char* indent) {
-  std::fprintf(out, "%sexact distances (mesh of the zero set at resolution %d, %llu triangles):\n",
-               indent, r.mesh_resolution, (unsigned long long)r.mesh_triangles);
+  std::fprintf(out,
+               "%sexact distances (mesh of the zero set at resolution %d, support weight >= %g, "
+               "%llu triangles):\n",
+               indent, r.mesh_resolution, r.mesh_min_support_weight,
+               (unsigned long long)r.mesh_triangles);
   Line(out, indent, "forward", r.forward);
   std::fprintf(out, "%s            %llu of %llu input points to the surface; %llu unreachable",
                indent, (unsigned long long)r.forward_points, (unsigned long long)r.input_points,

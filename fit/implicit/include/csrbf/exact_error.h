@@ -151,6 +151,7 @@ struct DistanceStats {
 struct ExactErrorReport {
   double peak = 0;
   int mesh_resolution = 0;         // of the extracted mesh; 0 when the caller gave it
+  double mesh_min_support_weight = 0;  // its support-weight floor; 0 when the caller gave it
   uint64_t mesh_triangles = 0;
   double mesh_mean_edge = 0;       // mean edge length of the decoded mesh
 

@@ -85,11 +85,13 @@ struct MeshOptions {
   uint64_t max_triangles = 0;
   uint64_t max_center_tests = 0;
   // Grid points whose support weight W is below this are unsupported (see
-  // the top of this file). W is at least 2.7 on the surface of every model
-  // of ../shared/data encoded with the defaults, so the default 1 (one
-  // center's own weight) keeps the surface and removes the fringe sheets
-  // (BENCHMARKS.md, "Mesh extraction at the edge of the support"). 0 keeps
-  // every point with a center within sigma. Must be finite and >= 0.
+  // the top of this file). At the input points of every shared model and
+  // generated shape encoded with the defaults W is at least 2.2, so the
+  // default 1 (one center's own weight) keeps the surface and removes the
+  // fringe sheets (BENCHMARKS.md, "Mesh extraction at the edge of the
+  // support"); a file sparser than the encoder writes can lose surface to
+  // it. 0 keeps every point with a center within sigma. Must be finite and
+  // >= 0.
   double min_support_weight = 1.0;
   // Root-find f = 0 along each edge rather than interpolate linearly.
   bool refine_vertices = true;
