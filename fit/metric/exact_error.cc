@@ -357,6 +357,7 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
                                            const ExactErrorOptions& o) {
   MeshOptions mo;
   mo.resolution = o.mesh_resolution;
+  mo.min_support_weight = o.min_support_weight;
   // Every use of the mesh ends with a projection onto f = 0, so its vertices
   // need not be root-found (which costs 4x the extraction).
   mo.refine_vertices = false;
@@ -391,6 +392,7 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
                       std::to_string(f.size()) +
                       " centers (raise ExactErrorOptions::max_center_tests)");
   r.mesh_resolution = o.mesh_resolution;
+  r.mesh_min_support_weight = o.min_support_weight;
   r.center_tests = used.load();
   r.max_center_tests = limit;
   return r;
