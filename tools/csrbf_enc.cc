@@ -50,9 +50,10 @@ Subsampling and reconstruction:
                       target so the paper's minimal density lands just below
                       it; 1.58 / 1.0 / 0.71 for 2k / 5k / 10k bunny points)
   --epsilon E         curvature weight epsilon of eq. 9 as a multiple of the
-                      median curvature (default 100: a weak curvature term,
-                      2 to 3 dB better than the paper's epsilon = 1 per metre
-                      on the bunny below 5k points)
+                      median curvature, taken as at least 2 / the bounding-box
+                      diagonal (default 100: a weak curvature term, 2 to 3 dB
+                      better than the paper's epsilon = 1 per metre on the
+                      bunny below 5k points)
   --density-exponent E  kept density follows the input's sampling density
                       to the power E (0 = the paper's cost of eq. 9: kept
                       points spread evenly; 0.5 = denser where an adaptive

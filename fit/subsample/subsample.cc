@@ -24,6 +24,7 @@
 #include <utility>
 
 #include "csrbf/header.h"
+#include "csrbf/psnr.h"
 #include "csrbf/support_size.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/tenth_neighbour.h"
@@ -139,6 +140,9 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
     return bad("epsilon_relative (or epsilon_absolute) must be finite and > 0");
   }
   if (!(o.target_ratio >= 0 && o.target_ratio <= 1)) return bad("target_ratio must be in [0, 1]");
+  if (!(o.flat_curvature >= 0) || !std::isfinite(o.flat_curvature)) {
+    return bad("flat_curvature must be finite and >= 0");
+  }
   if (!(o.density_exponent >= 0 && o.density_exponent <= 4)) {
     return bad("density_exponent must be in [0, 4]");
   }
@@ -550,7 +554,11 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
   } else {
     // Relative to the model's own curvature scale, so that epsilon means the
     // same on every model and in every unit (issue "fit").
-    const double median = Median({max_abs_curvature.begin(), max_abs_curvature.end()});
+    // SubsampleOptions::flat_curvature: at least the curvature of a surface
+    // flat at the model's scale.
+    double median = Median({max_abs_curvature.begin(), max_abs_curvature.end()});
+    const double diagonal = BoundingBoxDiagonal(points);
+    if (diagonal > 0) median = std::max(median, options.flat_curvature / diagonal);
     epsilon = options.epsilon_relative * median;
     // A flat input (median 0): any positive constant gives the same order.
     if (!(epsilon > 0)) epsilon = 1.0;

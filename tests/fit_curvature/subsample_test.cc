@@ -391,6 +391,35 @@ TEST(SubsampleTest, MeetTargetWidensAlphaUntilTheCountIsMet) {
   EXPECT_EQ(d->removal_order, met->removal_order);
 }
 
+// SubsampleOptions::flat_curvature: on a planar input whose curvatures are
+// an estimator's rounding noise, epsilon comes from the curvature of the
+// sphere around the bounding box, not from the noise.
+TEST(SubsampleTest, EpsilonOfAPlanarInputIsFlatAtTheModelsScale) {
+  std::vector<Vec3> plane;
+  std::vector<double> k;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j) {
+      plane.push_back({i * 0.01, j * 0.01, 0});
+      k.push_back(i == 50 ? 50.0 : 1e-12 * ((i + j) % 7));  // one curved line
+    }
+  const double diagonal = std::sqrt(2.0) * 0.99;
+  SubsampleOptions o;
+  o.target_points = 1000;
+  auto floored = Subsample(plane, k, o);
+  ASSERT_TRUE(floored.ok()) << floored.status().ToString();
+  EXPECT_DOUBLE_EQ(floored->epsilon, o.epsilon_relative * 2 / diagonal);
+  o.flat_curvature = 0;  // the median alone
+  auto median = Subsample(plane, k, o);
+  ASSERT_TRUE(median.ok()) << median.status().ToString();
+  EXPECT_DOUBLE_EQ(median->epsilon, o.epsilon_relative * 3e-12);
+  // Above the floor the median is used as before.
+  for (double& v : k) v += 10;
+  o.flat_curvature = 2;
+  auto curved = Subsample(plane, k, o);
+  ASSERT_TRUE(curved.ok()) << curved.status().ToString();
+  EXPECT_DOUBLE_EQ(curved->epsilon, o.epsilon_relative * (10 + 3e-12));
+}
+
 TEST(SubsampleTest, RejectsBadOptions) {
   const auto s = testing::Sphere(1, 100, 17);
   const auto k = MaxAbs(s);
@@ -410,6 +439,8 @@ TEST(SubsampleTest, RejectsBadOptions) {
   std::vector<double> neg = k;
   neg[3] = -1;
   EXPECT_EQ(Subsample(s.points, neg, o).status().code(), ErrorCode::kInvalidArgument);
+  o.flat_curvature = -1;
+  EXPECT_EQ(Subsample(s.points, k, o).status().code(), ErrorCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -88,6 +88,24 @@ struct SubsampleOptions {
   // 3 dB) and is flat from about 100 on; 100 keeps a mild curvature preference
   // (K varies by 6% at the 99th percentile) within 0.25 dB of pure density.
   double epsilon_relative = 100.0;
+  // The median curvature epsilon_relative multiplies is taken as at least
+  // flat_curvature / D, D the bounding-box diagonal of the points (2 / D:
+  // the curvature of the sphere around the bounding box, flat at the
+  // model's scale). Why: where most of the surface is planar (a CAD part's
+  // faces) the median is the curvature estimator's rounding noise (MPU:
+  // 2.6e-10 on builtin:cad, diagonal 1), so epsilon fell to nearly 0 and the
+  // cost became lexicographic in curvature: every flat point went before
+  // any point near an edge, and the faces beside the edges, where the
+  // dense edge lines crowd every support, were emptied (builtin:cad at 2k
+  // points: 35% of the input points within 0.005 D of an edge kept, 4%
+  // elsewhere, 0.4% from 0.01 to 0.02 D, where 31% of the squared error
+  // was). The encoder's file was then behind a uniform random subset
+  // (BENCHMARKS.md, Corpus). In the corpus only cad and alligator (whose
+  // MPU curvatures are all below 1e-21) have a median under 2 / D (open
+  // 2.4, adaptive 4.7, the other models 11 to 52): every other run is
+  // unchanged.
+  // 0 = the median alone.
+  double flat_curvature = 2.0;
   // Explicit epsilon in 1/length of the input; 0 = use epsilon_relative. The
   // paper's "epsilon = 1" on a model in metres is epsilon_absolute = 1.
   double epsilon_absolute = 0;
