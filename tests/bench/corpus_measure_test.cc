@@ -17,9 +17,9 @@
 namespace csrbf::bench {
 namespace {
 
-// A generated shape of 2,000 vertices as the corpus loads a model.
-void GeneratedModel(const std::string& name, CorpusModel* model) {
-  auto shape = tools::GenerateShape(name, 2000);
+// A generated shape of about `vertices` vertices as the corpus loads a model.
+void GeneratedModel(const std::string& name, CorpusModel* model, size_t vertices = 2000) {
+  auto shape = tools::GenerateShape(name, vertices);
   ASSERT_TRUE(shape.ok()) << shape.status().ToString();
   model->entry = {name, "builtin:" + name, ""};
   model->positions = shape->positions;
@@ -62,6 +62,29 @@ TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
     EXPECT_NEAR(e.symmetric_psnr_db, std::min(e.forward.rms_psnr_db, e.reverse.rms_psnr_db), 1e-9);
     EXPECT_GE(e.hausdorff, std::max(e.forward.max, e.reverse.max) - 1e-12);
   }
+}
+
+// Issue 15 item 4 where it failed: the CAD shape's faces are planar, so at
+// 20,000 vertices the median curvature is the MPU's rounding noise (0.18
+// against 6 to 7 at 2,000 to 10,000 vertices, diagonal 1), and epsilon
+// relative to it (before SubsampleOptions::flat_curvature) emptied the faces
+// beside the edges: the encoder's file at 1,000 points scored 54.98 dB on
+// the paper's figure against the random subset's 55.48. With the floor:
+// 56.85 dB, and 52.8 against 50.2 dB exact forward.
+TEST(CorpusMeasure, OursIsNotBehindARandomSubsetOnTheCadShape) {
+  CorpusModel model;
+  ASSERT_NO_FATAL_FAILURE(GeneratedModel("cad", &model, 20000));
+  CorpusConfig config;
+  config.quick = true;  // coarse mesh; the forward distances are projections onto f = 0
+  config.threads = 2;
+  ModelRun run(model, config, ::testing::TempDir());
+  const CorpusSize size{1000, "5%"};
+  const MeasuredSurface& ours = run.Ours(size);
+  const MeasuredSurface& random = run.Random(size);
+  ASSERT_TRUE(ours.ok) << ours.error;
+  ASSERT_TRUE(random.ok) << random.error;
+  EXPECT_GE(ours.quality.paper_psnr_db, random.quality.paper_psnr_db);
+  EXPECT_GE(ours.quality.exact.forward.rms_psnr_db, random.quality.exact.forward.rms_psnr_db);
 }
 
 // Far from the origin the baselines get the model centered: VTK's float32
