@@ -301,7 +301,8 @@ The options are csrbf-enc's, with its defaults when left at None:
   target_size the best PSNR whose file fits in this many bytes (--target-size)
               With none of the five, min(n, 50,000) points are kept.
   alpha       subsampling support factor (default: chosen from the target)
-  epsilon     curvature weight as a multiple of the median curvature (100)
+  epsilon     curvature weight as a multiple of the median curvature, taken as at
+              least 2 / the bounding-box diagonal (100)
   density_exponent  kept density follows the input's sampling density to
               this power: 0 = the paper's cost, 0.5 = denser where the input
               is (default: both encoded, the higher PSNR kept; --density-exponent)
