@@ -324,23 +324,31 @@ Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const V
     if (opt.density_exponent < 0) {
       // EncodeOptions::density_exponent, automatic: each candidate cost
       // selected and encoded, the file with the higher PSNR (eq. 5, at the
-      // input points) kept; ties to the paper's cost.
+      // input points) kept; ties to the paper's cost. The candidates are
+      // compared on the interpolating fit (one cheap solve each); a
+      // least-squares fit is then made for the winner alone, so its cost is
+      // paid once (BENCHMARKS.md "Least-squares coefficients": the winner
+      // is the same either way on every shared model).
       const auto t_candidates = Clock::now();
+      const bool refit = opt.fit != FitMethod::kInterpolate;
       std::optional<Bytes> best;
       EncodeReport best_rep;
+      std::vector<uint32_t> best_kept;
       constexpr size_t kCandidates = std::size(kCandidateDensityExponents);
       for (size_t c = 0; c < kCandidates; ++c) {
         const double e = kCandidateDensityExponents[c];
         EncodeOptions o = opt;
         o.density_exponent = e;
         o.measure_quality = true;
+        o.fit = FitMethod::kInterpolate;
         if (opt.progress) {
           // The stages keep their order and each starts once: the earlier
           // candidates' whole encodes and the last one's subsampling are
           // reported as "subsampling", candidate c in the c-th share of its
-          // part of the bar; the last candidate's later stages as they come.
-          o.progress = [&opt, c](const char* stage, double f) {
-            const bool last = c + 1 == kCandidates;
+          // part of the bar; the last candidate's later stages as they come
+          // (with a refit, the refit's stages instead).
+          o.progress = [&opt, c, refit](const char* stage, double f) {
+            const bool last = c + 1 == kCandidates && !refit;
             if (last && f >= kProgressGeometry) {
               opt.progress(stage, f);
               return;
@@ -363,7 +371,15 @@ Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const V
         if (!best || r.psnr_db > best_rep.psnr_db) {
           best = std::move(file);
           best_rep = r;
+          best_kept = std::move(k);
         }
+      }
+      if (refit) {
+        EncodeOptions o = opt;
+        o.density_exponent = best_rep.density_exponent;
+        o.measure_quality = true;
+        CSRBF_ASSIGN_OR_RETURN(*best, EncodeKept(in.positions, in.normals, best_kept, o,
+                                                 &best_rep, &*s, in.psnr_peak));
       }
       rep = best_rep;
       rep.t_candidates = Since(t_candidates);
