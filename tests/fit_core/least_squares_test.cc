@@ -4,6 +4,7 @@
 // alone (the distance to a torus is known in closed form).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -29,10 +30,12 @@ struct Problem {
   FitOptions fit;
 };
 
-Problem MakeProblem() {
+// data_u x data_v data points (the default 6,000; above 8,192 data rows the
+// products run on two threads when asked).
+Problem MakeProblem(int data_u = 120, int data_v = 50) {
   Problem p;
   p.centers_on = testing::Torus(24, 10, kMajor, kMinor, 7);
-  p.data = testing::Torus(120, 50, kMajor, kMinor, 8);
+  p.data = testing::Torus(data_u, data_v, kMajor, kMinor, 8);
   p.fit.kernel = Kernel::kC2;
   p.fit.sigma = 2.0 * MeanKthNeighborDistance(p.centers_on.positions, 10);
   p.fit.solver = SolverKind::kLdlt;
@@ -77,7 +80,7 @@ TEST(LeastSquaresFit, ZeroSetFollowsTheDenseDataBetterThanInterpolation) {
   auto ls = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit,
                                    LeastSquaresOptions(), interpolated, &rep);
   ASSERT_TRUE(ls.ok()) << ls.status().ToString();
-  EXPECT_EQ(rep.solver, "least-squares-cg");
+  EXPECT_EQ(rep.solver, "least-squares-cg-ichol");
   EXPECT_GT(rep.iterations, 0);
   EXPECT_LE(rep.iterations, LeastSquaresOptions().max_iterations);
   const Errors before = Measure(p, interpolated), after = Measure(p, *ls);
@@ -85,6 +88,45 @@ TEST(LeastSquaresFit, ZeroSetFollowsTheDenseDataBetterThanInterpolation) {
   EXPECT_LT(after.squared_value, 0.5 * before.squared_value);
   EXPECT_LT(after.zero_set, 0.8 * before.zero_set)
       << "interpolation " << before.zero_set << ", least squares " << after.zero_set;
+}
+
+// The least-squares objective |A lambda - b|^2: f^2 at the data points plus
+// the center rows' squared misfit (weight 1).
+double Objective(const Problem& p, const std::vector<double>& lambda) {
+  auto f = Implicit::Create(p.fit.kernel, p.fit.sigma, p.centers, lambda).value();
+  double sum = 0;
+  for (const Vec3& x : p.data.positions) sum += f.Value(x) * f.Value(x);
+  for (size_t j = 0; j < p.centers.size(); ++j) {
+    const double d = f.Value(p.centers[j]) - p.targets[j];
+    sum += d * d;
+  }
+  return sum;
+}
+
+TEST(LeastSquaresFit, TenPreconditionedStepsReachTheConvergedObjective) {
+  // The preconditioner (IC(0) of Phi, applied twice) is what makes a few
+  // steps enough (least_squares.cc): 10 steps from the interpolating fit
+  // close all but 2% of the gap to a fully converged solve.
+  const Problem p = MakeProblem();
+  const std::vector<double> start = SolveCsrbf(p.centers, p.targets, p.fit, nullptr).value();
+  LeastSquaresOptions few, converged;
+  few.max_iterations = 10;
+  converged.max_iterations = 2000;
+  converged.tolerance = 1e-12;
+  FitReport rep;
+  const double e_start = Objective(p, start);
+  const double e_few = Objective(
+      p, SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, few, start, &rep)
+             .value());
+  EXPECT_EQ(rep.iterations, 10);
+  const double e_converged =
+      Objective(p, SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit,
+                                          converged, start, &rep)
+                       .value());
+  EXPECT_GT(rep.iterations, 10);
+  ASSERT_LT(e_converged, 0.5 * e_start);
+  EXPECT_LE(e_few - e_converged, 0.02 * (e_start - e_converged))
+      << "start " << e_start << ", 10 steps " << e_few << ", converged " << e_converged;
 }
 
 TEST(LeastSquaresFit, AHeavyCenterWeightKeepsTheInterpolation) {
@@ -117,6 +159,22 @@ TEST(LeastSquaresFit, SameInputsGiveTheSameCoefficients) {
   auto b = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, {}, start, nullptr);
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(*a, *b);
+}
+
+TEST(LeastSquaresFit, TheThreadCountDoesNotChangeTheCoefficients) {
+  Problem p = MakeProblem(200, 60);  // 12,000 data rows: two threads take part
+  const std::vector<double> start = SolveCsrbf(p.centers, p.targets, p.fit, nullptr).value();
+  FitReport one_rep, two_rep;
+  p.fit.threads = 1;
+  auto one = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, {}, start,
+                                    &one_rep);
+  p.fit.threads = 2;
+  auto two = SolveCsrbfLeastSquares(p.centers, p.targets, p.data.positions, p.fit, {}, start,
+                                    &two_rep);
+  ASSERT_TRUE(one.ok() && two.ok());
+  EXPECT_EQ(one_rep.threads, 1);
+  EXPECT_EQ(two_rep.threads, 2);
+  EXPECT_EQ(*one, *two);  // bit for bit
 }
 
 TEST(LeastSquaresFit, RejectsBadArguments) {

@@ -103,12 +103,17 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 // lambda either way (spec §10, modes 0-3); what it loses is that f is no
 // longer exactly 0 at the surface centers.
 //
-// Solved by CG on the normal equations (Eigen LeastSquaresConjugateGradient,
-// A^T A never formed: memory is A, one kernel support per data point and
-// per center, built from (row, column, value) triplets of 16 bytes each
-// plus the matrix's 12), from `initial` (SolveCsrbf's solution, or empty for zero), for
-// at most max_iterations steps; stopping there short of the tolerance is the
-// normal case, not an error. Deterministic (single-threaded).
+// Solved by CG on the normal equations (A^T A never formed) with the
+// preconditioner (M M)^-1, M the incomplete Cholesky factor of Phi: in the
+// values of f at the centers the system is well conditioned, so a few steps
+// reach nearly the least-squares optimum (BENCHMARKS.md "Least-squares
+// coefficients": 10 steps from the interpolating fit). From `initial`
+// (SolveCsrbf's solution, or empty for zero), for at most max_iterations
+// steps; stopping there short of the tolerance is the normal case, not an
+// error. Memory: the data rows by rows and by columns, 24 bytes per
+// (data point, center within sigma) pair (28 while they are built), plus
+// Phi and its factor. The products run on FitOptions::threads threads
+// (0 = hardware concurrency); lambda is bit-identical for any thread count.
 // kInvalidArgument: sizes differ, a non-finite value, sigma, center_weight,
 //   tolerance or max_iterations out of range, an unknown kernel.
 // kNumericalFailure: the iteration diverged, or ended with a larger
