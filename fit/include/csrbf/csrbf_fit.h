@@ -120,7 +120,12 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 //   residual than `initial` had.
 struct LeastSquaresOptions {
   double center_weight = 1.0;
-  int max_iterations = 300;
+  // 20 by measurement (exact forward error, 12-16 coefficient bits): 3 steps
+  // reach most of the gain, 10 all but 0.02-0.6 dB, 20 within 0.05 dB of
+  // 40 on bunny, igea and beetle-alt at 5,000 points and spot (BENCHMARKS.md
+  // "Least-squares coefficients"); each step costs about one product with
+  // the data rows and two with Phi.
+  int max_iterations = 20;
   double tolerance = 1e-7;  // on the normal equations' relative residual
 };
 Result<std::vector<double>> SolveCsrbfLeastSquares(std::span<const Vec3> centers,
