@@ -68,9 +68,13 @@ Subsampling and reconstruction:
   --fit F             interpolate (default: f = 0 at every kept point, the
                       paper's fit) | least-squares (then also fit f = 0 at
                       every input point in the least-squares sense: the
-                      surface follows all of the input, not only the kept
-                      points; see BENCHMARKS.md "Least-squares
-                      coefficients"; not with --coef predicted)
+                      surface follows all of the input; +2.4 to 5.7 dB of
+                      exact forward PSNR on the shared models at 5,000
+                      points / 25% for twice the encode time, but on igea
+                      at 2k and 10k points it invents surface; BENCHMARKS.md
+                      "Least-squares coefficients"; not with --coef
+                      predicted) | auto (least-squares, but interpolate
+                      with --coef predicted or when every point is kept)
 
 Input checks (what was found and done is printed, and in --json):
   --keep-outliers     encode gross outliers (points far outside the rest of
@@ -224,12 +228,14 @@ int Run(int argc, char** argv) {
       opt.kernel = ParseKernel(args, args.Value());
     } else if (a == "--fit") {
       std::string f = args.Value();
-      if (f == "interpolate") {
+      if (f == "auto") {
+        opt.fit = FitMethod::kAutomatic;
+      } else if (f == "interpolate") {
         opt.fit = FitMethod::kInterpolate;
       } else if (f == "least-squares") {
         opt.fit = FitMethod::kLeastSquares;
       } else {
-        args.Usage("--fit must be interpolate or least-squares, not '" + f + "'");
+        args.Usage("--fit must be auto, interpolate or least-squares, not '" + f + "'");
       }
     } else if (a == "--pos-bits") {
       opt.position_bits = int(args.Integer(kSpecMinPositionBits, kSpecMaxPositionBits));

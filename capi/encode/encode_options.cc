@@ -136,11 +136,12 @@ csrbf_status csrbf_encode_options_set_coefficients(csrbf_encode_options* options
 csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_fit fit) {
   const int f = csrbf::capi::EnumValue(fit);
   return Setter(options, [&](csrbf_encode_options& o) {
-    if (f != CSRBF_FIT_INTERPOLATE && f != CSRBF_FIT_LEAST_SQUARES)
+    if (f != CSRBF_FIT_INTERPOLATE && f != CSRBF_FIT_LEAST_SQUARES && f != CSRBF_FIT_AUTOMATIC)
       return InvalidArgument("fit " + std::to_string(f) +
-                             " is not interpolate (0) or least squares (1)");
+                             " is not interpolate (0), least squares (1) or automatic (2)");
     o.options.fit = f == CSRBF_FIT_LEAST_SQUARES ? csrbf::FitMethod::kLeastSquares
-                                                 : csrbf::FitMethod::kInterpolate;
+                    : f == CSRBF_FIT_INTERPOLATE ? csrbf::FitMethod::kInterpolate
+                                                 : csrbf::FitMethod::kAutomatic;
     return csrbf::Status::Ok();
   });
 }

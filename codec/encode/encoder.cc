@@ -29,6 +29,7 @@ std::string_view FitMethodName(FitMethod m) {
   switch (m) {
     case FitMethod::kInterpolate: return "interpolate";
     case FitMethod::kLeastSquares: return "least-squares";
+    case FitMethod::kAutomatic: return "automatic";
   }
   return "unknown";
 }
@@ -96,15 +97,25 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
                   "encoder: alpha must be finite and >= 0 (0 = automatic), beta finite and > 0");
   if (uint8_t(opt.kernel) > uint8_t(Kernel::kC6))
     return Status(ErrorCode::kInvalidArgument, "encoder: unknown kernel");
-  if (opt.fit != FitMethod::kInterpolate && opt.fit != FitMethod::kLeastSquares)
+  if (opt.fit != FitMethod::kInterpolate && opt.fit != FitMethod::kLeastSquares &&
+      opt.fit != FitMethod::kAutomatic)
     return Status(ErrorCode::kInvalidArgument, "encoder: unknown fit method");
   if (opt.fit == FitMethod::kLeastSquares && opt.coefficients.mode == CoefficientMode::kPredicted)
     return Status(ErrorCode::kInvalidArgument,
                   "encoder: least-squares coefficients need a mode that stores them; the "
                   "predicted mode's decoder computes the interpolating ones (spec §10.13)");
-  if (opt.fit == FitMethod::kLeastSquares && opt.least_squares_max_points == 0)
+  if (opt.fit != FitMethod::kInterpolate && opt.least_squares_max_points == 0)
     return Status(ErrorCode::kInvalidArgument, "encoder: least_squares_max_points must be > 0");
   return Status::Ok();
+}
+
+FitMethod ResolvedFit(const EncodeOptions& opt, size_t kept, size_t input_points) {
+  if (opt.fit != FitMethod::kAutomatic) return opt.fit;
+  // The predicted mode's decoder computes the interpolating lambda (spec
+  // §10.13); with every input point kept the data rows are the surface
+  // centers again, so least squares would only reweight the interpolation.
+  const bool applies = opt.coefficients.mode != CoefficientMode::kPredicted && kept < input_points;
+  return applies ? FitMethod::kLeastSquares : FitMethod::kInterpolate;
 }
 
 Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> normals,
@@ -206,8 +217,8 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   CSRBF_ASSIGN_OR_RETURN(std::vector<double> lambda, SolveCsrbf(centers, targets, fo, &fr));
   rep.fit_relative_residual = fr.relative_residual;
   rep.solver = fr.solver;
-  rep.fit = opt.fit;
-  if (opt.fit == FitMethod::kLeastSquares) {
+  rep.fit = ResolvedFit(opt, kept.size(), positions.size());
+  if (rep.fit == FitMethod::kLeastSquares) {
     std::vector<Vec3> data;
     for (uint32_t i : UniformSubset(positions.size(), opt.least_squares_max_points))
       data.push_back(positions[i]);
@@ -327,10 +338,11 @@ Result<Bytes> EncodeUnguarded(std::span<const Vec3> positions, std::span<const V
       // input points) kept; ties to the paper's cost. The candidates are
       // compared on the interpolating fit (one cheap solve each); a
       // least-squares fit is then made for the winner alone, so its cost is
-      // paid once (BENCHMARKS.md "Least-squares coefficients": the winner
-      // is the same either way on every shared model).
+      // paid once (BENCHMARKS.md "Least-squares coefficients").
+      // min_density (target 0) keeps fewer points than the input too.
       const auto t_candidates = Clock::now();
-      const bool refit = opt.fit != FitMethod::kInterpolate;
+      const bool refit =
+          ResolvedFit(opt, std::min<uint64_t>(target, n), n) == FitMethod::kLeastSquares;
       std::optional<Bytes> best;
       EncodeReport best_rep;
       std::vector<uint32_t> best_kept;

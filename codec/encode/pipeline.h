@@ -130,6 +130,11 @@ KeptGeometry SmoothKept(const MpuImplicit& surface, const NormalizeTransform& tr
                         std::span<const uint32_t> kept, double max_move, bool positions_too,
                         bool normals_too);
 
+// EncodeOptions::fit for `kept` of `input_points` kept: kAutomatic resolved
+// (least squares unless the coefficients are predicted or every input
+// point is kept), the others as given.
+FitMethod ResolvedFit(const EncodeOptions& opt, size_t kept, size_t input_points);
+
 // Encodes the input points listed in `kept` (indices into positions). With
 // `selection` (its surface set), opt.smooth_centers / smooth_normals and at
 // most opt.smooth_max_kept_fraction of the input kept, the centers are the

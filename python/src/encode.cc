@@ -104,9 +104,11 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
   opt.smooth_centers = opt.smooth_normals = smooth;
   if (kernel) opt.kernel = KernelFromName(*kernel);
   if (fit) {
-    Require(*fit == "interpolate" || *fit == "least-squares",
-            "fit must be 'interpolate' or 'least-squares', not '" + *fit + "'");
-    opt.fit = *fit == "least-squares" ? FitMethod::kLeastSquares : FitMethod::kInterpolate;
+    Require(*fit == "auto" || *fit == "interpolate" || *fit == "least-squares",
+            "fit must be 'auto', 'interpolate' or 'least-squares', not '" + *fit + "'");
+    opt.fit = *fit == "least-squares" ? FitMethod::kLeastSquares
+              : *fit == "interpolate" ? FitMethod::kInterpolate
+                                      : FitMethod::kAutomatic;
   }
   // Bit depths the caller chose are not searched (as csrbf-enc --pos-bits).
   if (position_bits) opt.position_bits = *position_bits, opt.search_bit_depths = false;
@@ -247,7 +249,7 @@ void RegisterEncode(py::module_& m) {
                              "the sparse solver that fitted the coefficients")
       .def_property_readonly(
           "fit", [](const EncodeReport& r) { return std::string(FitMethodName(r.fit)); },
-          "'interpolate' or 'least-squares'")
+          "the fit used: 'interpolate' or 'least-squares'")
       .def_property_readonly("least_squares_iterations", Field(&EncodeReport::least_squares_iterations),
                              "iterations of the least-squares solve (0 without it)")
       .def_property_readonly("seconds", [](const EncodeResult& r) {
@@ -308,9 +310,12 @@ The options are csrbf-enc's, with its defaults when left at None:
   beta        reconstruction support factor (1.5)
   smooth      move kept points onto the MPU surface (True; --no-smooth)
   kernel      'c0' | 'c2' | 'c4' | 'c6' (c2)
-  fit         'interpolate' (f = 0 at the kept points, the paper's fit) |
-              'least-squares' (then f = 0 at every input point in the
-              least-squares sense; not with coefficients='predicted'; --fit)
+  fit         'interpolate' (default: f = 0 at the kept points, the
+              paper's fit) | 'least-squares' (then f = 0 at every input
+              point in the least-squares sense; not with
+              coefficients='predicted') | 'auto' ('least-squares', but
+              'interpolate' with coefficients='predicted' or when every
+              point is kept); csrbf-enc --fit
   position_bits, normal_bits
               bits per axis (12) and per octahedral coordinate (8); giving
               either turns off the bit-depth search of the targets

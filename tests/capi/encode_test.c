@@ -164,10 +164,11 @@ static void TestCodingOptions(const double* p, const double* n) {
  * them must measure better than interpolating the 200. */
 static void TestLeastSquaresFit(const double* p, const double* n) {
   csrbf_encode_options* o = NULL;
-  csrbf_encode_report interpolated, fitted;
+  csrbf_encode_report interpolated, fitted, automatic;
   csrbf_decoded* d;
   CHECK_STATUS(csrbf_encode_options_create(&o), CSRBF_OK, "options");
   CHECK_STATUS(csrbf_encode_options_set_point_count(o, 200), CSRBF_OK, "200 points");
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, CSRBF_FIT_INTERPOLATE), CSRBF_OK, "interpolate");
   d = RoundTrip(p, n, o, &interpolated, "interpolate");
   csrbf_decoded_free(d);
   CHECK_STATUS(csrbf_encode_options_set_fit(o, CSRBF_FIT_LEAST_SQUARES), CSRBF_OK, "fit");
@@ -175,7 +176,13 @@ static void TestLeastSquaresFit(const double* p, const double* n) {
   CheckDecodedSphere(d, p, "least squares");
   csrbf_decoded_free(d);
   CHECK(fitted.psnr_db > interpolated.psnr_db + 1, "least squares follows every point");
-  CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)2), CSRBF_INVALID_ARGUMENT, "fit 2");
+  /* Automatic: least squares here (stored coefficients, 200 of the points). */
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, CSRBF_FIT_AUTOMATIC), CSRBF_OK, "automatic");
+  d = RoundTrip(p, n, o, &automatic, "automatic");
+  csrbf_decoded_free(d);
+  CHECK(automatic.psnr_db == fitted.psnr_db && automatic.file_bytes == fitted.file_bytes,
+        "automatic fits least squares");
+  CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)3), CSRBF_INVALID_ARGUMENT, "fit 3");
   CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)-1), CSRBF_INVALID_ARGUMENT, "fit -1");
   CHECK_STATUS(csrbf_encode_options_set_fit(NULL, CSRBF_FIT_INTERPOLATE), CSRBF_INVALID_ARGUMENT,
                "NULL options");

@@ -77,8 +77,11 @@ TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
     torus.normals.push_back(all.normals[i]);
   }
   EncodeOptions o = SmallOptions(1000);
-  EncodeReport interpolated, fitted;
+  EncodeReport interpolated, fitted, automatic;
+  o.fit = FitMethod::kInterpolate;
   ASSERT_TRUE(Encode(torus.positions, torus.normals, o, &interpolated).ok());
+  EXPECT_EQ(interpolated.fit, FitMethod::kInterpolate);
+  EXPECT_EQ(interpolated.least_squares_iterations, 0);
   o.fit = FitMethod::kLeastSquares;
   auto file = Encode(torus.positions, torus.normals, o, &fitted);
   ASSERT_TRUE(file.ok()) << file.status().ToString();
@@ -93,10 +96,28 @@ TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
   ASSERT_TRUE(f.ok());
   QualityReport q = MeasureQuality(*f, torus.positions, BoundingBoxDiagonal(torus.positions), {});
   EXPECT_EQ(q.psnr_db, fitted.psnr_db);
-  // The predicted mode computes the interpolating coefficients itself.
-  o.coefficients.mode = CoefficientMode::kPredicted;
+  // Automatic is least squares here: the same file.
+  o.fit = FitMethod::kAutomatic;
+  auto automatic_file = Encode(torus.positions, torus.normals, o, &automatic);
+  ASSERT_TRUE(automatic_file.ok());
+  EXPECT_EQ(automatic.fit, FitMethod::kLeastSquares);
+  EXPECT_EQ(*automatic_file, *file);
+  // The predicted mode computes the interpolating coefficients itself:
+  // least squares is refused, automatic interpolates.
+  o.coefficients = {CoefficientMode::kPredicted, 0, 0, kDefaultPredictedModeIterations};
+  auto predicted = Encode(torus.positions, torus.normals, o, &automatic);
+  ASSERT_TRUE(predicted.ok()) << predicted.status().ToString();
+  EXPECT_EQ(automatic.fit, FitMethod::kInterpolate);
+  o.fit = FitMethod::kLeastSquares;
   EXPECT_EQ(Encode(torus.positions, torus.normals, o, nullptr).status().code(),
             ErrorCode::kInvalidArgument);
+  // Every input point kept: the data rows would be the centers again.
+  EncodeOptions all_kept;
+  all_kept.fit = FitMethod::kAutomatic;
+  EncodeReport all_rep;
+  ASSERT_TRUE(Encode(torus.positions, torus.normals, all_kept, &all_rep).ok());
+  EXPECT_EQ(all_rep.stop_reason, "all-points");
+  EXPECT_EQ(all_rep.fit, FitMethod::kInterpolate);
   o.coefficients = DefaultCoefficientCoding();
   o.least_squares_max_points = 0;
   EXPECT_EQ(Encode(torus.positions, torus.normals, o, nullptr).status().code(),

@@ -91,6 +91,16 @@ TEST_F(CliOptions, LeastSquaresFitIsReportedAndNeedsStoredCoefficients) {
   CmdResult plain = Sh(Enc() + " builtin:sphere -o " + P("in.csrbf") + " --points 300 --json");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_NE(plain.out.find("\"fit\":\"interpolate\""), std::string::npos) << plain.out;
+  // auto: least squares, but interpolation with the predicted mode.
+  CmdResult automatic = Sh(Enc() + " builtin:sphere -o " + P("auto.csrbf") +
+                           " --points 300 --fit auto --json");
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.err;
+  EXPECT_NE(automatic.out.find("\"fit\":\"least-squares\""), std::string::npos) << automatic.out;
+  CmdResult auto_predicted = Sh(Enc() + " builtin:sphere -o " + P("auto_q.csrbf") +
+                                " --points 300 --fit auto --coef predicted --json");
+  ASSERT_EQ(auto_predicted.exit_code, 0) << auto_predicted.err;
+  EXPECT_NE(auto_predicted.out.find("\"fit\":\"interpolate\""), std::string::npos)
+      << auto_predicted.out;
   const std::string predicted = Enc() + " builtin:sphere -o " + P("q.csrbf") +
                                 " --fit least-squares --coef predicted";
   ExpectUsage(Sh(predicted), predicted, {"--fit least-squares", "predicted"});

@@ -40,8 +40,10 @@ namespace csrbf {
 enum class FitMethod : uint8_t {
   kInterpolate = 0,   // Phi lambda = d at the centers (paper eq. 2-4)
   kLeastSquares = 1,  // and least squares over every input point
+  kAutomatic = 2,     // kLeastSquares where it applies, else kInterpolate (EncodeOptions::fit)
 };
-std::string_view FitMethodName(FitMethod m);  // "interpolate", "least-squares"
+// "interpolate", "least-squares", "automatic"
+std::string_view FitMethodName(FitMethod m);
 
 struct EncodeOptions {
   // --- How many points to keep (the first that applies wins) ---
@@ -141,15 +143,21 @@ struct EncodeOptions {
   // follows all of the input rather than the kept points alone; f is then
   // only near 0 at the kept points. The file is an ordinary one (modes 0-3
   // store lambda); kPredicted, whose decoder computes the interpolating
-  // lambda itself, refuses it (kInvalidArgument). At most
-  // least_squares_max_points input points take part (a fixed uniform random
-  // subset above that, as for selection_points), which bounds its time and
-  // memory; 50,000 by measurement (igea at 5,000 points: all 134k input
-  // points gain 0.5 dB more for 4x the fit time). Memory peaks at about 28
-  // bytes per (row, center in its support) pair, the rows being these input
-  // points and the 2N centers: about 200 MB for the bunny kept to 5,000
-  // points (82k rows, 7.1M pairs), over 1 GB at 50,000 kept points.
-  // Measured in BENCHMARKS.md, "Least-squares coefficients".
+  // lambda itself, refuses it (kInvalidArgument). kAutomatic:
+  // kLeastSquares, except kInterpolate with kPredicted coefficients or when
+  // every input point is kept (the data rows would be the centers again);
+  // the report says which was used. Not the default: on igea at 2,000 and
+  // 10,000 points least squares invents surface (reverse error 16-19 dB
+  // worse, BENCHMARKS.md "Least-squares coefficients"). With the automatic density exponent
+  // the candidates are compared on the interpolating fit and the winner
+  // alone is fitted by least squares. At most least_squares_max_points
+  // input points take part (a fixed uniform random subset above that, as
+  // for selection_points), which bounds its time and memory; 50,000 by
+  // measurement (igea at 5,000 points: all 134k input points gain 0.5 dB
+  // more for 4x the fit time). Memory: about 24 bytes per (input point,
+  // center within sigma) pair (csrbf_fit.h), about 100 MB for the bunny
+  // kept to 5,000 points (36k rows, 4.0M pairs). Measured in BENCHMARKS.md,
+  // "Least-squares coefficients".
   FitMethod fit = FitMethod::kInterpolate;
   LeastSquaresOptions least_squares;
   uint32_t least_squares_max_points = 50000;
@@ -233,8 +241,9 @@ struct EncodeReport {
   uint64_t holes = 0;
   double fit_relative_residual = 0;  // of the interpolating solve
   std::string solver;
-  // The fit method used; with kLeastSquares the input points that took part,
-  // the iterations and |A lambda - b| / |b| of the least-squares system.
+  // The fit method used (never kAutomatic); with kLeastSquares the input
+  // points that took part, the iterations and |A lambda - b| / |b| of the
+  // least-squares system.
   FitMethod fit = FitMethod::kInterpolate;
   uint32_t least_squares_points = 0;
   int least_squares_iterations = 0;

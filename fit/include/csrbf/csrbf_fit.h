@@ -115,9 +115,10 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 // Phi and its factor. The products run on FitOptions::threads threads
 // (0 = hardware concurrency); lambda is bit-identical for any thread count.
 // kInvalidArgument: sizes differ, a non-finite value, sigma, center_weight,
-//   tolerance or max_iterations out of range, an unknown kernel.
+//   tolerance or max_iterations out of range, an unknown kernel, two
+//   centers that coincide (as SolveCsrbf).
 // kNumericalFailure: the iteration diverged, or ended with a larger
-//   residual than `initial` had.
+//   residual than `initial` had, or two centers nearly coincide.
 struct LeastSquaresOptions {
   double center_weight = 1.0;
   // 20 by measurement (exact forward error, 12-16 coefficient bits): 3 steps
