@@ -3,7 +3,8 @@
 #
 #  1. Format check of the folders in the house format (scripts/check-format.sh).
 #  2. Release build (gcc, -Werror), the check that the decoder-only library
-#     holds no encoder code (scripts/check-dec-symbols.sh), and the whole
+#     and the decoding tools (csrbf-dec, csrbf-info) hold no encoder code
+#     (scripts/check-dec-symbols.sh), and the whole
 #     CTest suite: unit tests,
 #     conformance vectors, end-to-end and CLI tests, the C API from C, the
 #     floating-point guard, the install check, the replay of every fuzz
@@ -34,7 +35,7 @@ stage "release build"
 build=${CSRBF_BUILD_DIR:-build/release}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSRBF_WERROR=ON -DCSRBF_PYTHON=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
-bash scripts/check-dec-symbols.sh "$build/libcsrbfcodec_dec.a"
+bash scripts/check-dec-symbols.sh "$build"
 stage "release tests"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
 stage "python module installed with pip"

@@ -31,11 +31,12 @@ csrbf_add_test_suite(coef_tests DIR coef
   LINK PkgConfig::ZSTD)
 # PLY, normals, kernels, evaluator, PSNR, solver.
 csrbf_add_test_suite(fit_core_tests DIR fit_core
-  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_fit_solve
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_support csrbf_fit_solve
   LINK Eigen3::Eigen nanoflann::nanoflann)
 # MPU curvature, support size, subsampler.
 csrbf_add_test_suite(fit_curvature_tests DIR fit_curvature
-  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_fit_curvature csrbf_fit_subsample
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_support csrbf_fit_curvature
+          csrbf_fit_subsample
   LINK Eigen3::Eigen nanoflann::nanoflann)
 
 # The installed package works for a user: find_package and pkg-config.

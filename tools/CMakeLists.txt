@@ -3,37 +3,36 @@
 # Shared by the tools: argument parsing, atomic file output, PLY input and the
 # built-in shapes, reports. The decoding half (csrbf_tool_common_dec: CLI
 # I/O, output files and precision, the renderer, work limits, the exact-error
-# report) names no library, so that csrbf-dec links it with
-# libcsrbfcodec_dec alone; the rest (csrbf_tool_common) needs the encoder.
-file(GLOB tool_common_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc)
-set(tool_decode_srcs)
-foreach(f cli_io exact_report output_files output_precision render work_limits)
-  list(APPEND tool_decode_srcs ${CMAKE_CURRENT_SOURCE_DIR}/common/${f}.cc)
+# report, input point sets without normal estimation, the built-in shapes,
+# the csrbf-info fields) links libcsrbfcodec_dec alone, so that csrbf-dec
+# and csrbf-info link no encoder; the rest (csrbf_tool_common: the encode
+# report, LoadPointCloud with normal estimation) needs the encoder.
+set(tool_encode_srcs)
+foreach(f encode_report ply_input_estimated)
+  list(APPEND tool_encode_srcs ${CMAKE_CURRENT_SOURCE_DIR}/common/${f}.cc)
 endforeach()
-list(REMOVE_ITEM tool_common_srcs ${tool_decode_srcs})
+file(GLOB tool_decode_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc)
+list(REMOVE_ITEM tool_decode_srcs ${tool_encode_srcs})
 # libpng: the software renderer (common/render.cc) writes PNG.
 find_package(PNG REQUIRED)
 add_library(csrbf_tool_common_dec STATIC ${tool_decode_srcs})
 target_include_directories(csrbf_tool_common_dec PUBLIC ${PROJECT_SOURCE_DIR} ${CSRBF_PUBLIC_INCLUDE_DIRS})
-target_link_libraries(csrbf_tool_common_dec PRIVATE PNG::PNG)
-add_library(csrbf_tool_common STATIC ${tool_common_srcs})
-target_link_libraries(csrbf_tool_common PUBLIC csrbf_tool_common_dec csrbfcodec
-  PRIVATE Eigen3::Eigen nanoflann::nanoflann)
+# nanoflann (header only): the kd-trees of the D1/D2 metrics.
+target_link_libraries(csrbf_tool_common_dec PUBLIC csrbfcodec_dec PRIVATE PNG::PNG nanoflann::nanoflann)
+add_library(csrbf_tool_common STATIC ${tool_encode_srcs})
+target_link_libraries(csrbf_tool_common PUBLIC csrbf_tool_common_dec csrbfcodec)
 
-# csrbf-dec decodes with the decoder-only library, plus the PLY reader of
-# fit/io for the query points of --eval (the reader's normal estimation comes
-# with it; it is not called, compute_normals = false). csrbf-enc and
-# csrbf-info (whose --original comparison reads and estimates normals with
-# fit/io, and whose support figure uses fit/subsample) link the whole library.
+# csrbf-dec and csrbf-info decode with the decoder-only library
+# (scripts/check-dec-symbols.sh checks their link line and symbols);
+# csrbf-enc links the whole library.
 add_executable(csrbf-dec csrbf_dec.cc)
-target_link_libraries(csrbf-dec PRIVATE csrbf_tool_common_dec csrbf_fit_io csrbfcodec_dec)
-foreach(tool enc info)
-  add_executable(csrbf-${tool} csrbf_${tool}.cc)
-  target_link_libraries(csrbf-${tool} PRIVATE csrbf_tool_common)
-endforeach()
-install(TARGETS csrbf-enc csrbf-dec csrbf-info RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_link_libraries(csrbf-dec PRIVATE csrbf_tool_common_dec)
+add_executable(csrbf-info csrbf_info.cc)
 # csrbf-info matches original points to decoded ones (kd-tree, header only).
-target_link_libraries(csrbf-info PRIVATE nanoflann::nanoflann)
+target_link_libraries(csrbf-info PRIVATE csrbf_tool_common_dec nanoflann::nanoflann)
+add_executable(csrbf-enc csrbf_enc.cc)
+target_link_libraries(csrbf-enc PRIVATE csrbf_tool_common)
+install(TARGETS csrbf-enc csrbf-dec csrbf-info RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Google Benchmark throughput benchmarks: every tools/bench/*_bench.cc is one
 # executable linked against the whole library and the tools' common code (the
 # generated shapes), and Draco where the benchmark compares against it.

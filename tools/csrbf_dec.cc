@@ -213,7 +213,7 @@ int Run(int argc, char** argv) {
     main_ply = std::move(b).value();
   }
   if (!eval_in.empty()) {
-    auto query = ReadPlyFile(eval_in, PlyReadOptions{.keep_extra_properties = false,
+    auto query = ReadPlyFileAsGiven(eval_in, PlyReadOptions{.keep_extra_properties = false,
                                                       .keep_triangles = false,
                                                       .compute_normals = false});
     if (!query.ok()) return Fail("csrbf-dec", query.status().WithContext(eval_in));

@@ -42,7 +42,16 @@ Options:
                        this figure can sit below the encoder's, which knows
                        exactly which points it kept), and MPEG's D1
                        (point-to-point) and D2 (point-to-plane) PSNR between
-                       the original points and the decoded surface points;
+                       the original points and the decoded surface points
+                       (D2 along the normals of the nearer set's points in
+                       both directions; the original's normals come from its
+                       nx ny nz or, for a mesh, its faces: csrbf-info does
+                       not estimate normals, which is encoder code, so for
+                       an original without normals, or a mesh with vertices
+                       no face touches, D2 measures the original points
+                       along the decoded normals only, and --json says
+                       "original_normals": "none"; give such an original
+                       its normals to get both directions);
                        and the exact distances between the decoded surface
                        (its mesh at resolution 256 and f = 0 itself) and
                        the original: forward (the original points to the
@@ -145,11 +154,13 @@ int Run(int argc, char** argv) {
   QualityReport q;
   PointToSurfaceReport pq;
   bool have_quality = false;
+  std::string original_normals;  // InputCloud::normal_source, or "none"
   Result<ExactErrorReport> exact = Status(ErrorCode::kInvalidArgument, "not asked for");
   double exact_seconds = 0;
   if (!original.empty()) {
-    auto cloud = LoadPointCloud(original);
+    auto cloud = LoadPointCloudAsGiven(original);
     if (!cloud.ok()) return Fail("csrbf-info", cloud.status());
+    original_normals = cloud->normals.empty() ? "none" : cloud->normal_source;
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-info", fx.status());
     const double peak = BoundingBoxDiagonal(cloud->positions);
@@ -186,6 +197,7 @@ int Run(int argc, char** argv) {
       j.Field("psnr_center_test_limit", ScaledEvaluationLimit(q.points, work_limit));
       j.Field("d1_psnr_db", pq.d1_psnr_db);
       j.Field("d2_psnr_db", pq.d2_psnr_db);
+      j.Field("original_normals", original_normals);
       if (exact.ok()) {
         WriteExactErrorJson(j, *exact);
         j.Field("exact_seconds", exact_seconds);
@@ -234,7 +246,9 @@ int Run(int argc, char** argv) {
     std::printf("    holes (no center within sigma)   %llu of %llu points\n",
                 (unsigned long long)q.holes, (unsigned long long)q.evaluated);
     std::printf("    D1 PSNR (point to point)         %.2f dB\n", pq.d1_psnr_db);
-    std::printf("    D2 PSNR (point to plane)         %.2f dB\n", pq.d2_psnr_db);
+    std::printf("    D2 PSNR (point to plane)         %.2f dB%s\n", pq.d2_psnr_db,
+                original_normals == "none" ? " (original to decoded only: it has no normals)"
+                                           : "");
     if (exact.ok()) PrintExactError(stdout, *exact, "    ");
   }
   return 0;

@@ -8,7 +8,6 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/offsurface.h"
 #include "fit/io/kd_tree.h"
-#include "format/position_order.h"
 
 namespace csrbf {
 
@@ -58,18 +57,6 @@ std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
     h[i] = std::min<uint8_t>(level, kMaxOffSurfaceHalvings);
   }
   return h;
-}
-
-std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions) {
-  const std::vector<uint32_t> order = PositionOrder(positions);
-  std::vector<uint32_t> keep;
-  keep.reserve(order.size());
-  for (size_t k = 0; k < order.size(); ++k) {
-    if (k > 0 && positions[order[k]] == positions[order[k - 1]]) continue;
-    keep.push_back(order[k]);
-  }
-  std::sort(keep.begin(), keep.end());
-  return keep;
 }
 
 }  // namespace csrbf

@@ -1,7 +1,7 @@
-// Exact distances to the kSupportSizeNeighbour-th nearest neighbour, shared
-// by RecommendedSupportSize (their mean) and the subsampler's density
-// weights (SubsampleOptions::density_exponent: each point's own). Internal
-// to csrbf_fit_subsample.
+// Exact distances to the kSupportSizeNeighbour-th nearest neighbour for the
+// subsampler's density weights (SubsampleOptions::density_exponent: each
+// point's own): the same doubles RecommendedSupportSize averages
+// (fit/support), found faster. Internal to csrbf_fit_subsample.
 #ifndef CSRBF_FIT_SUBSAMPLE_TENTH_NEIGHBOUR_H_
 #define CSRBF_FIT_SUBSAMPLE_TENTH_NEIGHBOUR_H_
 

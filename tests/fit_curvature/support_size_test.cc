@@ -1,7 +1,9 @@
-// RecommendedSupportSize answers from a grid (or, for clustered input, a
-// kd-tree); both must give exactly the kd-tree's mean 10th-neighbour
-// distance over the same sampled queries, summed in the same order. And the
-// exact radius threshold that the neighbour scans compare against.
+// RecommendedSupportSize (a kd-tree) and the subsampler's grid search of the
+// same 10th-neighbour distances (or, for clustered input, its kd-tree
+// fallback) must both give exactly an independent kd-tree search's
+// distances over the same sampled queries, and their mean summed in the same
+// order. And the exact radius threshold that the neighbour scans compare
+// against.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,31 +16,42 @@
 #include "csrbf/support_size.h"
 #include "fit/io/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
+#include "fit/subsample/tenth_neighbour.h"
 #include "tests/fit_curvature/shapes.h"
 
 namespace csrbf {
 namespace {
 
-double KdTreeReference(const std::vector<Vec3>& p) {
+size_t Stride(const std::vector<Vec3>& p) {
+  return (p.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
+}
+
+std::vector<double> KdTreeSquaredDistances(const std::vector<Vec3>& p) {
   constexpr size_t k = kSupportSizeNeighbour + 1;
   const KdTree index(p, 16);
-  const size_t stride = (p.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
   uint32_t idx[k];
   double d2[k];
-  double sum = 0;
-  size_t count = 0;
-  for (size_t i = 0; i < p.size(); i += stride) {
+  std::vector<double> out;
+  for (size_t i = 0; i < p.size(); i += Stride(p)) {
     const size_t found = index.Knn(p[i], k, idx, d2);
-    sum += std::sqrt(d2[found - 1]);
-    ++count;
+    out.push_back(d2[found - 1]);
   }
-  return kSupportSizeFactor * (sum / static_cast<double>(count));
+  return out;
+}
+
+double KdTreeReference(const std::vector<Vec3>& p) {
+  double sum = 0;
+  const std::vector<double> d2 = KdTreeSquaredDistances(p);
+  for (double d : d2) sum += std::sqrt(d);
+  return kSupportSizeFactor * (sum / static_cast<double>(d2.size()));
 }
 
 void ExpectExact(const std::vector<Vec3>& p, const char* what) {
   auto s = RecommendedSupportSize(p);
   ASSERT_TRUE(s.ok()) << what << ": " << s.status().ToString();
   EXPECT_EQ(*s, KdTreeReference(p)) << what;  // bit for bit, not near
+  const std::vector<double> grid = subsample_internal::TenthNeighbourSquaredDistances(p, Stride(p));
+  EXPECT_EQ(grid, KdTreeSquaredDistances(p)) << what;
 }
 
 TEST(SupportSizeGridTest, EqualsTheKdTreeOnShapes) {

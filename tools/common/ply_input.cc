@@ -45,7 +45,7 @@ const char* BuiltinShapeNames() {
   return names.c_str();
 }
 
-Result<InputCloud> LoadPointCloud(const std::string& spec) {
+Result<InputCloud> LoadPointCloudWith(const std::string& spec, const PlyReaders& read) {
   if (spec.rfind("builtin:", 0) == 0) {
     return GenerateShape(spec.substr(8));
   }
@@ -53,20 +53,22 @@ Result<InputCloud> LoadPointCloud(const std::string& spec) {
   // reverse reference.
   PlyReadOptions options;
   options.keep_triangles = true;
-  Result<PointCloud> cloud = spec == "-" ? ReadPlyStream(std::cin, "standard input", options)
-                                         : ReadPlyFile(spec, options);
+  Result<PointCloud> cloud = spec == "-" ? read.stream(std::cin, "standard input", options)
+                                         : read.file(spec, options);
   if (!cloud.ok()) return cloud.status();
-  if (cloud->normals.size() != cloud->positions.size())
-    return Status(ErrorCode::kInvalidArgument, spec + ": no normals could be found or estimated");
   InputCloud c;
   c.positions = std::move(cloud->positions);
   c.normals = std::move(cloud->normals);
   c.triangles = std::move(cloud->triangles);
   c.normal_source = std::string(NormalSourceName(cloud->normal_source));
   for (const PlyProperty& p : cloud->extra) c.ignored_properties.push_back(p.name);
-  c.description = spec + " (" + std::to_string(c.positions.size()) + " points, normals from " +
-                  c.normal_source + ")";
+  c.description = spec + " (" + std::to_string(c.positions.size()) + " points, " +
+                  (c.normals.empty() ? "no normals" : "normals from " + c.normal_source) + ")";
   return c;
+}
+
+Result<InputCloud> LoadPointCloudAsGiven(const std::string& spec) {
+  return LoadPointCloudWith(spec, {&ReadPlyFileAsGiven, &ReadPlyStreamAsGiven});
 }
 
 PointToSurfaceReport MeasurePointToSurface(std::span<const Vec3> original,

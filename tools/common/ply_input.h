@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "csrbf/ply.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
@@ -28,8 +30,23 @@ struct InputCloud {
 };
 
 // `spec` is a path (read as a stream: FIFOs and /dev/fd/N work), "-" for
-// standard input, or builtin:NAME. kInvalidArgument for an unknown builtin.
+// standard input, or builtin:NAME. kInvalidArgument for an unknown builtin,
+// or for a file without normals whose normals cannot be estimated. Encoder
+// side (ply_input_estimated.cc, csrbf_tool_common): it estimates the normals
+// a file lacks (ReadPly).
 Result<InputCloud> LoadPointCloud(const std::string& spec);
+
+// The same without normal estimation (ReadPlyAsGiven: decoder side, for
+// csrbf-info): normals from the file, its faces or the shape, else none.
+Result<InputCloud> LoadPointCloudAsGiven(const std::string& spec);
+
+// Both, with the PLY readers they use.
+struct PlyReaders {
+  Result<PointCloud> (*file)(const std::string& path, const PlyReadOptions& options);
+  Result<PointCloud> (*stream)(std::istream& in, const std::string& name,
+                               const PlyReadOptions& options);
+};
+Result<InputCloud> LoadPointCloudWith(const std::string& spec, const PlyReaders& read);
 
 // The shapes `builtin:` knows, for --help.
 const char* BuiltinShapeNames();

@@ -147,7 +147,7 @@ std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
 
 // Indices of the first occurrence of each distinct position (exact binary64
 // equality), in increasing order. Coincident centers make Phi singular; run
-// this before fitting.
+// this before fitting. Defined decoder side (module csrbf_implicit).
 std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions);
 
 }  // namespace csrbf

@@ -1,6 +1,8 @@
-// Surface normals for point sets without them (encoder side, module
-// csrbf_fit_io). ReadPly calls these; they are public for point sets that come
-// from elsewhere.
+// Surface normals for point sets without them. ReadPly calls these; they are
+// public for point sets that come from elsewhere. FaceNormals and
+// SignedVolume are pure geometry, decoder side (module csrbf_ply);
+// EstimateNormals and PatchMissingNormals are encoder side (module
+// csrbf_fit_io: kd-tree and Eigen).
 #ifndef CSRBF_NORMALS_H_
 #define CSRBF_NORMALS_H_
 

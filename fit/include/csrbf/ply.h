@@ -1,6 +1,8 @@
-// PLY point-set input and output. Reading (with its normal estimation) is
-// encoder side, module csrbf_fit_io; writing and the type names are decoder
-// side, module csrbf_ply, so libcsrbfcodec_dec has them.
+// PLY point-set input and output. Parsing, writing and the type names are
+// decoder side (module csrbf_ply, in libcsrbfcodec_dec): ReadPlyAsGiven*
+// take normals from the file or its faces only. ReadPly* add the normal
+// estimation of normals.h for files without them, which is encoder side
+// (module csrbf_fit_io, in libcsrbfcodec only).
 //
 // Reads what real files contain: `ascii`, `binary_little_endian` and
 // `binary_big_endian`; any property order and any scalar type (char/int8,
@@ -44,7 +46,8 @@ enum class PlyFormat : uint8_t { kAscii, kBinaryLittleEndian, kBinaryBigEndian }
 
 // Where PointCloud::normals came from.
 enum class NormalSource : uint8_t {
-  kNone,       // no normals (reading with compute_normals = false and none in the file)
+  kNone,       // no normals (none in the file, and compute_normals = false, or
+               // ReadPlyAsGiven* without faces that reach every vertex)
   kFromFile,   // the file's nx ny nz
   kFromFaces,  // area-weighted average of the incident faces' normals
   kEstimated,  // PCA over k nearest neighbours, oriented by MST propagation
@@ -108,6 +111,14 @@ Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& op
 // The same from an open stream (e.g. std::cin); `name` is used in messages.
 Result<PointCloud> ReadPlyStream(std::istream& in, const std::string& name,
                                  const PlyReadOptions& options = {});
+
+// The same without normal estimation (decoder side): normals come from the
+// file's nx ny nz or, with compute_normals, from its faces when they reach
+// every vertex; otherwise the cloud has none (kNone; normals_patched = 0).
+Result<PointCloud> ReadPlyAsGiven(ByteView data, const PlyReadOptions& options = {});
+Result<PointCloud> ReadPlyFileAsGiven(const std::string& path, const PlyReadOptions& options = {});
+Result<PointCloud> ReadPlyStreamAsGiven(std::istream& in, const std::string& name,
+                                        const PlyReadOptions& options = {});
 
 struct PlyWriteOptions {
   PlyFormat format = PlyFormat::kBinaryLittleEndian;

@@ -16,15 +16,13 @@
 // reconstruction factor beta = 1.5 then gives sigma_fit = 2 * mean d_10 of
 // the subset, the support behind the reference PSNR figures of issue "fit".
 //
-// Module csrbf_fit_subsample. Pure, thread-safe, scale-equivariant (scaling
-// the points by s scales the result by s). At most kSupportSizeMaxQueries
-// points (every ceil(n / 8192)-th, deterministic) are queried: the mean of
-// 8192 samples is within about 0.5% of the full mean on scans. The 10th
-// neighbours are found exactly in a uniform grid (O(n) to build, about 40
-// bytes per point while it lives; 6 ms on the bunny against 15 ms for the
-// kd-tree it replaced), or in a kd-tree (O(n log n)) when the points are so
-// unevenly spread that the grid's cells would hold too many; the result is
-// the same double either way (tests/fit_curvature/support_size_test.cc).
+// Module csrbf_support (decoder side: csrbf-info reports the figure of a
+// decoded file's points). Pure, thread-safe, scale-equivariant (scaling the
+// points by s scales the result by s). At most kSupportSizeMaxQueries points
+// (every ceil(n / 8192)-th, deterministic) are queried: the mean of 8192
+// samples is within about 0.5% of the full mean on scans. The 10th
+// neighbours are found exactly in a kd-tree (O(n log n)); the subsampler's
+// grid search finds the same doubles (tests/fit_curvature/support_size_test.cc).
 #ifndef CSRBF_SUPPORT_SIZE_H_
 #define CSRBF_SUPPORT_SIZE_H_
 

@@ -22,7 +22,8 @@
 
 #include "csrbf/normals.h"
 #include "csrbf/ply.h"
-#include "fit/io/ply_header.h"
+#include "fit/ply/ply_header.h"
+#include "fit/ply/ply_read.h"
 #include "format/api_guard.h"
 
 namespace csrbf {
@@ -242,7 +243,8 @@ bool IsIndexList(const PlyPropertyDecl& p) {
   return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index") && IsInteger(p.type);
 }
 
-Result<PointCloud> ReadPlyUnguarded(ByteView data, const PlyReadOptions& options) {
+Result<PointCloud> ReadUnguarded(ByteView data, const PlyReadOptions& options,
+                                 const ply_internal::NormalEstimation* estimation) {
   CSRBF_ASSIGN_OR_RETURN(PlyHeader header, ParsePlyHeader(data, options.max_header_bytes));
   const bool ascii = header.format == PlyFormat::kAscii;
 
@@ -424,26 +426,26 @@ Result<PointCloud> ReadPlyUnguarded(ByteView data, const PlyReadOptions& options
         cloud.normals_flipped = true;
         for (Vec3& n : cloud.normals) n = -1.0 * n;
       }
-      cloud.normals_patched =
-          PatchMissingNormals(cloud.positions, missing, cloud.normals, options.estimate_neighbors);
       cloud.normal_source = NormalSource::kFromFaces;
-    } else if (cloud.positions.size() >= 3) {
+      if (estimation) {
+        cloud.normals_patched =
+            estimation->patch(cloud.positions, missing, cloud.normals, options.estimate_neighbors);
+      } else if (std::find(missing.begin(), missing.end(), 1) != missing.end()) {
+        // Without estimation a vertex no face touches has no normal, so
+        // the cloud has none (normals are all or nothing).
+        cloud.normals.clear();
+        cloud.normals_flipped = false;
+        cloud.normal_source = NormalSource::kNone;
+      }
+    } else if (estimation && cloud.positions.size() >= 3) {
       CSRBF_ASSIGN_OR_RETURN(cloud.normals,
-                             EstimateNormals(cloud.positions, options.estimate_neighbors));
+                             estimation->estimate(cloud.positions, options.estimate_neighbors));
       cloud.normal_source = NormalSource::kEstimated;
     }
   }
   if (options.keep_triangles) cloud.triangles = std::move(triangles);
   return cloud;
 }
-
-}  // namespace
-
-Result<PointCloud> ReadPly(ByteView data, const PlyReadOptions& options) {
-  return GuardApi("ReadPly", [&] { return ReadPlyUnguarded(data, options); });
-}
-
-namespace {
 
 // Where a streamed PLY body must end, known from its header: a binary body
 // at PlyHeader::MaxFileBytes(); an ASCII body once a line begins past the
@@ -526,24 +528,31 @@ Result<Bytes> ReadPlyBytes(std::istream& in, const std::string& name,
   return data;
 }
 
-Result<PointCloud> ReadPlyFrom(std::istream& in, const std::string& name,
-                               const PlyReadOptions& options, uint64_t size_hint) {
+Result<PointCloud> ReadFrom(std::istream& in, const std::string& name,
+                            const PlyReadOptions& options, uint64_t size_hint,
+                            const ply_internal::NormalEstimation* estimation) {
   CSRBF_ASSIGN_OR_RETURN(Bytes bytes, ReadPlyBytes(in, name, options, size_hint));
-  auto r = ReadPly(bytes, options);
+  auto r = ReadUnguarded(bytes, options, estimation);
   if (!r.ok()) return r.status().WithContext(name);
   return r;
 }
 
 }  // namespace
 
-Result<PointCloud> ReadPlyStream(std::istream& in, const std::string& name,
-                                 const PlyReadOptions& options) {
-  return GuardApi("ReadPlyStream", [&] { return ReadPlyFrom(in, name, options, 0); });
+namespace ply_internal {
+
+Result<PointCloud> Read(ByteView data, const PlyReadOptions& options,
+                        const NormalEstimation* estimation) {
+  return ReadUnguarded(data, options, estimation);
 }
 
-namespace {
+Result<PointCloud> ReadStream(std::istream& in, const std::string& name,
+                              const PlyReadOptions& options, const NormalEstimation* estimation) {
+  return ReadFrom(in, name, options, 0, estimation);
+}
 
-Result<PointCloud> ReadPlyFileUnguarded(const std::string& path, const PlyReadOptions& options) {
+Result<PointCloud> ReadFile(const std::string& path, const PlyReadOptions& options,
+                            const NormalEstimation* estimation) {
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(st)) {
@@ -562,13 +571,24 @@ Result<PointCloud> ReadPlyFileUnguarded(const std::string& path, const PlyReadOp
     const uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec) hint = size;
   }
-  return ReadPlyFrom(in, path, options, hint);
+  return ReadFrom(in, path, options, hint, estimation);
 }
 
-}  // namespace
+}  // namespace ply_internal
 
-Result<PointCloud> ReadPlyFile(const std::string& path, const PlyReadOptions& options) {
-  return GuardApi("ReadPlyFile", [&] { return ReadPlyFileUnguarded(path, options); });
+Result<PointCloud> ReadPlyAsGiven(ByteView data, const PlyReadOptions& options) {
+  return GuardApi("ReadPlyAsGiven", [&] { return ply_internal::Read(data, options, nullptr); });
+}
+
+Result<PointCloud> ReadPlyFileAsGiven(const std::string& path, const PlyReadOptions& options) {
+  return GuardApi("ReadPlyFileAsGiven",
+                  [&] { return ply_internal::ReadFile(path, options, nullptr); });
+}
+
+Result<PointCloud> ReadPlyStreamAsGiven(std::istream& in, const std::string& name,
+                                        const PlyReadOptions& options) {
+  return GuardApi("ReadPlyStreamAsGiven",
+                  [&] { return ply_internal::ReadStream(in, name, options, nullptr); });
 }
 
 }  // namespace csrbf

@@ -1,23 +1,20 @@
-// sigma_rec = 4/3 * mean distance to the 10th nearest neighbour (support_size.h).
-//
-// The 10th-neighbour distances come from a uniform grid (the subsampler's
-// NeighbourGrid) searched in growing cubes of cells: exact, so the result is
-// the same double a kd-tree gives (the same squared distances, the same
-// k-th smallest, summed in the same order), at a fraction of the cost of
-// building the tree. A grid only pays on evenly spread points; when the
-// cubes hold too many points (a dense cluster inside a large bounding box),
-// the kd-tree answers instead, with the same result.
-#include "csrbf/support_size.h"
+// The subsampler's 10th-neighbour distances (tenth_neighbour.h) from a
+// uniform grid (the subsampler's NeighbourGrid) searched in growing cubes of
+// cells: exact, so the result is the same doubles the kd-tree of
+// RecommendedSupportSize gives (fit/support: the same squared distances, the
+// same k-th smallest), at a fraction of the cost of building the tree. A
+// grid only pays on evenly spread points; when the cubes hold too many
+// points (a dense cluster inside a large bounding box), the kd-tree answers
+// instead, with the same result.
+#include "fit/subsample/tenth_neighbour.h"
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <vector>
 
-#include "fit/io/kd_tree.h"
+#include "csrbf/support_size.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
-#include "fit/subsample/tenth_neighbour.h"
-#include "format/api_guard.h"
+#include "fit/support/kd_tenth_neighbour.h"
 
 namespace csrbf {
 namespace {
@@ -128,19 +125,6 @@ std::vector<double> GridDistances(std::span<const Vec3> points, size_t stride, d
   return d10;
 }
 
-std::vector<double> KdTreeDistances(std::span<const Vec3> points, size_t stride) {
-  const KdTree index(points, 16);
-  uint32_t idx[kK];
-  double d2[kK];
-  std::vector<double> out;
-  out.reserve((points.size() + stride - 1) / stride);
-  for (size_t i = 0; i < points.size(); i += stride) {
-    const size_t found = index.Knn(points[i], kK, idx, d2);
-    out.push_back(found > 0 ? d2[found - 1] : 0.0);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<double> subsample_internal::TenthNeighbourSquaredDistances(
@@ -153,43 +137,9 @@ std::vector<double> subsample_internal::TenthNeighbourSquaredDistances(
     d2 = GridDistances(points, stride, cell, 4096 * static_cast<uint64_t>(queries));
   }
   // Also: all points coincide (cell 0), or fewer than kK points.
-  if (d2.size() != queries) d2 = KdTreeDistances(points, stride);
+  if (d2.size() != queries)
+    d2 = support_internal::KdTreeTenthNeighbourSquaredDistances(points, stride);
   return d2;
-}
-
-namespace {
-
-
-Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
-  if (points.size() < kK) {
-    return Status(ErrorCode::kInvalidArgument,
-                  "support size: need at least " + std::to_string(kK) + " points, got " +
-                      std::to_string(points.size()));
-  }
-  for (size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y) ||
-        !std::isfinite(points[i].z)) {
-      return Status(ErrorCode::kInvalidArgument,
-                    "support size: non-finite point at index " + std::to_string(i));
-    }
-  }
-  const size_t stride = (points.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
-  const std::vector<double> d2 = subsample_internal::TenthNeighbourSquaredDistances(points, stride);
-  const size_t queries = d2.size();
-  // Summed in input order, as the kd-tree's were.
-  double sum = 0;
-  for (double d : d2) sum += std::sqrt(d);
-  const double sigma = kSupportSizeFactor * (sum / static_cast<double>(queries));
-  if (!(sigma > 0)) {
-    return Status(ErrorCode::kInvalidArgument, "support size: points coincide, sigma_rec = 0");
-  }
-  return sigma;
-}
-
-}  // namespace
-
-Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
-  return GuardApi("RecommendedSupportSize", [&] { return RecommendedSupportSizeUnguarded(points); });
 }
 
 }  // namespace csrbf
