@@ -60,8 +60,20 @@ endif()
 
 include(GNUInstallDirs)
 
-# Public headers live in each module's include/ folder and install as
-# include/csrbf/*.h, and the C API's as include/csrbf.h.
+# Public headers live in each module's include/ folder. The library's own
+# tools see them all (at csrbf/*.h); only the small API below installs, as
+# include/csrbf/*.h and the C API's as include/csrbf.h: the encoder, the
+# decoder, the implicit function, Status, and the value types and options
+# they name. The stream-level coders, the fitter's parts, the PLY and mesh
+# helpers and every internal header stay inside the project.
+set(CSRBF_INSTALLED_HEADERS
+  format/include/csrbf/bytes.h format/include/csrbf/container.h format/include/csrbf/header.h
+  format/include/csrbf/limits.h format/include/csrbf/status.h format/include/csrbf/vec3.h
+  codec/include/csrbf/coding_options.h codec/include/csrbf/decoder.h
+  codec/include/csrbf/encoder.h
+  fit/implicit/include/csrbf/exact_error.h fit/implicit/include/csrbf/implicit.h
+  fit/implicit/include/csrbf/mesh.h
+  fit/include/csrbf/least_squares_options.h)
 set(CSRBF_PUBLIC_INCLUDE_DIRS
   ${PROJECT_SOURCE_DIR}/format/include
   ${PROJECT_SOURCE_DIR}/codec/include
@@ -69,12 +81,42 @@ set(CSRBF_PUBLIC_INCLUDE_DIRS
   ${PROJECT_SOURCE_DIR}/fit/include
   ${PROJECT_SOURCE_DIR}/capi/include)
 
-# csrbf_add_module(<name> DIR <folder> [LINK <targets>...] [DECODER])
+# csrbf_header_tree(<target> <header>...)
+# Makes the headers (paths from the project root) includable as the sources
+# include them, and nothing else: symbolic links in build/header_trees/<target>,
+# a header under an include/ folder at the path after it (csrbf/decoder.h,
+# csrbf.h), any other at its root-relative path (codec/geom/normal_model.h).
+# The tree is the INTERFACE include folder of <target>.
+function(csrbf_header_tree target)
+  set(tree ${PROJECT_BINARY_DIR}/header_trees/${target})
+  file(REMOVE_RECURSE ${tree})
+  foreach(h IN LISTS ARGN)
+    if(h MATCHES "(^|/)include/(.*)$")
+      set(rel ${CMAKE_MATCH_2})
+    else()
+      set(rel ${h})
+    endif()
+    get_filename_component(d ${tree}/${rel} DIRECTORY)
+    file(MAKE_DIRECTORY ${d})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${h} ${tree}/${rel} SYMBOLIC)
+  endforeach()
+  file(MAKE_DIRECTORY ${tree})
+  target_include_directories(${target} INTERFACE "$<BUILD_INTERFACE:${tree}>")
+endfunction()
+
+# csrbf_add_module(<name> DIR <folder> [DECODER] [HEADERS <public headers>...]
+#                  [PUBLIC <deps>...] [PRIVATE <deps>...])
 # One OBJECT library from every .cc in <folder> (not recursive). DECODER marks
-# the module as part of the decoder-only library. Modules are listed in
-# dependency order so the combined libraries link in that order.
+# the module as part of the decoder-only library. Its headers are the public
+# ones listed (root-relative paths) and the internal <folder>/*.h; deps are
+# other modules (by name: their headers) or imported targets (Eigen3::Eigen,
+# ...), PUBLIC when the module's headers include them, PRIVATE when only its
+# sources do. A module sees only its own headers and its deps' (target
+# <name>_headers, PUBLIC deps passed on), so an include of a module it does
+# not declare fails to compile. The combined libraries take the objects of
+# every module (any order).
 function(csrbf_add_module name)
-  cmake_parse_arguments(M "DECODER" "DIR" "LINK" ${ARGN})
+  cmake_parse_arguments(M "DECODER" "DIR" "HEADERS;PUBLIC;PRIVATE" ${ARGN})
   if(CSRBF_WASM AND NOT M_DECODER)
     return()
   endif()
@@ -83,11 +125,23 @@ function(csrbf_add_module name)
     set(srcs ${PROJECT_BINARY_DIR}/empty_module_${name}.cc)
     file(WRITE ${srcs} "// placeholder: ${M_DIR} has no sources yet\n")
   endif()
+  file(GLOB internal RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/${M_DIR}/*.h)
+  add_library(${name}_headers INTERFACE)
+  csrbf_header_tree(${name}_headers ${M_HEADERS} ${internal})
+  foreach(scope PUBLIC PRIVATE)
+    set(deps_${scope} "")
+    foreach(d IN LISTS M_${scope})
+      if(d MATCHES "::")
+        list(APPEND deps_${scope} ${d})
+      else()
+        list(APPEND deps_${scope} ${d}_headers)
+      endif()
+    endforeach()
+  endforeach()
+  target_link_libraries(${name}_headers INTERFACE ${deps_PUBLIC})
   add_library(${name} OBJECT ${srcs})
-  target_include_directories(${name} PUBLIC
-    "$<BUILD_INTERFACE:${CSRBF_PUBLIC_INCLUDE_DIRS}>"
-    PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${M_LINK})
+  target_link_libraries(${name} PUBLIC ${name}_headers PRIVATE ${deps_PRIVATE})
   csrbf_fp_guard(${name})
   set_property(GLOBAL APPEND PROPERTY CSRBF_ALL_MODULES ${name})
   if(M_DECODER)
@@ -139,6 +193,15 @@ target_link_libraries(csrbfcodec_shared PRIVATE PkgConfig::ZSTD)
 target_link_libraries(csrbfcodec_dec PUBLIC "$<BUILD_INTERFACE:PkgConfig::ZSTD>" "$<INSTALL_INTERFACE:zstd>")
 add_library(csrbfcodec::csrbfcodec ALIAS csrbfcodec)
 
+# For tests and benchmarks only (never installed, never linked by the tools
+# or the library): every module's headers, internal ones included, at their
+# root-relative paths, and the header-only dependencies they use.
+add_library(csrbfcodec_internal INTERFACE)
+foreach(m IN LISTS CSRBF_ALL_MODULES)
+  target_link_libraries(csrbfcodec_internal INTERFACE ${m}_headers)
+endforeach()
+target_link_libraries(csrbfcodec_internal INTERFACE Eigen3::Eigen nanoflann::nanoflann)
+
 if(CSRBF_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
@@ -153,9 +216,10 @@ add_subdirectory(fuzz)
 add_subdirectory(wasm)  # natively: the benchmark that times the module's C++ side
 
 # --- install: headers, libraries, tools, CMake package, pkg-config files ---
-foreach(d IN LISTS CSRBF_PUBLIC_INCLUDE_DIRS)
-  install(DIRECTORY ${d}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+foreach(h IN LISTS CSRBF_INSTALLED_HEADERS)
+  install(FILES ${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/csrbf)
 endforeach()
+install(FILES capi/include/csrbf.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS csrbfcodec csrbfcodec_shared csrbfcodec_dec EXPORT csrbfcodecTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,11 +7,14 @@
 #    binary with ASan and UBSan (scripts/fuzz.sh builds and runs them).
 set(CSRBF_FUZZ_TARGETS container decode positions normals coefficients halvings ply)
 
+# fuzz/*.h at their root-relative paths; the targets use the public API.
+add_library(csrbf_fuzz_headers INTERFACE)
+csrbf_header_tree(csrbf_fuzz_headers fuzz/fuzz_util.h)
+
 foreach(t IN LISTS CSRBF_FUZZ_TARGETS)
   if(CSRBF_BUILD_TESTS)
     add_executable(${t}_regression fuzz_${t}.cc regression_main.cc)
-    target_include_directories(${t}_regression PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${t}_regression PRIVATE csrbfcodec)
+    target_link_libraries(${t}_regression PRIVATE csrbfcodec csrbf_fuzz_headers)
     add_test(NAME fuzz_regression_${t}
       COMMAND ${t}_regression ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t}
               ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${PROJECT_SOURCE_DIR}/spec/vectors)
@@ -19,8 +22,7 @@ foreach(t IN LISTS CSRBF_FUZZ_TARGETS)
   endif()
   if(CSRBF_BUILD_FUZZERS)
     add_executable(${t}_fuzzer fuzz_${t}.cc)
-    target_include_directories(${t}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${t}_fuzzer PRIVATE csrbfcodec)
+    target_link_libraries(${t}_fuzzer PRIVATE csrbfcodec csrbf_fuzz_headers)
     target_link_options(${t}_fuzzer PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

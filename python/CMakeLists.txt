@@ -22,8 +22,13 @@ pybind11_add_module(csrbf_python MODULE ${csrbf_python_srcs})
 set(CSRBF_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/csrbf)
 set_target_properties(csrbf_python PROPERTIES OUTPUT_NAME _csrbf
   LIBRARY_OUTPUT_DIRECTORY ${CSRBF_PYTHON_PACKAGE_DIR})
-target_include_directories(csrbf_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(csrbf_python PRIVATE csrbf_tool_common)
+# python/src/*.h at their root-relative paths; the library's public headers
+# and tools/common come with csrbf_tool_common.
+file(GLOB csrbf_python_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h)
+add_library(csrbf_python_headers INTERFACE)
+csrbf_header_tree(csrbf_python_headers ${csrbf_python_headers})
+target_link_libraries(csrbf_python PRIVATE csrbf_tool_common csrbf_python_headers)
 # The library's symbols stay local to the module, so calls between them are
 # direct, as in an executable that links the library, rather than through the
 # PLT (objdump found hot calls such as Implicit::AxisRange and

@@ -1,6 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' own headers (tests/*/*.h) at their root-relative paths, and the
+# library's internals (csrbfcodec_internal), which tests may reach into.
+file(GLOB test_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/*.h)
+add_library(csrbf_test_headers INTERFACE)
+csrbf_header_tree(csrbf_test_headers ${test_headers})
+target_link_libraries(csrbf_test_headers INTERFACE csrbfcodec_internal)
+if(TARGET csrbf_tool_common_headers)  # the tools' header-only helpers (adaptive_blob.h)
+  target_link_libraries(csrbf_test_headers INTERFACE csrbf_tool_common_headers)
+endif()
+
 # csrbf_add_test_suite(<name> DIR <folder> MODULES <object libs>...)
 # One GoogleTest binary from every *_test.cc in <folder>, linked against the
 # listed module object libraries (list every module whose objects it needs).
@@ -11,8 +22,8 @@ function(csrbf_add_test_suite name)
     return()
   endif()
   add_executable(${name} ${srcs})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${T_MODULES} ${T_LINK} GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${T_MODULES} ${T_LINK} csrbf_test_headers
+    GTest::gtest_main GTest::gmock)
   # Tests find ../shared/data and spec/vectors through these.
   target_compile_definitions(${name} PRIVATE
     CSRBF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -31,11 +42,11 @@ csrbf_add_test_suite(coef_tests DIR coef
   LINK PkgConfig::ZSTD)
 # PLY, normals, kernels, evaluator, PSNR, solver.
 csrbf_add_test_suite(fit_core_tests DIR fit_core
-  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_support csrbf_fit_solve
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_ply_read csrbf_neighbours csrbf_fit_solve
   LINK Eigen3::Eigen nanoflann::nanoflann)
 # MPU curvature, support size, subsampler.
 csrbf_add_test_suite(fit_curvature_tests DIR fit_curvature
-  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_support csrbf_fit_curvature
+  MODULES csrbf_format csrbf_implicit csrbf_fit_io csrbf_ply csrbf_ply_read csrbf_neighbours csrbf_fit_curvature
           csrbf_fit_subsample
   LINK Eigen3::Eigen nanoflann::nanoflann)
 

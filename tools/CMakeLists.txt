@@ -16,9 +16,16 @@ list(REMOVE_ITEM tool_decode_srcs ${tool_encode_srcs})
 # libpng: the software renderer (common/render.cc) writes PNG.
 find_package(PNG REQUIRED)
 add_library(csrbf_tool_common_dec STATIC ${tool_decode_srcs})
-target_include_directories(csrbf_tool_common_dec PUBLIC ${PROJECT_SOURCE_DIR} ${CSRBF_PUBLIC_INCLUDE_DIRS})
-# nanoflann (header only): the kd-trees of the D1/D2 metrics.
-target_link_libraries(csrbf_tool_common_dec PUBLIC csrbfcodec_dec PRIVATE PNG::PNG nanoflann::nanoflann)
+# tools/common/*.h at their root-relative paths (tools/common/args.h).
+file(GLOB tool_common_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/common/*.h)
+add_library(csrbf_tool_common_headers INTERFACE)
+csrbf_header_tree(csrbf_tool_common_headers ${tool_common_headers})
+# The library's public headers, and of its internal ones only
+# format/api_guard.h (csrbf_format_headers): the renderer and EncodePng map
+# exceptions to Status as the library does.
+target_link_libraries(csrbf_tool_common_dec PUBLIC csrbfcodec_dec csrbf_tool_common_headers
+  PRIVATE csrbf_format_headers PNG::PNG)
 add_library(csrbf_tool_common STATIC ${tool_encode_srcs})
 target_link_libraries(csrbf_tool_common PUBLIC csrbf_tool_common_dec csrbfcodec)
 
@@ -28,11 +35,19 @@ target_link_libraries(csrbf_tool_common PUBLIC csrbf_tool_common_dec csrbfcodec)
 add_executable(csrbf-dec csrbf_dec.cc)
 target_link_libraries(csrbf-dec PRIVATE csrbf_tool_common_dec)
 add_executable(csrbf-info csrbf_info.cc)
-# csrbf-info matches original points to decoded ones (kd-tree, header only).
-target_link_libraries(csrbf-info PRIVATE csrbf_tool_common_dec nanoflann::nanoflann)
+target_link_libraries(csrbf-info PRIVATE csrbf_tool_common_dec)
 add_executable(csrbf-enc csrbf_enc.cc)
 target_link_libraries(csrbf-enc PRIVATE csrbf_tool_common)
 install(TARGETS csrbf-enc csrbf-dec csrbf-info RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The benchmarks' headers (tools/bench/*.h) at their root-relative paths; the
+# benchmarks also reach into the library's internals (csrbfcodec_internal:
+# the staged encoder, the solver's assembly, ...).
+file(GLOB bench_headers RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.h)
+add_library(csrbf_bench_headers INTERFACE)
+csrbf_header_tree(csrbf_bench_headers ${bench_headers})
+target_link_libraries(csrbf_bench_headers INTERFACE csrbfcodec_internal)
+
 # Google Benchmark throughput benchmarks: every tools/bench/*_bench.cc is one
 # executable linked against the whole library and the tools' common code (the
 # generated shapes), and Draco where the benchmark compares against it.
@@ -44,9 +59,8 @@ if(CSRBF_BUILD_BENCHMARKS)
     foreach(src IN LISTS bench_srcs)
       get_filename_component(name ${src} NAME_WE)
       add_executable(${name} ${src})
-      target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-      target_link_libraries(${name} PRIVATE csrbfcodec csrbf_tool_common benchmark::benchmark
-        Eigen3::Eigen nanoflann::nanoflann)
+      target_link_libraries(${name} PRIVATE csrbfcodec csrbf_tool_common csrbf_bench_headers
+        benchmark::benchmark)
       target_compile_definitions(${name} PRIVATE
         CSRBF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
       if(draco_FOUND)
@@ -68,7 +82,7 @@ target_link_libraries(csrbf-make-vectors PRIVATE csrbf_tool_common)
 file(GLOB bench_tool_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc)
 list(FILTER bench_tool_srcs EXCLUDE REGEX "_bench\\.cc$")
 add_library(csrbf_bench_tool STATIC ${bench_tool_srcs})
-target_link_libraries(csrbf_bench_tool PUBLIC csrbf_tool_common PRIVATE Eigen3::Eigen nanoflann::nanoflann)
+target_link_libraries(csrbf_bench_tool PUBLIC csrbf_tool_common csrbf_bench_headers)
 find_package(VTK COMPONENTS FiltersCore FiltersHybrid CommonCore CommonDataModel QUIET)
 if(VTK_FOUND)
   target_link_libraries(csrbf_bench_tool PRIVATE ${VTK_LIBRARIES})

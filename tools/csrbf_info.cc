@@ -7,8 +7,8 @@
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
 #include "csrbf/exact_error.h"
+#include "csrbf/point_queries.h"
 #include "csrbf/psnr.h"
-#include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/exact_report.h"
@@ -91,21 +91,20 @@ Examples:
 // were kept, but every unsmoothed kept point was quantized to a cell centre;
 // smoothed centers, EncodeOptions::smooth_centers, moved further and are not
 // found, so the figure then counts them as points between centers).
-std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f,
-                                     std::span<const Vec3> distinct_positions) {
+Result<std::vector<uint8_t>> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f,
+                                             std::span<const Vec3> distinct_positions) {
   const Header& h = f.header;
   double half_cell2 = 0;
   for (int a = 0; a < 3; ++a) {
     const double half = 0.5 * std::ldexp(h.bbox_extent[a], -int(h.position_bits));
     half_cell2 += half * half;
   }
-  KdTree tree(distinct_positions);
   std::vector<uint8_t> kept(original.size(), 0);
-  for (size_t i = 0; i < original.size(); ++i) {
-    uint32_t k = 0;
-    double d2 = 0;
-    if (tree.Knn(original[i], 1, &k, &d2) == 1) kept[i] = d2 <= half_cell2 * (1 + 1e-9);
-  }
+  if (distinct_positions.empty()) return kept;
+  CSRBF_ASSIGN_OR_RETURN(const std::vector<NearestPoint> nearest,
+                         NearestPoints(original, distinct_positions));
+  for (size_t i = 0; i < original.size(); ++i)
+    kept[i] = nearest[i].squared_distance <= half_cell2 * (1 + 1e-9);
   return kept;
 }
 
@@ -164,13 +163,16 @@ int Run(int argc, char** argv) {
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-info", fx.status());
     const double peak = BoundingBoxDiagonal(cloud->positions);
-    q = MeasureQuality(*fx, cloud->positions, peak,
-                       KeptInputPoints(cloud->positions, f, distinct.positions), 1,
+    auto kept = KeptInputPoints(cloud->positions, f, distinct.positions);
+    if (!kept.ok()) return Fail("csrbf-info", kept.status());
+    q = MeasureQuality(*fx, cloud->positions, peak, *kept, 1,
                        ScaledEvaluationLimit(cloud->positions.size(), work_limit));
     if (!q.status.ok())
       return Fail("csrbf-info", WithWorkLimitHint(q.status.WithContext(input), work_limit));
-    pq = MeasurePointToSurface(cloud->positions, distinct.positions, distinct.normals, peak,
-                               cloud->normals);
+    auto point_metrics = MeasurePointToSurface(cloud->positions, distinct.positions,
+                                               distinct.normals, peak, cloud->normals);
+    if (!point_metrics.ok()) return Fail("csrbf-info", point_metrics.status());
+    pq = *point_metrics;
     have_quality = true;
     const auto t0 = std::chrono::steady_clock::now();
     exact = MeasureExactError(*fx, f.positions,

@@ -5,11 +5,16 @@
 # from web/, all in <build>/web/. Natively: csrbf-wasm-bench-native, which
 # times the module's C++ side (decoder_session.cc) for web/bench.js.
 
+# wasm/*.h at their root-relative paths, and the csrbf-info field names of
+# tools/common (header only) that the module's info() shares.
+add_library(csrbf_wasm_headers INTERFACE)
+csrbf_header_tree(csrbf_wasm_headers wasm/decoder_session.h tools/common/json_writer.h
+  tools/common/report_fields.h)
+
 if(NOT CSRBF_WASM)
   if(CSRBF_BUILD_TOOLS)
     add_executable(csrbf-wasm-bench-native bench_native.cc decoder_session.cc)
-    target_include_directories(csrbf-wasm-bench-native PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(csrbf-wasm-bench-native PRIVATE csrbfcodec_dec)
+    target_link_libraries(csrbf-wasm-bench-native PRIVATE csrbfcodec_dec csrbf_wasm_headers)
   endif()
   return()
 endif()
@@ -27,8 +32,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CSRBF_FZSTD_JS
 
 add_library(csrbf_wasm_dec STATIC ${dec_objects})
 add_executable(csrbf_wasm exports.cc decoder_session.cc)
-target_include_directories(csrbf_wasm PRIVATE ${CSRBF_PUBLIC_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR})
-target_link_libraries(csrbf_wasm PRIVATE csrbf_wasm_dec csrbf_wasm_zstd)
+target_include_directories(csrbf_wasm PRIVATE ${CSRBF_PUBLIC_INCLUDE_DIRS})
+target_link_libraries(csrbf_wasm PRIVATE csrbf_wasm_dec csrbf_wasm_zstd csrbf_wasm_headers)
 set_target_properties(csrbf_wasm PROPERTIES OUTPUT_NAME csrbf SUFFIX .js
                       RUNTIME_OUTPUT_DIRECTORY ${web_out})
 target_link_options(csrbf_wasm PRIVATE

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "csrbf/coefficient_coder.h"
 #include "csrbf/container.h"
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/curvature.h"

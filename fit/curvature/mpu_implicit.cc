@@ -16,7 +16,7 @@
 
 #include "csrbf/curvature.h"
 #include "fit/curvature/mpu_local_fit.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 #include "format/api_guard.h"
 #include "format/parallel.h"
 

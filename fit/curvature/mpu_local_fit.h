@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "csrbf/vec3.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 
 namespace csrbf::curvature_internal {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 #include "format/api_guard.h"
 
 namespace csrbf {

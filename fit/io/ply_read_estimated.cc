@@ -5,7 +5,7 @@
 
 #include "csrbf/normals.h"
 #include "csrbf/ply.h"
-#include "fit/ply/ply_read.h"
+#include "fit/ply_read/ply_read.h"
 #include "format/api_guard.h"
 
 namespace csrbf {

@@ -19,7 +19,7 @@
 #include "fit/metric/surface_sampling.h"
 #include "fit/metric/triangle_distance.h"
 #include "fit/metric/zero_set_projection.h"
-#include "fit/solve/parallel.h"  // header-only: ParallelBlocks, no encoder symbols
+#include "format/parallel_blocks.h"  // header-only: ParallelBlocks, no encoder symbols
 
 namespace csrbf {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "csrbf/kernel.h"
-#include "fit/solve/parallel.h"
+#include "format/parallel_blocks.h"
 
 namespace csrbf {
 

@@ -33,7 +33,7 @@
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
 #include "fit/solve/assemble.h"
-#include "fit/solve/parallel.h"
+#include "format/parallel_blocks.h"
 #include "fit/solve/pcg.h"
 #include "format/api_guard.h"
 

@@ -20,7 +20,7 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 #include "format/api_guard.h"
 
 namespace csrbf {

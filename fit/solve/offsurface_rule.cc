@@ -7,7 +7,7 @@
 
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/offsurface.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 
 namespace csrbf {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "fit/solve/parallel.h"
+#include "format/parallel_blocks.h"
 
 namespace csrbf {
 namespace {

@@ -1,7 +1,7 @@
 // The subsampler's 10th-neighbour distances (tenth_neighbour.h) from a
 // uniform grid (the subsampler's NeighbourGrid) searched in growing cubes of
 // cells: exact, so the result is the same doubles the kd-tree of
-// RecommendedSupportSize gives (fit/support: the same squared distances, the
+// RecommendedSupportSize gives (fit/neighbours: the same squared distances, the
 // same k-th smallest), at a fraction of the cost of building the tree. A
 // grid only pays on evenly spread points; when the cubes hold too many
 // points (a dense cluster inside a large bounding box), the kd-tree answers
@@ -14,7 +14,7 @@
 
 #include "csrbf/support_size.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
-#include "fit/support/kd_tenth_neighbour.h"
+#include "fit/neighbours/kd_tenth_neighbour.h"
 
 namespace csrbf {
 namespace {

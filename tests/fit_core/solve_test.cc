@@ -7,6 +7,7 @@
 
 #include "csrbf/implicit.h"
 #include "csrbf/offsurface.h"
+#include "csrbf/point_queries.h"
 #include "csrbf/psnr.h"
 #include "tests/fit_core/shapes.h"
 

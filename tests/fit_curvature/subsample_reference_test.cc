@@ -26,7 +26,7 @@
 #include "csrbf/kernel.h"
 #include "csrbf/ply.h"
 #include "csrbf/subsample.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 
 namespace csrbf {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "csrbf/ply.h"
 #include "csrbf/support_size.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/tenth_neighbour.h"
 #include "tests/fit_curvature/shapes.h"

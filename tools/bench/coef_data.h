@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "csrbf/coefficient_coder.h"
 #include "csrbf/decoder.h"
 #include "csrbf/encoder.h"
 #include "csrbf/offsurface.h"

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 
 #ifdef CSRBF_HAVE_VTK
 #include <vtkCellArray.h>

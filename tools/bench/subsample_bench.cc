@@ -53,6 +53,7 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/decoder.h"
 #include "csrbf/encoder.h"
+#include "csrbf/point_queries.h"
 #include "csrbf/exact_error.h"
 #include "csrbf/curvature.h"
 #include "csrbf/implicit.h"

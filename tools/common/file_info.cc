@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "csrbf/csrbf_fit.h"
+#include "csrbf/point_queries.h"
 #include "csrbf/support_size.h"
 #include "tools/common/report_fields.h"
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "csrbf/ply.h"
-#include "fit/io/kd_tree.h"
+#include "csrbf/point_queries.h"
 #include "tools/common/builtin_shapes.h"
 
 namespace csrbf::tools {
@@ -14,22 +14,21 @@ namespace {
 // One direction of D1/D2: mean squared error from each point of `from` to its
 // nearest point of `to` (D1), and of that error along the nearest point's
 // normal (D2).
-void OneWay(std::span<const Vec3> from, std::span<const Vec3> to, std::span<const Vec3> to_normals,
-            double* d1, double* d2) {
-  KdTree tree(to);
+Status OneWay(std::span<const Vec3> from, std::span<const Vec3> to,
+              std::span<const Vec3> to_normals, double* d1, double* d2) {
+  CSRBF_ASSIGN_OR_RETURN(const std::vector<NearestPoint> nearest, NearestPoints(from, to));
   double s1 = 0, s2 = 0;
-  for (const Vec3& p : from) {
-    uint32_t k = 0;
-    double d = 0;
-    tree.Knn(p, 1, &k, &d);
-    s1 += d;
+  for (size_t i = 0; i < from.size(); ++i) {
+    const uint32_t k = nearest[i].index;
+    s1 += nearest[i].squared_distance;
     if (!to_normals.empty()) {
-      double e = Dot(p - to[k], to_normals[k]);
+      double e = Dot(from[i] - to[k], to_normals[k]);
       s2 += e * e;
     }
   }
   *d1 = s1 / from.size();
   *d2 = to_normals.empty() ? 0 : s2 / from.size();
+  return Status::Ok();
 }
 
 double Psnr(double peak, double mse) { return 10 * std::log10(peak * peak / mse); }
@@ -71,15 +70,16 @@ Result<InputCloud> LoadPointCloudAsGiven(const std::string& spec) {
   return LoadPointCloudWith(spec, {&ReadPlyFileAsGiven, &ReadPlyStreamAsGiven});
 }
 
-PointToSurfaceReport MeasurePointToSurface(std::span<const Vec3> original,
-                                           std::span<const Vec3> decoded,
-                                           std::span<const Vec3> decoded_normals, double peak,
-                                           std::span<const Vec3> original_normals) {
+Result<PointToSurfaceReport> MeasurePointToSurface(std::span<const Vec3> original,
+                                                   std::span<const Vec3> decoded,
+                                                   std::span<const Vec3> decoded_normals,
+                                                   double peak,
+                                                   std::span<const Vec3> original_normals) {
   PointToSurfaceReport r;
   if (original.empty() || decoded.empty() || !(peak > 0)) return r;
   double a1, a2, b1, b2;
-  OneWay(original, decoded, decoded_normals, &a1, &a2);
-  OneWay(decoded, original, original_normals, &b1, &b2);
+  CSRBF_RETURN_IF_ERROR(OneWay(original, decoded, decoded_normals, &a1, &a2));
+  CSRBF_RETURN_IF_ERROR(OneWay(decoded, original, original_normals, &b1, &b2));
   r.d1_psnr_db = Psnr(peak, std::max(a1, b1));
   r.d2_psnr_db = Psnr(peak, std::max(a2, original_normals.empty() ? 0.0 : b2));
   return r;

@@ -59,10 +59,12 @@ struct PointToSurfaceReport {
   double d1_psnr_db = 0;
   double d2_psnr_db = 0;
 };
-PointToSurfaceReport MeasurePointToSurface(std::span<const Vec3> original,
-                                           std::span<const Vec3> decoded,
-                                           std::span<const Vec3> decoded_normals, double peak,
-                                           std::span<const Vec3> original_normals = {});
+// kInvalidArgument for points that are not finite (NearestPoints).
+Result<PointToSurfaceReport> MeasurePointToSurface(std::span<const Vec3> original,
+                                                   std::span<const Vec3> decoded,
+                                                   std::span<const Vec3> decoded_normals,
+                                                   double peak,
+                                                   std::span<const Vec3> original_normals = {});
 
 }  // namespace csrbf::tools
 

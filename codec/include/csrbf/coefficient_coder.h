@@ -37,46 +37,12 @@
 #include <vector>
 
 #include "csrbf/bytes.h"
+#include "csrbf/coding_options.h"
 #include "csrbf/header.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
 namespace csrbf {
-
-// The header fields that govern the COEF stream (spec §4.1), and one
-// encoder-only choice of the lossless mode.
-struct CoefficientCoding {
-  CoefficientMode mode = CoefficientMode::kLosslessPpm;
-  int bits = 0;       // B: 2..24 in the lossy modes, 0 otherwise
-  int ppm_order = 0;  // k: 0..8 in kLosslessPpm, 0 otherwise (kLossyAdaptive uses
-                      // the fixed order of spec §10.8)
-  // Encoder only, kLosslessPpm (stored in the payload, not the header, spec
-  // §10.3.1): iterations of the decoder-side prediction, 0..32, or -1 for
-  // kDefaultPredictionIterations. More iterations give fewer bits and cost
-  // decode time (each is about two passes over the ~80 neighbours per center
-  // of a beta = 2 fit); 0 decodes fastest. The encoder still writes K = 0
-  // when the geometry is incomplete or prediction does not make the payload
-  // smaller. kPredicted: the K of the payload, 1..32, or -1 for
-  // kDefaultPredictedModeIterations. Ignored by the decoder and the other
-  // modes.
-  int prediction_iterations = -1;
-  friend bool operator==(const CoefficientCoding&, const CoefficientCoding&) = default;
-};
-
-// Chosen by measurement of rate against decode time: BENCHMARKS.md,
-// "Measurements behind the format", Coefficient modes.
-inline constexpr int kDefaultPredictionIterations = 16;
-// kPredicted's iteration count when none is given, chosen by measurement on
-// every shared model (BENCHMARKS.md "Predicted coefficients").
-inline constexpr int kDefaultPredictedModeIterations = 16;
-
-// The library default, chosen by measurement (README, "Coefficients").
-CoefficientCoding DefaultCoefficientCoding();
-
-// What the encoder writes instead of kPredicted when the prediction would
-// exceed the mode's pair budget (spec §10.13): the fitted coefficients, mode 3
-// at B = 16, the default's (BENCHMARKS.md "Predicted coefficients").
-inline constexpr CoefficientCoding kPredictedModeFallback{CoefficientMode::kLossyAdaptive, 16, 0};
 
 // kOk, or kInvalidArgument (encoder side) / kCorrupt (decoder side, from a
 // header) naming the field when mode, bits or ppm_order are out of range for

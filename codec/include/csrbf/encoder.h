@@ -27,11 +27,10 @@
 #include <vector>
 
 #include "csrbf/bytes.h"
-#include "csrbf/coefficient_coder.h"
-#include "csrbf/csrbf_fit.h"
-#include "csrbf/container.h"
+#include "csrbf/coding_options.h"
 #include "csrbf/exact_error.h"
 #include "csrbf/header.h"
+#include "csrbf/least_squares_options.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 

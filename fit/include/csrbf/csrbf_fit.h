@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "csrbf/header.h"
+#include "csrbf/least_squares_options.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
@@ -113,11 +114,6 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 //   tolerance or max_iterations out of range, an unknown kernel.
 // kNumericalFailure: the iteration diverged, or ended with a larger
 //   residual than `initial` had.
-struct LeastSquaresOptions {
-  double center_weight = 1.0;
-  int max_iterations = 300;
-  double tolerance = 1e-7;  // on the normal equations' relative residual
-};
 Result<std::vector<double>> SolveCsrbfLeastSquares(std::span<const Vec3> centers,
                                                    std::span<const double> targets,
                                                    std::span<const Vec3> data,
@@ -144,11 +140,6 @@ double MeanKthNeighborDistance(std::span<const Vec3> positions, int k);
 // the OFFS stream when the header's rule is kHalvings.
 std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
                                     std::span<const Vec3> normals, double delta);
-
-// Indices of the first occurrence of each distinct position (exact binary64
-// equality), in increasing order. Coincident centers make Phi singular; run
-// this before fitting. Defined decoder side (module csrbf_implicit).
-std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions);
 
 }  // namespace csrbf
 

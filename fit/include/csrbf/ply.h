@@ -1,6 +1,7 @@
-// PLY point-set input and output. Parsing, writing and the type names are
-// decoder side (module csrbf_ply, in libcsrbfcodec_dec): ReadPlyAsGiven*
-// take normals from the file or its faces only. ReadPly* add the normal
+// PLY point-set input and output, decoder side (in libcsrbfcodec_dec):
+// writing and the type names (module csrbf_ply), and parsing (module
+// csrbf_ply_read, not in the WebAssembly module): ReadPlyAsGiven* take
+// normals from the file or its faces only. ReadPly* add the normal
 // estimation of normals.h for files without them, which is encoder side
 // (module csrbf_fit_io, in libcsrbfcodec only).
 //

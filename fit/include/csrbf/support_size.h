@@ -16,7 +16,7 @@
 // reconstruction factor beta = 1.5 then gives sigma_fit = 2 * mean d_10 of
 // the subset, the support behind the reference PSNR figures of issue "fit".
 //
-// Module csrbf_support (decoder side: csrbf-info reports the figure of a
+// Module csrbf_neighbours (decoder side: csrbf-info reports the figure of a
 // decoded file's points). Pure, thread-safe, scale-equivariant (scaling the
 // points by s scales the result by s). At most kSupportSizeMaxQueries points
 // (every ceil(n / 8192)-th, deterministic) are queried: the mean of 8192

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,9 @@ namespace csrbf {
 
 using ByteView = std::span<const uint8_t>;
 using Bytes = std::vector<uint8_t>;
+// Where output bytes go, in order (a file, a socket): the container writer
+// and Encode deliver to one; a non-ok Status stops the writing.
+using ByteSink = std::function<Status(ByteView)>;
 
 inline ByteView AsBytes(std::string_view s) {
   return ByteView(reinterpret_cast<const uint8_t*>(s.data()), s.size());

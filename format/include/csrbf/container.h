@@ -62,8 +62,6 @@ constexpr uint64_t MinStreamPayload(uint32_t point_count) {
   return (uint64_t{point_count} + 7) / 8;
 }
 
-using ByteSink = std::function<Status(ByteView)>;
-
 // Writes a container forward to a sink. Usage: WriteHeader, then the stream
 // chunks in spec order (optional chunks anywhere after HEAD), then Finish.
 // The writer checks the spec order and sizes, so it cannot produce a file the

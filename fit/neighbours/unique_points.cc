@@ -1,11 +1,10 @@
-// UniquePointIndices (csrbf_fit.h): decoder side, because the tools that
-// measure a decoded file merge its coincident points with it too.
+// UniquePointIndices (point_queries.h).
 #include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "csrbf/csrbf_fit.h"
+#include "csrbf/point_queries.h"
 #include "format/position_order.h"
 
 namespace csrbf {

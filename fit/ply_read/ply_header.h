@@ -1,6 +1,6 @@
 // Internal: the PLY header as declared, before any body byte is read.
-#ifndef CSRBF_FIT_PLY_PLY_HEADER_H_
-#define CSRBF_FIT_PLY_PLY_HEADER_H_
+#ifndef CSRBF_FIT_PLY_READ_PLY_HEADER_H_
+#define CSRBF_FIT_PLY_READ_PLY_HEADER_H_
 
 #include <cstdint>
 #include <string>
@@ -56,4 +56,4 @@ Result<PlyHeader> ParsePlyHeader(ByteView data, uint64_t max_header_bytes);
 
 }  // namespace csrbf
 
-#endif  // CSRBF_FIT_PLY_PLY_HEADER_H_
+#endif  // CSRBF_FIT_PLY_READ_PLY_HEADER_H_

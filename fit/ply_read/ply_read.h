@@ -3,8 +3,8 @@
 // PCA estimation for point sets without them and the patch for vertices no
 // face touches are encoder side (fit/io, normals.h), handed in by ReadPly*.
 // Null: ReadPlyAsGiven*, which never estimates.
-#ifndef CSRBF_FIT_PLY_PLY_READ_H_
-#define CSRBF_FIT_PLY_PLY_READ_H_
+#ifndef CSRBF_FIT_PLY_READ_PLY_READ_H_
+#define CSRBF_FIT_PLY_READ_PLY_READ_H_
 
 #include <cstddef>
 #include <cstdint>
@@ -36,4 +36,4 @@ Result<PointCloud> ReadFile(const std::string& path, const PlyReadOptions& optio
 
 }  // namespace csrbf::ply_internal
 
-#endif  // CSRBF_FIT_PLY_PLY_READ_H_
+#endif  // CSRBF_FIT_PLY_READ_PLY_READ_H_

@@ -1,14 +1,14 @@
 // sigma_rec = 4/3 * mean distance to the 10th nearest neighbour
 // (support_size.h), from a kd-tree's exact k-nearest search. Decoder side
-// (module csrbf_support): csrbf-info reports the decoded points' figure.
+// (module csrbf_neighbours): csrbf-info reports the decoded points' figure.
 #include "csrbf/support_size.h"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "fit/io/kd_tree.h"
-#include "fit/support/kd_tenth_neighbour.h"
+#include "fit/neighbours/kd_tree.h"
+#include "fit/neighbours/kd_tenth_neighbour.h"
 #include "format/api_guard.h"
 
 namespace csrbf {

@@ -1,9 +1,10 @@
-// Internal: a fixed-partition parallel loop for the solver. Work is split into
-// blocks whose boundaries depend only on the problem size (never on the
-// thread count), and every reduction is summed block by block in block order,
-// so results are bit-identical for any number of threads.
-#ifndef CSRBF_FIT_SOLVE_PARALLEL_H_
-#define CSRBF_FIT_SOLVE_PARALLEL_H_
+// Internal: a fixed-partition parallel loop for the solver and the exact
+// error. Work is split into blocks whose boundaries depend only on the
+// problem size (never on the thread count), and every reduction is summed
+// block by block in block order, so results are bit-identical for any number
+// of threads.
+#ifndef CSRBF_FORMAT_PARALLEL_BLOCKS_H_
+#define CSRBF_FORMAT_PARALLEL_BLOCKS_H_
 
 #include <algorithm>
 #include <cstddef>
@@ -44,4 +45,4 @@ void ParallelBlocks(size_t blocks, int threads, Fn&& fn) {
 
 }  // namespace csrbf
 
-#endif  // CSRBF_FIT_SOLVE_PARALLEL_H_
+#endif  // CSRBF_FORMAT_PARALLEL_BLOCKS_H_

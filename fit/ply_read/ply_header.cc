@@ -1,7 +1,7 @@
 // PLY header parsing. The header is ASCII lines ending in "\n" (a "\r" before
 // it is tolerated); keywords: ply, format, comment, obj_info, element,
 // property, end_header.
-#include "fit/ply/ply_header.h"
+#include "fit/ply_read/ply_header.h"
 
 #include <algorithm>
 #include <charconv>

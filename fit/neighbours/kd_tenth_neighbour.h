@@ -2,8 +2,8 @@
 // neighbour from a kd-tree, the reference that RecommendedSupportSize sums
 // and that the subsampler's grid search (fit/subsample/tenth_neighbour.h)
 // reproduces and falls back to.
-#ifndef CSRBF_FIT_SUPPORT_KD_TENTH_NEIGHBOUR_H_
-#define CSRBF_FIT_SUPPORT_KD_TENTH_NEIGHBOUR_H_
+#ifndef CSRBF_FIT_NEIGHBOURS_KD_TENTH_NEIGHBOUR_H_
+#define CSRBF_FIT_NEIGHBOURS_KD_TENTH_NEIGHBOUR_H_
 
 #include <cstddef>
 #include <span>
@@ -22,4 +22,4 @@ std::vector<double> KdTreeTenthNeighbourSquaredDistances(std::span<const Vec3> p
 
 }  // namespace csrbf::support_internal
 
-#endif  // CSRBF_FIT_SUPPORT_KD_TENTH_NEIGHBOUR_H_
+#endif  // CSRBF_FIT_NEIGHBOURS_KD_TENTH_NEIGHBOUR_H_

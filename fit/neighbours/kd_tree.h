@@ -1,13 +1,13 @@
 // Internal, header-only: a 3-D kd-tree over a span of Vec3 (nanoflann), for
-// the encoder-side modules (fit/io, fit/curvature, fit/subsample, fit/solve)
-// and the tools. Never include from a public header or from fit/implicit (the
-// decoder library has no nanoflann).
+// the modules that declare csrbf_neighbours (fit/neighbours itself, fit/io,
+// fit/curvature, fit/subsample, fit/solve) and the tests and benchmarks.
+// Never include from a public header; the tools use point_queries.h.
 //
 // The tree references the caller's points: the span must outlive the tree and
 // must not change. An empty point set is allowed (every query finds nothing);
 // nanoflann itself would throw on it.
-#ifndef CSRBF_FIT_IO_KD_TREE_H_
-#define CSRBF_FIT_IO_KD_TREE_H_
+#ifndef CSRBF_FIT_NEIGHBOURS_KD_TREE_H_
+#define CSRBF_FIT_NEIGHBOURS_KD_TREE_H_
 
 #include <nanoflann.hpp>
 
@@ -98,4 +98,4 @@ class KdTree {
 
 }  // namespace csrbf
 
-#endif  // CSRBF_FIT_IO_KD_TREE_H_
+#endif  // CSRBF_FIT_NEIGHBOURS_KD_TREE_H_
