@@ -7,8 +7,8 @@
 #include "csrbf/container.h"
 #include "csrbf/decoder.h"
 #include "csrbf/exact_error.h"
+#include "csrbf/point_queries.h"
 #include "csrbf/psnr.h"
-#include "fit/io/kd_tree.h"
 #include "tools/common/args.h"
 #include "tools/common/cli_io.h"
 #include "tools/common/exact_report.h"
@@ -42,7 +42,16 @@ Options:
                        this figure can sit below the encoder's, which knows
                        exactly which points it kept), and MPEG's D1
                        (point-to-point) and D2 (point-to-plane) PSNR between
-                       the original points and the decoded surface points;
+                       the original points and the decoded surface points
+                       (D2 along the normals of the nearer set's points in
+                       both directions; the original's normals come from its
+                       nx ny nz or, for a mesh, its faces: csrbf-info does
+                       not estimate normals, which is encoder code, so for
+                       an original without normals, or a mesh with vertices
+                       no face touches, D2 measures the original points
+                       along the decoded normals only, and --json says
+                       "original_normals": "none"; give such an original
+                       its normals to get both directions);
                        and the exact distances between the decoded surface
                        (its mesh at resolution 256 and f = 0 itself) and
                        the original: forward (the original points to the
@@ -87,21 +96,20 @@ Examples:
 // were kept, but every unsmoothed kept point was quantized to a cell centre;
 // smoothed centers, EncodeOptions::smooth_centers, moved further and are not
 // found, so the figure then counts them as points between centers).
-std::vector<uint8_t> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f,
-                                     std::span<const Vec3> distinct_positions) {
+Result<std::vector<uint8_t>> KeptInputPoints(std::span<const Vec3> original, const DecodedFile& f,
+                                             std::span<const Vec3> distinct_positions) {
   const Header& h = f.header;
   double half_cell2 = 0;
   for (int a = 0; a < 3; ++a) {
     const double half = 0.5 * std::ldexp(h.bbox_extent[a], -int(h.position_bits));
     half_cell2 += half * half;
   }
-  KdTree tree(distinct_positions);
   std::vector<uint8_t> kept(original.size(), 0);
-  for (size_t i = 0; i < original.size(); ++i) {
-    uint32_t k = 0;
-    double d2 = 0;
-    if (tree.Knn(original[i], 1, &k, &d2) == 1) kept[i] = d2 <= half_cell2 * (1 + 1e-9);
-  }
+  if (distinct_positions.empty()) return kept;
+  CSRBF_ASSIGN_OR_RETURN(const std::vector<NearestPoint> nearest,
+                         NearestPoints(original, distinct_positions));
+  for (size_t i = 0; i < original.size(); ++i)
+    kept[i] = nearest[i].squared_distance <= half_cell2 * (1 + 1e-9);
   return kept;
 }
 
@@ -153,21 +161,26 @@ int Run(int argc, char** argv) {
   QualityReport q;
   PointToSurfaceReport pq;
   bool have_quality = false;
+  std::string original_normals;  // InputCloud::normal_source, or "none"
   Result<ExactErrorReport> exact = Status(ErrorCode::kInvalidArgument, "not asked for");
   double exact_seconds = 0;
   if (!original.empty()) {
-    auto cloud = LoadPointCloud(original);
+    auto cloud = LoadPointCloudAsGiven(original);
     if (!cloud.ok()) return Fail("csrbf-info", cloud.status());
+    original_normals = cloud->normals.empty() ? "none" : cloud->normal_source;
     auto fx = f.MakeImplicit();
     if (!fx.ok()) return Fail("csrbf-info", fx.status());
     const double peak = BoundingBoxDiagonal(cloud->positions);
-    q = MeasureQuality(*fx, cloud->positions, peak,
-                       KeptInputPoints(cloud->positions, f, distinct.positions), 1,
+    auto kept = KeptInputPoints(cloud->positions, f, distinct.positions);
+    if (!kept.ok()) return Fail("csrbf-info", kept.status());
+    q = MeasureQuality(*fx, cloud->positions, peak, *kept, 1,
                        ScaledEvaluationLimit(cloud->positions.size(), work_limit));
     if (!q.status.ok())
       return Fail("csrbf-info", WithWorkLimitHint(q.status.WithContext(input), work_limit));
-    pq = MeasurePointToSurface(cloud->positions, distinct.positions, distinct.normals, peak,
-                               cloud->normals);
+    auto point_metrics = MeasurePointToSurface(cloud->positions, distinct.positions,
+                                               distinct.normals, peak, cloud->normals);
+    if (!point_metrics.ok()) return Fail("csrbf-info", point_metrics.status());
+    pq = *point_metrics;
     have_quality = true;
     const auto t0 = std::chrono::steady_clock::now();
     ExactErrorOptions eo = ScaledExactErrorOptions(cloud->positions.size(), work_limit);
@@ -195,6 +208,7 @@ int Run(int argc, char** argv) {
       j.Field("psnr_center_test_limit", ScaledEvaluationLimit(q.points, work_limit));
       j.Field("d1_psnr_db", pq.d1_psnr_db);
       j.Field("d2_psnr_db", pq.d2_psnr_db);
+      j.Field("original_normals", original_normals);
       if (exact.ok()) {
         WriteExactErrorJson(j, *exact);
         j.Field("exact_seconds", exact_seconds);
@@ -243,7 +257,9 @@ int Run(int argc, char** argv) {
     std::printf("    holes (no center within sigma)   %llu of %llu points\n",
                 (unsigned long long)q.holes, (unsigned long long)q.evaluated);
     std::printf("    D1 PSNR (point to point)         %.2f dB\n", pq.d1_psnr_db);
-    std::printf("    D2 PSNR (point to plane)         %.2f dB\n", pq.d2_psnr_db);
+    std::printf("    D2 PSNR (point to plane)         %.2f dB%s\n", pq.d2_psnr_db,
+                original_normals == "none" ? " (original to decoded only: it has no normals)"
+                                           : "");
     if (exact.ok()) PrintExactError(stdout, *exact, "    ");
   }
   return 0;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "csrbf/kernel.h"
-#include "fit/solve/parallel.h"
 #include "format/cell_grid.h"
+#include "format/parallel_blocks.h"
 
 namespace csrbf {
 

@@ -30,11 +30,11 @@
 #include "csrbf/csrbf_fit.h"
 #include "csrbf/kernel.h"
 #include "csrbf/limits.h"
-#include "fit/io/kd_tree.h"
+#include "fit/neighbours/kd_tree.h"
 #include "fit/solve/assemble.h"
-#include "fit/solve/parallel.h"
 #include "fit/solve/pcg.h"
 #include "fit/solve/spatial_order.h"
+#include "format/parallel_blocks.h"
 #include "format/api_guard.h"
 
 namespace csrbf {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "csrbf/header.h"
+#include "csrbf/least_squares_options.h"
 #include "csrbf/status.h"
 #include "csrbf/vec3.h"
 
@@ -119,16 +120,6 @@ Result<std::vector<double>> SolveCsrbf(std::span<const Vec3> centers,
 //   centers that coincide (as SolveCsrbf).
 // kNumericalFailure: the iteration diverged, or ended with a larger
 //   residual than `initial` had, or two centers nearly coincide.
-struct LeastSquaresOptions {
-  double center_weight = 1.0;
-  // 20 by measurement (exact forward error, 12-16 coefficient bits): 3 steps
-  // reach most of the gain, 10 all but 0.02-0.6 dB, 20 within 0.05 dB of
-  // 40 on bunny, igea and beetle-alt at 5,000 points and spot (BENCHMARKS.md
-  // "Least-squares coefficients"); each step costs about one product with
-  // the data rows and two with Phi.
-  int max_iterations = 20;
-  double tolerance = 1e-7;  // on the normal equations' relative residual
-};
 Result<std::vector<double>> SolveCsrbfLeastSquares(std::span<const Vec3> centers,
                                                    std::span<const double> targets,
                                                    std::span<const Vec3> data,
@@ -155,11 +146,6 @@ double MeanKthNeighborDistance(std::span<const Vec3> positions, int k);
 // the OFFS stream when the header's rule is kHalvings.
 std::vector<uint8_t> ChooseHalvings(std::span<const Vec3> positions,
                                     std::span<const Vec3> normals, double delta);
-
-// Indices of the first occurrence of each distinct position (exact binary64
-// equality), in increasing order. Coincident centers make Phi singular; run
-// this before fitting.
-std::vector<uint32_t> UniquePointIndices(std::span<const Vec3> positions);
 
 }  // namespace csrbf
 
