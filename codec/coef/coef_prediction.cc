@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -80,10 +81,14 @@ Result<SparseRows> BuildRows(const std::vector<Vec3>& c, const CoefficientGeomet
   rows.diagonal = kernel_internal::Phi(g.kernel, 0.0);
   rows.start.assign(m + 1, 0);
   // A decoder's budget is known: reserving it (untouched pages cost nothing)
-  // keeps the peak at 12 bytes per pair instead of the ~3x of regrowth.
-  if (max_pairs < (uint64_t{1} << 36)) {
-    rows.col.reserve(max_pairs);
-    rows.val.reserve(max_pairs);
+  // keeps the peak at 12 bytes per pair instead of the ~3x of regrowth. Not
+  // beyond 1/64 of the address space: 48 x a payload of up to 2^30 bytes
+  // (spec §10.12.4) exceeds a 32-bit size_t.
+  constexpr uint64_t kMaxReservedPairs =
+      std::min<uint64_t>(uint64_t{1} << 36, std::numeric_limits<size_t>::max() / 64);
+  if (max_pairs < kMaxReservedPairs) {
+    rows.col.reserve(static_cast<size_t>(max_pairs));  // < kMaxReservedPairs: fits
+    rows.val.reserve(static_cast<size_t>(max_pairs));
   }
   std::vector<uint32_t> cand;
   // A surface center and its partner (positions 2i, 2i + 1) are usually in

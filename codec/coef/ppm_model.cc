@@ -10,14 +10,16 @@ PpmModel::PpmModel(uint32_t alphabet, int order, uint64_t expected_symbols)
     : alphabet_(alphabet), order_(order), stamp_(alphabet, 0) {
   // The hash table only has to hold the live contexts at load <= 1/2; its size
   // never changes what is coded.
-  const uint64_t most = std::min<uint64_t>(kPpmMaxContexts, (order + 1) * expected_symbols + 2);
+  // At most kPpmMaxContexts (<= kPpmMaxEntries), so it fits uint32_t.
+  const auto most = static_cast<uint32_t>(std::min<uint64_t>(
+      kPpmMaxContexts, static_cast<uint64_t>(order + 1) * expected_symbols + 2));
   uint32_t size = 16;
   while (size < 2 * most) size <<= 1;
   slots_.assign(size, 0);
   slot_keys_.resize(size);
   slot_mask_ = size - 1;
-  contexts_.reserve(std::min<uint64_t>(kPpmMaxContexts, most));
-  entries_.reserve(std::min<uint64_t>(kPpmMaxEntries, most));
+  contexts_.reserve(most);
+  entries_.reserve(most);
 }
 
 uint32_t PpmModel::Decode(RangeDecoder& dec, int cls) {

@@ -45,7 +45,8 @@ Result<std::vector<float>> DecodeShuffleZstd(ByteView payload, uint64_t offset, 
                   "COEF payload: the zstd length field does not match one whole frame",
                   frame_offset);
   }
-  Bytes planes(expected);
+  // n <= kSpecMaxPoints (checked by DecodeCoefficients), so 8N < 2^28 fits size_t.
+  Bytes planes(static_cast<size_t>(expected));
   const size_t got = ZSTD_decompress(planes.data(), planes.size(), frame.data(), frame.size());
   if (ZSTD_isError(got) || got != expected) {
     return Status(ErrorCode::kCorrupt,

@@ -23,8 +23,9 @@ class BinaryModel {
   uint32_t p0() const { return (uint32_t{fast_} + uint32_t{slow_}) >> 1; }
   void Update(int bit) {
     if (bit == 0) {
-      fast_ += (kBinaryProbOne - fast_) >> 4;
-      slow_ += (kBinaryProbOne - slow_) >> 7;
+      // Both stay below 2^15 (the bounds above), so the sums fit uint16_t.
+      fast_ = static_cast<uint16_t>(fast_ + ((kBinaryProbOne - fast_) >> 4));
+      slow_ = static_cast<uint16_t>(slow_ + ((kBinaryProbOne - slow_) >> 7));
     } else {
       fast_ -= fast_ >> 4;
       slow_ -= slow_ >> 7;

@@ -79,7 +79,8 @@ Status RangeDecoder::status() const {
 Status RangeDecoder::Finish() const {
   CSRBF_RETURN_IF_ERROR(status());
   // spec §6.6: whatever follows the coded bytes is zero padding.
-  for (uint64_t i = consumed_; i < data_.size(); ++i) {
+  if (consumed_ >= data_.size()) return Status::Ok();
+  for (size_t i = static_cast<size_t>(consumed_); i < data_.size(); ++i) {  // < size(): fits
     if (data_[i] != 0) {
       return Status(ErrorCode::kCorrupt,
                     what_ + ": nonzero byte after the end of the arithmetic-coded data",

@@ -67,7 +67,7 @@ class RangeDecoder {
   uint8_t NextByte() {
     uint8_t b = 0;
     if (consumed_ < data_.size()) {
-      b = data_[consumed_];
+      b = data_[static_cast<size_t>(consumed_)];  // below data_.size(), so it fits size_t
     } else if (consumed_ - data_.size() >= kMaxImplicitZeroBytes) {
       overrun_ = true;
     }

@@ -3,6 +3,7 @@
 #ifndef CSRBF_CODEC_GEOM_STREAM_UTIL_H_
 #define CSRBF_CODEC_GEOM_STREAM_UTIL_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -17,8 +18,10 @@ namespace csrbf::geom {
 inline uint64_t MinimumPayloadSize(uint64_t count) { return (count + 7) / 8; }
 
 // Appends zero bytes up to the minimum size (spec §3.4, §6.6).
-inline void PadToMinimum(Bytes* b, uint64_t count) {
-  if (b->size() < MinimumPayloadSize(count)) b->resize(MinimumPayloadSize(count), 0);
+inline void PadToMinimum(Bytes* b, size_t count) {
+  // ceil(count / 8) of a size_t count fits size_t.
+  const auto minimum = static_cast<size_t>(MinimumPayloadSize(count));
+  if (b->size() < minimum) b->resize(minimum, 0);
 }
 
 // kCorrupt unless payload.size() >= ceil(count / 8) (spec §3.4); checked
