@@ -276,6 +276,12 @@ Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleM
       !std::isfinite(o.max_projection_distance))
     return Status(ErrorCode::kInvalidArgument,
                   "exact error: peak and max_projection_distance must be finite and >= 0");
+  // The samples are held in memory: a count no vector can hold (a 32-bit
+  // size_t) is refused, not truncated.
+  if (o.reverse_samples > std::vector<Vec3>().max_size())
+    return Status(ErrorCode::kInvalidArgument,
+                  "exact error: reverse_samples " + std::to_string(o.reverse_samples) +
+                      " is more than this platform can hold");
   CSRBF_RETURN_IF_ERROR(CheckFinite(ref.points, "reference point"));
   CSRBF_RETURN_IF_ERROR(CheckFinite(ref.normals, "reference normal"));
   for (size_t i = 0; i < ref.normals.size(); ++i) {
@@ -300,7 +306,9 @@ Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleM
 
   // Forward, over the (possibly capped) input points.
   const size_t n = ref.points.size();
-  const size_t m = o.max_forward_points > 0 && o.max_forward_points < n ? o.max_forward_points : n;
+  const size_t m = o.max_forward_points > 0 && o.max_forward_points < n
+                       ? static_cast<size_t>(o.max_forward_points)  // < n, so it fits size_t
+                       : n;
   r.input_points = n;
   r.forward_points = m;
   std::vector<ForwardPoint> fwd(m);
@@ -328,7 +336,8 @@ Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleM
   r.forward_mesh = Summarize(std::move(to_mesh), r.peak);
 
   // Reverse, from area-uniform samples of the decoded mesh.
-  const std::vector<Vec3> samples = SampleByArea(decoded_mesh, o.reverse_samples, o.seed);
+  const std::vector<Vec3> samples =  // reverse_samples fits size_t (checked above)
+      SampleByArea(decoded_mesh, static_cast<size_t>(o.reverse_samples), o.seed);
   const ReferenceDistance to_reference(ref);
   r.reverse_reference = to_reference.kind();
   std::vector<double> rev(samples.size());

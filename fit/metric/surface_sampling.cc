@@ -5,7 +5,7 @@
 
 namespace csrbf::metric_internal {
 
-std::vector<Vec3> SampleByArea(const TriangleMesh& mesh, uint64_t count, uint64_t seed) {
+std::vector<Vec3> SampleByArea(const TriangleMesh& mesh, size_t count, uint64_t seed) {
   std::vector<double> cumulative(mesh.triangles.size());
   double total = 0;
   for (size_t k = 0; k < mesh.triangles.size(); ++k) {
@@ -25,7 +25,7 @@ std::vector<Vec3> SampleByArea(const TriangleMesh& mesh, uint64_t count, uint64_
   // a heavy-tailed figure such as the RMS from varying with the draw.
   const double u0 = rng.Uniform();
   size_t k = 0;
-  for (uint64_t i = 0; i < count; ++i) {
+  for (size_t i = 0; i < count; ++i) {
     const double pick = (double(i) + u0) / double(count) * total;
     // The first triangle whose cumulative area exceeds `pick` (a zero-area
     // triangle never does: its cumulative equals its predecessor's).

@@ -12,6 +12,7 @@
 #ifndef CSRBF_FIT_METRIC_SURFACE_SAMPLING_H_
 #define CSRBF_FIT_METRIC_SURFACE_SAMPLING_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -38,7 +39,7 @@ class SplitMix64 {
 
 // `count` samples (none when the mesh has no area). Triangle indices must be
 // in range (the caller checks).
-std::vector<Vec3> SampleByArea(const TriangleMesh& mesh, uint64_t count, uint64_t seed);
+std::vector<Vec3> SampleByArea(const TriangleMesh& mesh, size_t count, uint64_t seed);
 
 }  // namespace csrbf::metric_internal
 

@@ -305,12 +305,14 @@ Result<PointCloud> ReadUnguarded(ByteView data, const PlyReadOptions& options,
                         std::to_string(src->remaining()) + " bytes left",
                     src->Offset());
     }
+    // At most the bytes left (checked just above), so it fits size_t.
+    const auto instances = static_cast<size_t>(e.count);
     const bool is_vertex = &e == vertex;
     const bool is_face = e.name == "face";
     const bool is_strip = e.name == "tristrips";
     if (is_vertex) {
-      cloud.positions.resize(nverts);
-      if (file_normals) cloud.normals.resize(nverts);
+      cloud.positions.resize(instances);
+      if (file_normals) cloud.normals.resize(instances);
       if (options.keep_extra_properties) {
         for (size_t p = 0; p < e.properties.size(); ++p) {
           const int ip = static_cast<int>(p);
@@ -319,12 +321,12 @@ Result<PointCloud> ReadUnguarded(ByteView data, const PlyReadOptions& options,
             continue;
           }
           cloud.extra.push_back({e.properties[p].name, e.properties[p].type, {}});
-          cloud.extra.back().values.resize(nverts);
+          cloud.extra.back().values.resize(instances);
         }
       }
     }
     row.assign(e.properties.size(), 0.0);
-    for (uint64_t i = 0; i < e.count; ++i) {
+    for (size_t i = 0; i < instances; ++i) {
       if (!src->BeginInstance(e.name, i)) return *src->error();
       for (size_t p = 0; p < e.properties.size(); ++p) {
         const PlyPropertyDecl& prop = e.properties[p];
@@ -496,7 +498,9 @@ Result<Bytes> ReadPlyBytes(std::istream& in, const std::string& name,
   // One byte past the limit proves the input exceeds it.
   uint64_t stop = options.max_input_bytes == UINT64_MAX ? UINT64_MAX : options.max_input_bytes + 1;
   Bytes data;
-  if (size_hint > 0) data.reserve(static_cast<size_t>(std::min(size_hint, stop)));
+  if (size_hint > 0) {  // a hint only: capped by what a vector can hold (a 32-bit size_t)
+    data.reserve(static_cast<size_t>(std::min<uint64_t>({size_hint, stop, data.max_size()})));
+  }
   std::optional<BodyEnd> body;
   while (data.size() < stop) {
     const size_t old = data.size();

@@ -256,6 +256,13 @@ TEST(PlyTest, MalformedInputsAreRejectedWithAPosition) {
       {"huge count", "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\n"
                      "property float x\nproperty float y\nproperty float z\nend_header\nabcd",
        ErrorCode::kTruncated, "cannot fit"},
+      // 2^32 + 1 faces: as a 32-bit size_t that would be one face.
+      {"count above 2^32",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+       "property float y\nproperty float z\nelement face 4294967297\n"
+       "property list uchar int vertex_indices\nend_header\n" +
+           std::string(12, '\0') + std::string("\x01\0\0\0\0", 5),
+       ErrorCode::kTruncated, "4294967297 instances cannot fit"},
       {"binary truncated", bin + "end_header\n" + std::string(20, '\0'), ErrorCode::kTruncated,
        "byte"},
       {"face index out of range",

@@ -385,6 +385,14 @@ TEST(ExactError, RejectsBadInput) {
   const std::vector<Vec3> zero_normals = {{0, 0, 1}, {0, 0, 0}};
   EXPECT_EQ(MeasureExactError(f, {}, {p, zero_normals, {}}).status().code(),
             ErrorCode::kInvalidArgument);
+  // More samples than a vector can hold: refused (a 32-bit size_t would
+  // truncate the count).
+  ExactErrorOptions too_many;
+  too_many.reverse_samples = ~uint64_t{0};
+  const auto r = MeasureExactError(f, {}, {p, {}, {}}, too_many);
+  EXPECT_EQ(r.status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(r.status().message().find("reverse_samples"), std::string::npos)
+      << r.status().ToString();
 }
 
 }  // namespace

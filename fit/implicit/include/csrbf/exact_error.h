@@ -187,7 +187,8 @@ inline constexpr int kMaxLineEvaluations = 48;
 // kInvalidArgument: no reference points, normals of the wrong count, a
 // non-finite point, vertex or normal, a zero normal, a triangle index out
 // of range (either mesh), a negative or non-finite peak or
-// max_projection_distance, threads outside 1..64.
+// max_projection_distance, threads outside 1..64, more reverse_samples than
+// a vector can hold (a 32-bit size_t).
 Result<ExactErrorReport> MeasureExactError(const ScalarField& f, const TriangleMesh& decoded_mesh,
                                            const ReferenceSurface& reference,
                                            const ExactErrorOptions& options = {});
