@@ -28,6 +28,11 @@ add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 if(CSRBF_WERROR)
   add_compile_options(-Werror)
 endif()
+# The decoder modules (csrbf_add_module ... DECODER) read hostile bytes: every
+# narrowing of a count or a length must be bounded or explicit, and no name may
+# hide another. Not yet -Wsign-conversion (which Clang's -Wconversion implies):
+# about 70 places, nearly all int loop indices into std::array.
+set(CSRBF_DECODER_WARNINGS -Wshadow -Wconversion -Wno-sign-conversion)
 if(CSRBF_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "CSRBF_BUILD_FUZZERS needs clang (CXX=clang++-14)")
@@ -145,6 +150,7 @@ function(csrbf_add_module name)
   csrbf_fp_guard(${name})
   set_property(GLOBAL APPEND PROPERTY CSRBF_ALL_MODULES ${name})
   if(M_DECODER)
+    target_compile_options(${name} PRIVATE ${CSRBF_DECODER_WARNINGS})
     set_property(GLOBAL APPEND PROPERTY CSRBF_DECODER_MODULES ${name})
   endif()
 endfunction()
