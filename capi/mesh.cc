@@ -16,6 +16,13 @@ extern "C" {
 
 csrbf_status csrbf_mesh_extract(const csrbf_implicit* f, const double* surface_points, size_t count,
                                 int resolution, csrbf_mesh** out) {
+  return csrbf_mesh_extract_advanced(f, surface_points, count, resolution,
+                                     csrbf::MeshOptions().min_support_weight, out);
+}
+
+csrbf_status csrbf_mesh_extract_advanced(const csrbf_implicit* f, const double* surface_points,
+                                         size_t count, int resolution, double min_support_weight,
+                                         csrbf_mesh** out) {
   if (out) *out = nullptr;
   return Guarded([&] {
     if (!f) return InvalidArgument("implicit is NULL");
@@ -26,6 +33,7 @@ csrbf_status csrbf_mesh_extract(const csrbf_implicit* f, const double* surface_p
       points[i] = {surface_points[3 * i], surface_points[3 * i + 1], surface_points[3 * i + 2]};
     csrbf::MeshOptions options;  // the library's work limits; normals on
     options.resolution = resolution;
+    options.min_support_weight = min_support_weight;  // ExtractMesh checks it
     auto mesh = csrbf::ExtractMesh(f->implicit, points, options);
     if (!mesh.ok()) return mesh.status();
     *out = new csrbf_mesh{std::move(mesh).value()};

@@ -285,7 +285,8 @@ CSRBF_API void csrbf_stream_free(csrbf_stream* stream);
  * file says nothing there. csrbf_implicit_evaluate_coverage tells the two
  * apart: a point's coverage is the number of centers whose support contains
  * it, 0 outside the union. csrbf_mesh_extract leaves the mesh open where the
- * union ends. */
+ * union ends, and where the support weight falls below a floor
+ * (csrbf_mesh_extract_advanced). */
 typedef struct csrbf_implicit csrbf_implicit;
 
 /* Builds f from a decoded file (which may be freed afterwards). About 48
@@ -334,6 +335,21 @@ typedef struct csrbf_mesh csrbf_mesh;
  * [CSRBF_MIN_MESH_RESOLUTION, CSRBF_MAX_MESH_RESOLUTION]. */
 CSRBF_API csrbf_status csrbf_mesh_extract(const csrbf_implicit* f, const double* surface_points,
                                           size_t count, int resolution, csrbf_mesh** out);
+
+/* csrbf_mesh_extract with the support-weight floor given: a grid point whose
+ * support weight W(x) = sum over the centers of phi(|x - c| / sigma) / phi(0)
+ * (about 1 per center close by) is below min_support_weight is unsupported,
+ * and no triangle is made next to it (csrbf/mesh.h,
+ * MeshOptions::min_support_weight). csrbf_mesh_extract uses 1, which removes
+ * the sheets a fit grows where the support fades out; 0 keeps every grid
+ * point that has a center within sigma (for a file sparser than the encoder
+ * writes, whose surface the floor can cut). Same statuses as
+ * csrbf_mesh_extract, and CSRBF_INVALID_ARGUMENT for a min_support_weight
+ * that is negative or not finite. */
+CSRBF_API csrbf_status csrbf_mesh_extract_advanced(const csrbf_implicit* f,
+                                                   const double* surface_points, size_t count,
+                                                   int resolution, double min_support_weight,
+                                                   csrbf_mesh** out);
 
 CSRBF_API size_t csrbf_mesh_vertex_count(const csrbf_mesh* mesh);
 /* 3V doubles. */

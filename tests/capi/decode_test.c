@@ -305,6 +305,27 @@ static void TestCoverage(const char* sphere_vector, uint32_t* rng) {
   BufferFree(&file);
 }
 
+/* The support-weight floor of csrbf_mesh_extract_advanced: the default 1 is
+ * csrbf_mesh_extract's, and on the well-sampled sphere 0 cuts nothing either
+ * (every grid point near it has W well above 1); a floor above every grid
+ * point's weight leaves no supported point, hence no triangle. */
+static void TestMeshFloor(const csrbf_implicit* f, const csrbf_decoded* d, size_t triangles) {
+  const double* p = csrbf_decoded_positions(d);
+  const size_t n = csrbf_decoded_point_count(d);
+  csrbf_mesh* m = NULL;
+  CHECK_STATUS(csrbf_mesh_extract_advanced(f, p, n, 24, 1.0, &m), CSRBF_OK, "floor 1");
+  CHECK(csrbf_mesh_triangle_count(m) == triangles, "floor 1 is the default");
+  csrbf_mesh_free(m);
+  m = NULL;
+  CHECK_STATUS(csrbf_mesh_extract_advanced(f, p, n, 24, 0.0, &m), CSRBF_OK, "floor 0");
+  CHECK(csrbf_mesh_triangle_count(m) == triangles, "floor 0 on the sphere");
+  csrbf_mesh_free(m);
+  m = NULL;
+  CHECK_STATUS(csrbf_mesh_extract_advanced(f, p, n, 24, 1e9, &m), CSRBF_OK, "floor 1e9");
+  CHECK(csrbf_mesh_triangle_count(m) == 0 && csrbf_mesh_vertex_count(m) == 0, "floor 1e9");
+  csrbf_mesh_free(m);
+}
+
 /* A mesh of the decoded sphere: closed, oriented, V - E + F = 2, on f = 0. */
 static void TestMesh(const char* sphere_vector) {
   Buffer file = ReadFile(sphere_vector);
@@ -362,10 +383,18 @@ static void TestMesh(const char* sphere_vector) {
     CHECK_STATUS(csrbf_mesh_extract(f, NULL, 3, 32, &bad), CSRBF_INVALID_ARGUMENT, "NULL points");
     CHECK_STATUS(csrbf_mesh_extract(NULL, NULL, 0, 32, &bad), CSRBF_INVALID_ARGUMENT, "NULL f");
     CHECK_STATUS(csrbf_mesh_extract(f, NULL, 0, 32, NULL), CSRBF_INVALID_ARGUMENT, "NULL out");
+    CHECK_STATUS(csrbf_mesh_extract_advanced(f, NULL, 0, 32, -1, &bad), CSRBF_INVALID_ARGUMENT,
+                 "negative floor");
+    CHECK_STATUS(csrbf_mesh_extract_advanced(f, NULL, 0, 32, NAN, &bad), CSRBF_INVALID_ARGUMENT,
+                 "NaN floor");
+    CHECK_STATUS(csrbf_mesh_extract_advanced(f, NULL, 0, 32, INFINITY, &bad),
+                 CSRBF_INVALID_ARGUMENT, "infinite floor");
+    CHECK(bad == NULL, "out cleared");
     CHECK(csrbf_mesh_vertex_count(NULL) == 0 && csrbf_mesh_vertices(NULL) == NULL, "NULL mesh");
     CHECK(csrbf_mesh_triangle_count(NULL) == 0 && csrbf_mesh_triangles(NULL) == NULL, "NULL mesh");
   }
   csrbf_mesh_free(m);
+  TestMeshFloor(f, d, t);
   csrbf_implicit_free(f);
   csrbf_decoded_free(d);
   BufferFree(&file);
