@@ -29,16 +29,11 @@ std::string InfoJson(const DecodedFile& file) {
   tools::WriteHeaderCoding(j, h);
   j.Field("file_bytes", file.file_bytes);
   j.Field("bits_per_point", per_point(double(file.file_bytes)));
-  j.BeginObject("streams");
-  for (const ChunkSize& c : file.chunks) {
-    const char* key = tools::StreamKey(c.tag);
-    if (!key) continue;
-    j.BeginObject(key);
-    j.Field("bytes", uint64_t(c.payload_bytes));
-    j.Field("bits_per_point", per_point(c.payload_bytes));
-    j.EndObject();
-  }
-  j.EndObject();
+  // DecodeFile checked every chunk's CRC-32C (spec §3.5), the optional ones
+  // included: a file that decodes has none that fails.
+  tools::StreamTotals streams;
+  for (const ChunkSize& c : file.chunks) streams.Add(c.tag, c.payload_bytes, true);
+  streams.Write(j, h.point_count);
   return j.Finish();
 }
 

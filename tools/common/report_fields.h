@@ -4,7 +4,10 @@
 #ifndef CSRBF_TOOLS_REPORT_FIELDS_H_
 #define CSRBF_TOOLS_REPORT_FIELDS_H_
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "csrbf/container.h"
 #include "csrbf/header.h"
@@ -13,8 +16,9 @@
 namespace csrbf::tools {
 
 // The name of a chunk's stream under "streams": "header", "positions",
-// "normals", "halvings", "coefficients", "meta", or nullptr for a chunk that
-// is not reported (DONE, unknown optional chunks).
+// "normals", "halvings", "coefficients", "meta", or nullptr for a tag of
+// none of them (DONE; an optional chunk of an unknown tag, which
+// StreamTotals counts under "other").
 inline const char* StreamKey(ChunkTag t) {
   if (t == kTagPositions) return "positions";
   if (t == kTagNormals) return "normals";
@@ -60,6 +64,47 @@ inline void WriteHeaderCoding(JsonWriter& j, const Header& h) {
   j.Array("bbox_min", h.bbox_min.x, h.bbox_min.y, h.bbox_min.z);
   j.Array("bbox_extent", h.bbox_extent.x, h.bbox_extent.y, h.bbox_extent.z);
 }
+
+// The "streams" object: one entry per kind of chunk in the order of first
+// appearance, summed over repeated chunks (meta, or optional chunks of
+// unknown tags under "other"), so that nothing the file holds is left out
+// and no key repeats. DONE, which holds nothing, is not listed.
+class StreamTotals {
+ public:
+  void Add(ChunkTag tag, uint64_t payload_bytes, bool crc_ok) {
+    if (tag == kTagDone) return;
+    const char* known = StreamKey(tag);
+    const std::string key = known ? known : "other";
+    auto it = std::find_if(kinds_.begin(), kinds_.end(), [&key](const Kind& k) { return k.key == key; });
+    if (it == kinds_.end()) it = kinds_.insert(kinds_.end(), Kind{key});
+    it->bytes += payload_bytes;
+    it->chunks += 1;
+    it->crc_ok = it->crc_ok && crc_ok;
+  }
+
+  // bytes, bits_per_point (0 for a file without points: JSON has no
+  // infinity), crc_ok and chunks of each kind.
+  void Write(JsonWriter& j, uint32_t point_count) const {
+    j.BeginObject("streams");
+    for (const Kind& k : kinds_) {
+      j.BeginObject(k.key);
+      j.Field("bytes", k.bytes);
+      j.Field("bits_per_point", point_count ? 8.0 * double(k.bytes) / point_count : 0.0);
+      j.Field("crc_ok", k.crc_ok);
+      j.Field("chunks", k.chunks);
+      j.EndObject();
+    }
+    j.EndObject();
+  }
+
+ private:
+  struct Kind {
+    std::string key;
+    uint64_t bytes = 0, chunks = 0;
+    bool crc_ok = true;
+  };
+  std::vector<Kind> kinds_;
+};
 
 }  // namespace csrbf::tools
 

@@ -71,12 +71,48 @@ test('info has csrbf-info --json figures', () => {
       if (key === 'streams') continue;
       assert.deepEqual(info[key], ref[key], `${v.name}: ${key}`);
     }
-    for (const [name, s] of Object.entries(info.streams)) {
-      assert.equal(s.bytes, ref.streams[name].bytes, `${v.name}: ${name}`);
-      assert.equal(s.bits_per_point, ref.streams[name].bits_per_point, `${v.name}: ${name}`);
-    }
-    assert.deepEqual(Object.keys(info.streams).sort(), Object.keys(ref.streams).sort(), v.name);
+    assert.deepEqual(info.streams, ref.streams, v.name);
   }
+});
+
+// CRC-32C (spec §3.5), bitwise: only these tests' forged chunks need it.
+function crc32c(bytes) {
+  let c = 0xffffffff;
+  for (const b of bytes) {
+    c ^= b;
+    for (let k = 0; k < 8; ++k) c = (c >>> 1) ^ (0x82f63b78 & -(c & 1));
+  }
+  return (c ^ 0xffffffff) >>> 0;
+}
+
+// A chunk (spec §3.1): tag, length, payload, CRC-32C of the three.
+function chunk(tag, payload) {
+  const out = new Uint8Array(12 + payload.length);
+  const view = new DataView(out.buffer);
+  out.set(Buffer.from(tag, 'ascii'), 0);
+  view.setUint32(4, payload.length, true);
+  out.set(payload, 8);
+  view.setUint32(8 + payload.length, crc32c(out.subarray(0, 8 + payload.length)), true);
+  return out;
+}
+
+test('info lists optional chunks: unknown tags under "other", repeats summed', () => {
+  const v = valid[0];
+  const done = v.bytes.length - 12;  // DONE is the last chunk, 12 bytes (spec §3.3)
+  const extra = [chunk('xtra', new Uint8Array(5)), chunk('meta', Buffer.from('a=1\n')),
+                 chunk('zzzz', new Uint8Array(0)), chunk('meta', Buffer.from('b=2\n'))];
+  const bytes = Buffer.concat([v.bytes.subarray(0, done), ...extra, v.bytes.subarray(done)]);
+  const file = path.join(tempDir(), 'optional.csrbf');
+  fs.writeFileSync(file, bytes);
+  const ref = JSON.parse(run('csrbf-info', [file, '--json']).stdout.toString());
+  const info = decoder.decode(new Uint8Array(bytes)).info;
+  assert.equal(info.file_bytes, v.bytes.length + 4 * 12 + 13);
+  assert.deepEqual(info.streams.other, { bytes: 5, bits_per_point: info.streams.other.bits_per_point,
+                                         crc_ok: true, chunks: 2 });
+  const meta = decoder.decode(v.bytes).info.streams.meta || { bytes: 0, chunks: 0 };
+  assert.equal(info.streams.meta.bytes, meta.bytes + 8);
+  assert.equal(info.streams.meta.chunks, meta.chunks + 2);
+  assert.deepEqual(info.streams, ref.streams);
 });
 
 test('evaluate() gives the vectors\' probe values (spec §12.3)', () => {
