@@ -33,10 +33,9 @@ constexpr int kPadCells = 3;
 // Interpolation parameters are kept in [kMinT, 1 - kMinT] so that no vertex
 // lands on a grid point (which would make zero-area triangles).
 constexpr double kMinT = 1e-3;
-// Keeps every hash value (a uint32 index) in range: a cell adds at most 8
-// grid points and 19 edges.
 // Regula falsi steps per edge vertex: enough for ~1e-6 of a cell on smooth f.
 constexpr int kRootIterations = 12;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 uint64_t DerivedLimit(uint64_t given, uint64_t per_square, int resolution, uint64_t cap) {
   if (given) return given;
@@ -61,23 +60,25 @@ class Mesher {
   }
 
  private:
-  // f at x, counted. Once the center-test limit is passed every further
-  // evaluation is skipped (NaN), so the overshoot is one evaluation; the
-  // caller's next CheckTests reports it.
-  double Value(const Vec3& x) {
-    if (work_->center_tests > limits_.center_tests) return std::numeric_limits<double>::quiet_NaN();
+  // Counts one evaluation of f. False once the center-test limit is passed:
+  // every further evaluation is then skipped (NaN), so the overshoot is one
+  // evaluation; the caller's next CheckTests reports it.
+  bool CountEvaluation() {
+    if (work_->center_tests > limits_.center_tests) return false;
     ++work_->evaluations;
-    return f_.Value(x, &work_->center_tests);
+    return true;
   }
-  // f at a grid point, or NaN where the point is unsupported: f exactly 0,
-  // or a support weight below the option's.
+  // f at x, counted.
+  double Value(const Vec3& x) {
+    return CountEvaluation() ? f_.Value(x, &work_->center_tests) : kNaN;
+  }
+  // f at a grid point, counted, or NaN where the point is unsupported: f
+  // exactly 0, or a support weight below the option's.
   double SupportedValue(const Vec3& x) {
-    if (work_->center_tests > limits_.center_tests) return std::numeric_limits<double>::quiet_NaN();
-    ++work_->evaluations;
+    if (!CountEvaluation()) return kNaN;
     double weight;
     const double v = f_.ValueAndSupportWeight(x, &weight, &work_->center_tests);
-    if (v == 0 || weight < options_.min_support_weight) return std::numeric_limits<double>::quiet_NaN();
-    return v;
+    return v == 0 || weight < options_.min_support_weight ? kNaN : v;
   }
 
   Status CheckTests() const {
