@@ -62,6 +62,9 @@ void Help() {
       "                      when present (resume a run; share one DIR between\n"
       "                      processes run on --models subsets, then run once more\n"
       "                      over all models to write the sections)\n"
+      "  --random-seeds N    uniform random subsets per corpus size, seeds 1..N; the\n"
+      "                      summary compares ours with their median (default 5,\n"
+      "                      quick 2)\n"
       "  --metric-threads N  threads of the exact metric (default 2)\n"
       "  --repeats N         runs per timing (median reported; default 3, quick 2)\n"
       "  --scaling-sizes L   comma-separated input sizes for the scaling section\n"
@@ -104,6 +107,7 @@ int main(int argc, char** argv) {
   int repeats = 0;
   std::vector<uint64_t> sizes;
   CorpusConfig corpus;
+  bool seeds_given = false;
   const char* data_env = std::getenv("CSRBF_SHARED_DATA_DIR");
   corpus.data_dir = data_env && *data_env ? data_env : "../shared/data";
   while (!args.Done()) {
@@ -136,6 +140,9 @@ int main(int argc, char** argv) {
       corpus.data_dir = args.Value();
     } else if (a == "--cache") {
       corpus.cache_dir = args.Value();
+    } else if (a == "--random-seeds") {
+      corpus.random_seeds = int(args.Integer(1, 100));
+      seeds_given = true;
     } else if (a == "--metric-threads") {
       corpus.threads = int(args.Integer(1, 64));
     } else if (a == "--models") {
@@ -168,6 +175,7 @@ int main(int argc, char** argv) {
                                      : std::vector<uint64_t>{10000, 100000, 1000000, 10000000};
   cfg.self_exe = SelfExe(argv[0]);
   corpus.quick = cfg.quick;
+  if (cfg.quick && !seeds_given) corpus.random_seeds = 2;
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   cfg.work_dir = out_dir + "/scratch";

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -108,12 +109,31 @@ TEST(QuickRun, WritesEveryArtefact) {
   }
   {
     // Two generated shapes at two sizes; every method measured with every
-    // metric (quadric decimation only where VTK is built in).
+    // metric (quadric decimation only where VTK is built in), the random
+    // subsets with the quick run's two seeds.
     SCOPED_TRACE("CorpusHasEveryMethodWithFiniteExactFigures");
-    EXPECT_EQ(Rows(Slurp(dir + "/corpus_summary.csv")).size(), 1u + 2 * 2);
+    const auto summary = Rows(Slurp(dir + "/corpus_summary.csv"));
+    EXPECT_EQ(summary.size(), 1u + 2 * 2);
+    ASSERT_EQ(summary[0][8], "ours - random (paper)");
     for (const char* shape : {"adaptive", "cad"}) {
       const auto rows = Rows(Slurp(dir + "/corpus_" + std::string(shape) + ".csv"));
-      ASSERT_EQ(rows.size(), 1u + 3 * 2) << shape;
+      ASSERT_EQ(rows.size(), 1u + 4 * 2) << shape;
+      // Per size: ours, seed 1, seed 2, decimation. The summary compares
+      // ours with the random subsets' median, of two seeds their mean.
+      for (size_t at = 1; at + 3 < rows.size(); at += 4) {
+        ASSERT_EQ(rows[at][0], "ours");
+        ASSERT_EQ(rows[at + 1][0], "uniform random (seed 1)");
+        ASSERT_EQ(rows[at + 2][0], "uniform random (seed 2)");
+        EXPECT_NE(rows[at + 1][5], rows[at + 2][5]) << "two seeds, two subsets";
+        const double median =
+            0.5 * (std::atof(rows[at + 1][5].c_str()) + std::atof(rows[at + 2][5].c_str()));
+        const auto row = std::find_if(summary.begin(), summary.end(), [&](const auto& r) {
+          return r[0] == shape && r[2] == rows[at][1];
+        });
+        ASSERT_NE(row, summary.end()) << shape << " " << rows[at][1];
+        EXPECT_NEAR(std::atof((*row)[8].c_str()), std::atof(rows[at][5].c_str()) - median, 0.02);
+        EXPECT_NE((*row)[5].find("2 seeds"), std::string::npos) << (*row)[5];
+      }
       ASSERT_EQ(rows[0][5], "paper_psnr_db");
       ASSERT_EQ(rows[0][6], "fwd_rms_psnr_db");
       ASSERT_EQ(rows[0][8], "rev_rms_psnr_db");

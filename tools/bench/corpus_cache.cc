@@ -56,7 +56,8 @@ uint64_t U(const std::string& s) { return std::strtoull(s.c_str(), nullptr, 10);
 
 std::string CacheKey(const CorpusConfig& config, bool corpus, bool rd) {
   std::ostringstream k;
-  k << (config.quick ? "quick" : "full") << (corpus ? " corpus" : "") << (rd ? " rd" : "") << " sizes";
+  k << (config.quick ? "quick" : "full") << (corpus ? " corpus" : "") << (rd ? " rd" : "")
+    << " seeds " << config.random_seeds << " sizes";
   for (double s : config.sizes) k << " " << Num(s);
   return k.str();
 }

@@ -145,19 +145,21 @@ const MeasuredSurface& ModelRun::Ours(const CorpusSize& size, const CodingSettin
   return cache_[key] = std::move(*best);
 }
 
-const MeasuredSurface& ModelRun::Random(const CorpusSize& size) {
-  const std::string key = "random/" + std::to_string(size.points);
+const MeasuredSurface& ModelRun::Random(const CorpusSize& size, uint32_t seed) {
+  const std::string key = "random/" + std::to_string(size.points) + "/" + std::to_string(seed);
   auto it = cache_.find(key);
   if (it != cache_.end()) return it->second;
-  std::fprintf(stderr, "csrbf-bench: %s: uniform random at %u points\n", model_.entry.name.c_str(),
-               size.points);
-  MeasuredSurface row = NewRow("uniform random", "defaults", size.label, size.points);
+  std::fprintf(stderr, "csrbf-bench: %s: uniform random at %u points, seed %u\n",
+               model_.entry.name.c_str(), size.points, seed);
+  MeasuredSurface row =
+      NewRow("uniform random", "seed " + std::to_string(seed), size.label, size.points);
   if (Status s = EnsureSelection(); !s.ok()) {
     row.error = s.ToString();
     return cache_[key] = row;
   }
   const double t0 = ProcessCpuSeconds();
-  const std::vector<uint32_t> kept = RandomSubset(uint32_t(input_->positions.size()), size.points, 1);
+  const std::vector<uint32_t> kept =
+      RandomSubset(uint32_t(input_->positions.size()), size.points, seed);
   return cache_[key] = EncodeSubset(std::move(row), kept, EncodeOptions(),
                                     selection_cpu_s_ + ProcessCpuSeconds() - t0);
 }

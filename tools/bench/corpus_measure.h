@@ -65,7 +65,9 @@ class ModelRun {
   ~ModelRun();
 
   const MeasuredSurface& Ours(const CorpusSize& size, const CodingSetting& setting = {});
-  const MeasuredSurface& Random(const CorpusSize& size);
+  // The subset RandomSubset(n, size.points, seed) fitted as ours are; its
+  // setting is "seed <seed>".
+  const MeasuredSurface& Random(const CorpusSize& size, uint32_t seed = 1);
   const MeasuredSurface& Decimated(const CorpusSize& size);
   // The Draco-mesh points: every frontier target at qp 10/12/14 and the
   // full mesh at qp 8/10/12 (quick: fewer). `note` says what is missing.

@@ -23,6 +23,11 @@ struct CorpusConfig {
   std::vector<double> sizes;
   bool quick = false;            // two small generated shapes, coarse metric
   int threads = 2;               // for the exact metric
+  // Uniform random subsets per size, seeds 1..random_seeds: one draw is a
+  // noisy baseline on a small model (cow at 290 points: 44.8 to 47.8 dB on
+  // the paper's figure over 20 seeds), so the summary compares with their
+  // median.
+  int random_seeds = 5;
   std::string cache_dir;         // per-model results saved and reused (corpus_cache.h)
 };
 

@@ -35,7 +35,8 @@ ModelResults MeasureCorpusModel(const CorpusEntry& entry, const CorpusConfig& co
   if (corpus) {
     for (const CorpusSize& s : res.sizes) {
       res.corpus.push_back(run.Ours(s));
-      res.corpus.push_back(run.Random(s));
+      for (int seed = 1; seed <= config.random_seeds; ++seed)
+        res.corpus.push_back(run.Random(s, uint32_t(seed)));
       res.corpus.push_back(run.Decimated(s));
     }
   }

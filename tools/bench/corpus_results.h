@@ -22,7 +22,7 @@ struct ModelResults {
   int mesh_resolution = 0;
   uint64_t reverse_samples = 0;
   std::vector<CorpusSize> sizes;          // the corpus table's
-  std::vector<MeasuredSurface> corpus;    // per size: ours, uniform random, quadric decimation
+  std::vector<MeasuredSurface> corpus;    // per size: ours, uniform random per seed, quadric decimation
   std::vector<MeasuredSurface> ours;      // rd: defaults at every curve size
   std::vector<MeasuredSurface> settings;  // rd: cheaper coding settings at the middle size
   std::vector<MeasuredSurface> cheap;     // rd: the combined cheaper setting at the middle size

@@ -1,7 +1,8 @@
 // The `corpus` section (issue 15, item 2): every corpus model at three
-// sizes, our defaults against a uniform random subset and quadric
+// sizes, our defaults against uniform random subsets and quadric
 // decimation fitted the same way, with every quality figure, the topology of
 // the extracted surface, bytes and times.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -17,10 +18,11 @@ const std::vector<std::string> kColumns = {
     "decode_cpu_ms", "metric_cpu_s"};
 
 std::vector<std::string> Cells(const MeasuredSurface& m, double peak) {
-  if (!m.ok) return {m.method, m.size, std::to_string(m.asked), "failed: " + m.error};
+  const std::string method = m.setting == "defaults" ? m.method : m.method + " (" + m.setting + ")";
+  if (!m.ok) return {method, m.size, std::to_string(m.asked), "failed: " + m.error};
   const ExactErrorReport& e = m.quality.exact;
   const MeshTopology& t = m.quality.topology;
-  return {m.method,
+  return {method,
           m.size,
           std::to_string(m.points),
           std::to_string(m.bytes),
@@ -53,12 +55,48 @@ std::string Pair(const MeasuredSurface* m) {
   return Db(m->quality.exact.forward.rms_psnr_db) + " (" + Db(m->quality.paper_psnr_db) + ")";
 }
 
-std::string Diff(const MeasuredSurface* a, const MeasuredSurface* b) {
-  if (!a || !b || !a->ok || !b->ok) return "";
-  const double d = a->quality.exact.forward.rms_psnr_db - b->quality.exact.forward.rms_psnr_db;
+std::string Signed(double d) {
+  if (!std::isfinite(d)) return "";
   char text[32];
   std::snprintf(text, sizeof text, "%+.2f", d);
   return text;
+}
+
+std::string Diff(const MeasuredSurface* a, const MeasuredSurface* b) {
+  if (!a || !b || !a->ok || !b->ok) return "";
+  return Signed(a->quality.exact.forward.rms_psnr_db - b->quality.exact.forward.rms_psnr_db);
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// The uniform random subsets measured at one size (every seed): the median
+// of each figure, and the range of the exact forward one.
+struct RandomFigures {
+  size_t seeds = 0;
+  double forward = std::nan(""), paper = std::nan("");
+  double forward_min = std::nan(""), forward_max = std::nan("");
+};
+
+RandomFigures RandomAt(const ModelResults& r, uint32_t asked) {
+  std::vector<double> forward, paper;
+  for (const MeasuredSurface& m : r.corpus) {
+    if (m.method != "uniform random" || m.asked != asked || !m.ok) continue;
+    forward.push_back(m.quality.exact.forward.rms_psnr_db);
+    paper.push_back(m.quality.paper_psnr_db);
+  }
+  RandomFigures f;
+  f.seeds = forward.size();
+  if (forward.empty()) return f;
+  f.forward = Median(forward);
+  f.paper = Median(paper);
+  f.forward_min = *std::min_element(forward.begin(), forward.end());
+  f.forward_max = *std::max_element(forward.begin(), forward.end());
+  return f;
 }
 
 }  // namespace
@@ -71,9 +109,12 @@ Status WriteCorpusSection(const std::vector<ModelResults>& results, Report* r) {
       "Every model at three sizes (2,000 / 5,000 / 10,000 points, or 10% / 25% / 50% of a model "
       "under 20,000 points). **ours**: the encoder's defaults as `csrbf-enc --points N` runs them "
       "(automatic alpha, kept points smoothed onto the MPU surface, V12 N8, lossy-adaptive 16-bit "
-      "coefficients). **uniform random**: a random subset of the same size (fixed seed) through "
-      "the same fitting stage with the same smoothing (the encoder has no option for a given "
-      "subset, so the bench calls its staged internal API, codec/encode/pipeline.h). "
+      "coefficients). **uniform random**: random subsets of the same size (seeds 1 to N, "
+      "`--random-seeds N`) through the same fitting stage with the same smoothing (the encoder "
+      "has no option for a given subset, so the bench calls its staged internal API, "
+      "codec/encode/pipeline.h); one draw is a noisy baseline on a small model, so the summary "
+      "gives the median of each figure over the seeds, the range of the exact forward one, and "
+      "compares ours with the medians. "
       "**quadric decimation**: VTK's vtkQuadricDecimation of the input mesh to the same vertex "
       "count (the model centered on its bounding box, as VTK keeps float32 points), its vertices "
       "fitted the same way, normals from the decimated mesh.");
@@ -93,9 +134,9 @@ Status WriteCorpusSection(const std::vector<ModelResults>& results, Report* r) {
       "machine was shared, so wall times would be inflated).");
   Table summary{"corpus_summary",
                 "Exact forward PSNR from the RMS [dB] (the paper's PSNR in brackets) per model and size",
-                {"model", "points", "size", "ours", "uniform random", "quadric decimation",
-                 "ours - random", "ours - decimation", "ours rev_rms", "ours components",
-                 "ours boundary_edges", "ours bytes"},
+                {"model", "points", "size", "ours", "uniform random (median)", "random range",
+                 "quadric decimation", "ours - random", "ours - random (paper)", "ours - decimation",
+                 "ours rev_rms", "ours components", "ours boundary_edges", "ours bytes"},
                 {}};
   for (const ModelResults& m : results) {
     if (!m.error.empty()) {
@@ -104,11 +145,19 @@ Status WriteCorpusSection(const std::vector<ModelResults>& results, Report* r) {
     }
     for (const CorpusSize& s : m.sizes) {
       const MeasuredSurface* ours = Find(m, "ours", s.points);
-      const MeasuredSurface* rnd = Find(m, "uniform random", s.points);
+      const RandomFigures rnd = RandomAt(m, s.points);
       const MeasuredSurface* dec = Find(m, "quadric decimation", s.points);
       const bool ok = ours && ours->ok;
-      summary.AddRow({m.entry.name, std::to_string(m.points), s.label, Pair(ours), Pair(rnd),
-                      dec && !dec->ok ? "n/a" : Pair(dec), Diff(ours, rnd), Diff(ours, dec),
+      const bool both = ok && rnd.seeds > 0;
+      summary.AddRow({m.entry.name, std::to_string(m.points), s.label, Pair(ours),
+                      rnd.seeds ? Db(rnd.forward) + " (" + Db(rnd.paper) + ")" : "",
+                      rnd.seeds ? Db(rnd.forward_min) + " to " + Db(rnd.forward_max) + ", " +
+                                      std::to_string(rnd.seeds) + " seeds"
+                                : "",
+                      dec && !dec->ok ? "n/a" : Pair(dec),
+                      both ? Signed(ours->quality.exact.forward.rms_psnr_db - rnd.forward) : "",
+                      both ? Signed(ours->quality.paper_psnr_db - rnd.paper) : "",
+                      Diff(ours, dec),
                       ok ? Db(ours->quality.exact.reverse.rms_psnr_db) : "",
                       ok ? std::to_string(ours->quality.topology.components) : "",
                       ok ? std::to_string(ours->quality.topology.boundary_edges) : "",
