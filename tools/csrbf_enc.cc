@@ -69,13 +69,18 @@ Subsampling and reconstruction:
   --fit F             interpolate (default: f = 0 at every kept point, the
                       paper's fit) | least-squares (then also fit f = 0 at
                       every input point in the least-squares sense: the
-                      surface follows all of the input; +2.4 to 5.7 dB of
-                      exact forward PSNR on the shared models at 5,000
-                      points / 25% for twice the encode time, but on igea
-                      at 2k and 10k points it invents surface; BENCHMARKS.md
+                      surface follows all of the input; BENCHMARKS.md
                       "Least-squares coefficients"; not with --coef
                       predicted) | auto (least-squares, but interpolate
                       with --coef predicted or when every point is kept)
+  --least-squares-weight W
+                      weight of the kept points' interpolation rows against
+                      the input points' rows in the least-squares fit
+                      (default 4: on the shared models the reverse error
+                      stays within 0.5 dB of the interpolating fit's; 1
+                      fits the input more closely but invents surface on
+                      igea at 2,000 points; larger W moves toward the
+                      interpolating fit)
 
 Input checks (what was found and done is printed, and in --json):
   --keep-outliers     encode gross outliers (points far outside the rest of
@@ -174,6 +179,7 @@ int Run(int argc, char** argv) {
   uint64_t target_size = 0;
   int ppm_order = -1;
   int iterations = -1;
+  bool least_squares_weight_given = false;
   std::string coef_spec;
   // The options that choose the point count, as given: at most one may be.
   std::vector<std::string> count_options;
@@ -238,6 +244,9 @@ int Run(int argc, char** argv) {
       } else {
         args.Usage("--fit must be auto, interpolate or least-squares, not '" + f + "'");
       }
+    } else if (a == "--least-squares-weight") {
+      opt.least_squares.center_weight = args.Number(1e-3, 1e6);
+      least_squares_weight_given = true;
     } else if (a == "--pos-bits") {
       opt.position_bits = int(args.Integer(kSpecMinPositionBits, kSpecMaxPositionBits));
       opt.search_bit_depths = false;  // the user's choice, not the search's
@@ -283,6 +292,8 @@ int Run(int argc, char** argv) {
       args.Usage("--prediction-iterations applies to predicted and lossless coefficients only");
     opt.coefficients.prediction_iterations = iterations;
   }
+  if (least_squares_weight_given && opt.fit == FitMethod::kInterpolate)
+    args.Usage("--least-squares-weight applies to --fit least-squares or auto");
   if (opt.fit == FitMethod::kLeastSquares && opt.coefficients.mode == CoefficientMode::kPredicted)
     args.Usage("--fit least-squares needs stored coefficients: the predicted mode's decoder "
                "computes the interpolating ones (use another --coef)");

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +20,11 @@ void ExpectUsage(const CmdResult& r, const std::string& cmd, const std::vector<s
   EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\n" << r.err;
   for (const std::string& n : named) EXPECT_NE(r.err.find(n), std::string::npos) << cmd << "\n" << r.err;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 using CliOptions = Cli;
@@ -107,6 +114,24 @@ TEST_F(CliOptions, LeastSquaresFitIsReportedAndNeedsStoredCoefficients) {
   const std::string unknown = Enc() + " builtin:sphere -o " + P("q.csrbf") + " --fit cubic";
   ExpectUsage(Sh(unknown), unknown, {"--fit", "cubic"});
   EXPECT_FALSE(fs::exists(P("q.csrbf")));
+}
+
+TEST_F(CliOptions, LeastSquaresWeightReachesTheFitAndNeedsALeastSquaresFit) {
+  const std::string ls = Enc() + " builtin:sphere --points 300 --fit least-squares -q -o ";
+  ASSERT_EQ(Sh(ls + P("w4.csrbf")).exit_code, 0);
+  ASSERT_EQ(Sh(ls + P("w1.csrbf") + " --least-squares-weight 1").exit_code, 0);
+  ASSERT_EQ(Sh(ls + P("w4b.csrbf") + " --least-squares-weight 4").exit_code, 0);
+  EXPECT_EQ(ReadAll(P("w4.csrbf")), ReadAll(P("w4b.csrbf")));  // 4 is the default
+  EXPECT_NE(ReadAll(P("w4.csrbf")), ReadAll(P("w1.csrbf")));
+  const std::string interpolate = Enc() + " builtin:sphere -o " + P("wi.csrbf") +
+                                  " --points 300 --least-squares-weight 2";
+  ExpectUsage(Sh(interpolate), interpolate, {"--least-squares-weight", "--fit least-squares"});
+  for (const char* v : {"0", "-1", "abc", "nan"}) {
+    const std::string cmd = ls + P("wv.csrbf") + " --least-squares-weight " + v;
+    ExpectUsage(Sh(cmd), cmd, {"--least-squares-weight", v});
+  }
+  EXPECT_FALSE(fs::exists(P("wi.csrbf")));
+  EXPECT_FALSE(fs::exists(P("wv.csrbf")));
 }
 
 TEST_F(CliOptions, MinSupportWeightMustBeANonNegativeNumber) {
