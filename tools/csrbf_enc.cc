@@ -69,15 +69,19 @@ Subsampling and reconstruction:
   --fit F             interpolate (default: f = 0 at every kept point, the
                       paper's fit) | least-squares (then also fit f = 0 at
                       every input point in the least-squares sense: the
-                      surface follows all of the input; BENCHMARKS.md
-                      "Least-squares coefficients"; not with --coef
+                      surface follows all of the input; with --coef
+                      lossy-adaptive:14 --normal-bits 4, +1.1 to 3.7 dB of
+                      exact forward PSNR and 7-22% fewer bytes than the
+                      defaults on the shared models for about twice the
+                      encode time; BENCHMARKS.md "Least-squares
+                      coefficients"; not with --coef
                       predicted) | auto (least-squares, but interpolate
                       with --coef predicted or when every point is kept)
   --least-squares-weight W
                       weight of the kept points' interpolation rows against
                       the input points' rows in the least-squares fit
                       (default 4: on the shared models the reverse error
-                      stays within 0.5 dB of the interpolating fit's; 1
+                      stays within 0.4 dB of the interpolating fit's; 1
                       fits the input more closely but invents surface on
                       igea at 2,000 points; larger W moves toward the
                       interpolating fit)

@@ -145,12 +145,12 @@ struct EncodeOptions {
   // lambda itself, refuses it (kInvalidArgument). kAutomatic:
   // kLeastSquares, except kInterpolate with kPredicted coefficients or when
   // every input point is kept (the data rows would be the centers again);
-  // the report says which was used. Not the default (BENCHMARKS.md
-  // "Least-squares coefficients" measures it against it): with the default
-  // least_squares.center_weight the reverse error stays within 0.5 dB of the
-  // interpolating fit's on every shared model while the forward error
-  // improves; center_weight 1 invents surface (igea at 2,000 points: reverse
-  // error 10 dB worse). With the automatic density exponent
+  // the report says which was used. Not the default; BENCHMARKS.md
+  // "Least-squares coefficients" compares the two on every shared model:
+  // with the default least_squares.center_weight the exact reverse error
+  // stays within 0.4 dB of the interpolating fit's or better while the
+  // forward error improves by 1.1-3.7 dB; center_weight 1 invents surface
+  // (igea at 2,000 points: reverse error 10 dB worse). With the automatic density exponent
   // the candidates are compared on the interpolating fit and the winner
   // alone is fitted by least squares. At most least_squares_max_points
   // input points take part (a fixed uniform random subset above that, as

@@ -12,10 +12,10 @@ struct LeastSquaresOptions {
   // measurement of the exact reverse error (surface the decoder invents away
   // from the input; BENCHMARKS.md "Least-squares coefficients"): at 1 the
   // fit keeps f near 0 at the input points by letting it cross zero again
-  // away from them (igea at 2,000 points: reverse
-  // PSNR 51.4 dB against the interpolating fit's 61.3; bunny at 2,000 -0.75
-  // dB, igea at 10,000 -1.07); at 4 no shared model loses more than 0.4 dB
-  // of it against the interpolation (at 2, the bunny at 2,000 loses 0.52).
+  // away from them (igea at 2,000 points: reverse PSNR 51.4 dB against the
+  // interpolating fit's 61.3; bunny at 2,000 -0.75 dB, igea at 10,000
+  // -1.07); at 4 no shared model loses more than 0.4 dB of it against the
+  // interpolation (at 2, the bunny at 2,000 loses 0.52).
   // Each step up gives back forward error (igea at 2,000, exact forward:
   // 64.53 / 64.24 / 63.86 / 63.43 dB at 1 / 2 / 4 / 8; interpolation 61.09).
   double center_weight = 4.0;
