@@ -9,6 +9,7 @@
 
 #include "fit/neighbours/kd_tree.h"
 #include "fit/neighbours/kd_tenth_neighbour.h"
+#include "fit/neighbours/support_size_rule.h"
 #include "format/api_guard.h"
 
 namespace csrbf {
@@ -32,9 +33,8 @@ std::vector<double> support_internal::KdTreeTenthNeighbourSquaredDistances(
   return out;
 }
 
-namespace {
-
-Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
+Result<double> support_internal::SupportSizeFrom(std::span<const Vec3> points,
+                                                 const TenthNeighbourSearch& search) {
   if (points.size() < kK) {
     return Status(ErrorCode::kInvalidArgument,
                   "support size: need at least " + std::to_string(kK) + " points, got " +
@@ -48,8 +48,7 @@ Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
     }
   }
   const size_t stride = (points.size() + kSupportSizeMaxQueries - 1) / kSupportSizeMaxQueries;
-  const std::vector<double> d2 =
-      support_internal::KdTreeTenthNeighbourSquaredDistances(points, stride);
+  const std::vector<double> d2 = search(points, stride);
   const size_t queries = d2.size();
   // Summed in input order.
   double sum = 0;
@@ -61,10 +60,11 @@ Result<double> RecommendedSupportSizeUnguarded(std::span<const Vec3> points) {
   return sigma;
 }
 
-}  // namespace
-
 Result<double> RecommendedSupportSize(std::span<const Vec3> points) {
-  return GuardApi("RecommendedSupportSize", [&] { return RecommendedSupportSizeUnguarded(points); });
+  return GuardApi("RecommendedSupportSize", [&] {
+    return support_internal::SupportSizeFrom(points,
+                                             support_internal::KdTreeTenthNeighbourSquaredDistances);
+  });
 }
 
 }  // namespace csrbf

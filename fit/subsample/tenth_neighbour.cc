@@ -3,9 +3,12 @@
 // cells: exact, so the result is the same doubles the kd-tree of
 // RecommendedSupportSize gives (fit/neighbours: the same squared distances, the
 // same k-th smallest), at a fraction of the cost of building the tree. A
-// grid only pays on evenly spread points; when the cubes hold too many
-// points (a dense cluster inside a large bounding box), the kd-tree answers
-// instead, with the same result.
+// grid only pays where its cells fit the local spacing, so the queries in
+// crowded cells go on to grids of half the cell size, then a quarter, ...
+// (each query is answered exactly by whichever grid answers it); when the
+// scans still exceed a budget (a dense cluster inside a large bounding box
+// that no grid can resolve), the kd-tree answers instead, with the same
+// result.
 #include "fit/subsample/tenth_neighbour.h"
 
 #include <algorithm>
@@ -57,30 +60,49 @@ class SmallestK {
   size_t size_ = 0;
 };
 
-// The sampled squared 10th-neighbour distances through the grid, or
-// nothing when the scans exceed `budget` (points plus cell columns).
-// Queries are answered cell by cell (the 27 cells' slot ranges found once
-// per cell); a query whose 11th distance is not certain within one cell
-// (sparse regions) searches growing cubes.
-std::vector<double> GridDistances(std::span<const Vec3> points, size_t stride, double cell,
-                                  uint64_t budget) {
+// A query whose 27 cells hold more candidates than this waits for a grid
+// of half the cell size (a quarter of the candidates on a surface), so
+// that a region sampled far denser than the bounding box suggests (an
+// adaptive mesh, or a closed surface in its box) is searched at its own
+// scale: on evenly spread points the first grid holds about 100.
+constexpr uint64_t kMaxCandidates = 16 * kK;
+// At most this many halvings (4^12: a density range far beyond any scan's);
+// the last grid answers every query left.
+constexpr int kMaxLevels = 12;
+
+// The squared 10th-neighbour distances of the queries still pending
+// (d10[q] < 0, query q = point q * stride) through a grid of cells of
+// `cell`, those whose cells hold more than kMaxCandidates candidates left
+// pending unless `last`; false when the scans exceed `budget` (points plus
+// cell columns, counted in *visits over every grid). Queries are answered
+// cell by cell (the 27 cells' slot ranges found once per cell); a query
+// whose 11th distance is not certain within one cell (sparse regions)
+// searches growing cubes. *next_cell: the cell size to try next (0: this
+// grid was as fine as it can be, so the next must be the last).
+bool GridDistances(std::span<const Vec3> points, size_t stride, double cell, bool last,
+                   uint64_t budget, uint64_t* visits, std::vector<double>* d10_out,
+                   double* next_cell) {
   const subsample_internal::NeighbourGrid grid(points, cell);
+  // A grid the constructor had to coarsen (a far outlier) cannot be refined.
+  *next_cell = grid.cell_size() < cell * 1.5 ? cell / 2 : 0;
   // Points outside the cube of radius r are farther than r cells, less a
   // margin far above the rounding of the cell coordinates.
   const double reach = grid.cell_size() * (1.0 - 1e-6);
-  const size_t queries = (points.size() + stride - 1) / stride;
-  std::vector<double> d10(queries, -1.0);
-  uint64_t visits = 0;
+  std::vector<double>& d10 = *d10_out;
+  std::vector<uint32_t> uncertain;  // queries for the growing cubes
   SmallestK best;
-  grid.ForEachCell([&](size_t c, uint32_t first, uint32_t last, const uint32_t* lo,
+  grid.ForEachCell([&](size_t c, uint32_t first, uint32_t end, const uint32_t* lo,
                        const uint32_t* hi) {
+    if (*visits > budget) return;  // the kd-tree takes over: stop scanning
+    uint64_t candidates = 0;
+    for (int r = 0; r < 9; ++r) candidates += hi[r] - lo[r];
+    if (!last && candidates > kMaxCandidates) return;  // for a finer grid
     const Vec3 corner = grid.cell_corner(c);
     const double edge = grid.cell_size();
     const double margin = 1e-6 * edge;  // far above the binning's rounding
-    for (uint32_t s = first; s < last; ++s) {
-      if (visits > budget) return;  // the kd-tree takes over: stop scanning
+    for (uint32_t s = first; s < end; ++s) {
       const uint32_t i = grid.item(s);
-      if (i % stride != 0) continue;
+      if (i % stride != 0 || d10[i / stride] >= 0) continue;
       const Vec3 p = grid.sorted_point(s);
       // Gaps from p to the columns on either side (x and y), shrunk by the
       // margin: every point of a column is at least that far from p.
@@ -97,29 +119,54 @@ std::vector<double> GridDistances(std::span<const Vec3> points, size_t stride, d
           if (g > best.last()) continue;
         }
         for (uint32_t t = lo[r]; t < hi[r]; ++t) best.Offer(SquaredDistance(p, grid.sorted_point(t)));
-        visits += hi[r] - lo[r];
+        *visits += hi[r] - lo[r];
       }
-      if (best.full() && best.last() <= reach * reach) d10[i / stride] = best.last();
+      if (best.full() && best.last() <= reach * reach) {
+        d10[i / stride] = best.last();
+      } else {
+        uncertain.push_back(i);
+      }
     }
   });
-  if (visits > budget) return {};
-  for (size_t q = 0; q < queries; ++q) {
-    if (d10[q] >= 0) continue;
+  if (*visits > budget) return false;
+  for (const uint32_t i : uncertain) {
     for (uint64_t r = 2;; ++r) {
       best.Clear();
       uint64_t cube = 0;
-      grid.ForEachInCube(static_cast<uint32_t>(q * stride), r, [&](double v) {
+      grid.ForEachInCube(i, r, [&](double v) {
         best.Offer(v);
         ++cube;
       });
-      visits += cube + (2 * r + 1) * (2 * r + 1);  // points and column searches
-      if (visits > budget) return {};
+      *visits += cube + (2 * r + 1) * (2 * r + 1);  // points and column searches
+      if (*visits > budget) return false;
       // n >= kK: a large enough cube holds kK points.
       const double bound = static_cast<double>(r) * reach;
       if (best.full() && (best.last() <= bound * bound || r >= grid.max_coordinate())) {
-        d10[q] = best.last();
+        d10[i / stride] = best.last();
         break;
       }
+    }
+  }
+  return true;
+}
+
+// Every query's distance through grids of cells `cell`, cell / 2, ...
+// (GridDistances), or nothing when the scans exceed `budget`.
+// `d10`: one entry per query, the pending ones negative.
+std::vector<double> MultiGridDistances(std::span<const Vec3> points, size_t stride, double cell,
+                                       uint64_t budget, std::vector<double> d10) {
+  if (std::none_of(d10.begin(), d10.end(), [](double d) { return d < 0; })) return d10;
+  uint64_t visits = 0;
+  bool finest = false;  // no finer grid can be built: this one answers all
+  for (int level = 0;; ++level) {
+    double next_cell = 0;
+    const bool last = finest || level + 1 == kMaxLevels;
+    if (!GridDistances(points, stride, cell, last, budget, &visits, &d10, &next_cell)) return {};
+    if (last || std::none_of(d10.begin(), d10.end(), [](double d) { return d < 0; })) break;
+    if (next_cell > 0) {
+      cell = next_cell;
+    } else {
+      finest = true;
     }
   }
   return d10;
@@ -128,13 +175,15 @@ std::vector<double> GridDistances(std::span<const Vec3> points, size_t stride, d
 }  // namespace
 
 std::vector<double> subsample_internal::TenthNeighbourSquaredDistances(
-    std::span<const Vec3> points, size_t stride) {
+    std::span<const Vec3> points, size_t stride, std::vector<double> known) {
   std::vector<double> d2;
   const size_t queries = (points.size() + stride - 1) / stride;
+  if (known.size() != queries) known.assign(queries, -1.0);
   const double cell = points.size() >= kK ? GuessCell(points) : 0.0;
   if (cell > 0 && std::isfinite(cell)) {
     // ~100 candidates per query on scans; 40x that means the grid does not fit.
-    d2 = GridDistances(points, stride, cell, 4096 * static_cast<uint64_t>(queries));
+    d2 = MultiGridDistances(points, stride, cell, 4096 * static_cast<uint64_t>(queries),
+                            std::move(known));
   }
   // Also: all points coincide (cell 0), or fewer than kK points.
   if (d2.size() != queries)

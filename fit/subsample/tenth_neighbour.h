@@ -20,7 +20,10 @@ namespace csrbf::subsample_internal {
 // (SquaredDistance, the same k-th smallest), found in a uniform grid, or in
 // the kd-tree itself when the grid's cells would hold too many points.
 // Preconditions: finite points, stride >= 1.
-std::vector<double> TenthNeighbourSquaredDistances(std::span<const Vec3> points, size_t stride);
+// `known` (empty, or one entry per query): the queries whose entry is >= 0
+// already hold their answer and are not searched again.
+std::vector<double> TenthNeighbourSquaredDistances(std::span<const Vec3> points, size_t stride,
+                                                   std::vector<double> known = {});
 
 }  // namespace csrbf::subsample_internal
 

@@ -141,6 +141,8 @@ TEST(TenthNeighbour, EqualsTheKdTreeBitForBit) {
   std::vector<Vec3> dup = testing::Sphere(1, 500, seed + 3).points;
   dup.insert(dup.end(), dup.begin(), dup.begin() + 200);
   sets.push_back(dup);
+  // Density varying 100:1 (the crowded cells go on to finer grids).
+  sets.push_back(shapes::MakeAdaptiveBlob(20000).positions);
   sets.push_back({{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {0, 0, 3}});
   sets.push_back({{0.5, 0.5, 0.5}});
   for (size_t c = 0; c < sets.size(); ++c) {
