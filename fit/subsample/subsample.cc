@@ -26,6 +26,7 @@
 #include "csrbf/header.h"
 #include "csrbf/psnr.h"
 #include "csrbf/support_size.h"
+#include "fit/neighbours/support_size_rule.h"
 #include "fit/subsample/fixed_radius_neighbours.h"
 #include "fit/subsample/tenth_neighbour.h"
 #include "fit/subsample/wendland_c2.h"
@@ -65,19 +66,24 @@ ListsSetup Narrow(const ListsSetup& wide, double sigma) {
   out.sigma = sigma;
   out.item = wide.item;
   out.pos = wide.pos;
-  out.sums.resize(n);
+  // Each pair's term once, added to both ends, as FindNeighbours does (the
+  // relation and the term are symmetric, integer addition is order-free).
+  out.sums.assign(n, PhiFixed(0.0, scale));  // the point itself
   out.lists.start.resize(static_cast<size_t>(n) + 1);
   out.lists.indices.reserve(wide.lists.indices.size());
   for (uint32_t s = 0; s < n; ++s) {
     out.lists.start[s] = out.lists.indices.size();
     const Vec3 ps = wide.pos[s];
-    int64_t acc = PhiFixed(0.0, scale);  // the point itself
+    int64_t acc = out.sums[s];
     for (uint64_t e = wide.lists.start[s]; e < wide.lists.start[s + 1]; ++e) {
       const uint32_t t = wide.lists.indices[e];
       const double d2 = SquaredDistance(ps, wide.pos[t]);
       if (!(d2 <= d2_max)) continue;
       out.lists.indices.push_back(t);
-      acc += PhiFixed(std::sqrt(d2) * inv_sigma, scale);
+      if (t < s) continue;
+      const int64_t q = PhiFixed(std::sqrt(d2) * inv_sigma, scale);
+      acc += q;
+      out.sums[t] += q;
     }
     out.sums[s] = acc;
   }
@@ -90,13 +96,56 @@ ListsSetup Narrow(const ListsSetup& wide, double sigma) {
   return out;
 }
 
+// What runs over every input point leave for later runs on the same points
+// (SubsampleCache): setups (ListsSetup) by sigma, and the crowding samples
+// of the sigmas whose runs were decrowded instead (RunCore's `crowded`).
+// At most kMaxSetups setups, the first ones made (the probe's first), with
+// at most a budget of list bytes in all; what it holds depends on the
+// points alone, so a run is the same whether or not it finds its setup.
+struct SetupStore {
+  static constexpr size_t kMaxSetups = 4;
+  std::vector<std::unique_ptr<ListsSetup>> setups;
+  std::vector<std::pair<double, subsample_internal::NeighbourSample>> crowded;
+  uint64_t list_bytes = 0;
+  // A grid over every point at grid_sigma with its sample, built to
+  // estimate the lists' size (SubsampleOptions::two_level), for the run at
+  // that sigma to take instead of building it again; not kept across calls.
+  std::optional<subsample_internal::NeighbourGrid> grid;
+  double grid_sigma = 0;
+  subsample_internal::NeighbourSample grid_sample;
+
+  const ListsSetup* At(double sigma) const {
+    for (const auto& u : setups) {
+      if (u->sigma == sigma) return u.get();
+    }
+    return nullptr;
+  }
+  // The narrowest stored setup wider than sigma, or null.
+  const ListsSetup* Wider(double sigma) const {
+    const ListsSetup* best = nullptr;
+    for (const auto& u : setups) {
+      if (u->sigma > sigma && (best == nullptr || u->sigma < best->sigma)) best = u.get();
+    }
+    return best;
+  }
+  const subsample_internal::NeighbourSample* CrowdedAt(double sigma) const {
+    for (const auto& [s, sample] : crowded) {
+      if (s == sigma) return &sample;
+    }
+    return nullptr;
+  }
+  bool HasRoom(uint64_t bytes, uint64_t budget) const {
+    return setups.size() < kMaxSetups && list_bytes + bytes <= budget;
+  }
+};
+
 }  // namespace
 
 struct SubsampleCache::Data {
   std::vector<Vec3> points;  // the points it holds work for
   double support_size = 0;   // RecommendedSupportSize(points); 0 = not yet
   std::vector<double> tenth_d2;  // TenthNeighbourSquaredDistances(points, 1)
-  ListsSetup level0;         // at alpha = 1 (the first level, the probe)
+  SetupStore setups;         // of runs over every point (the probe's first)
 };
 
 SubsampleCache::SubsampleCache() = default;
@@ -174,16 +223,17 @@ constexpr uint64_t kTickRemovals = uint64_t{1} << 14;
 // doing nothing else but filling *crowding (may be null) with the sample,
 // when their visit-weighted mean exceeds `crowded`
 // (SubsampleOptions::crowded_neighbours); true when it ran.
-// `setup` (may be null): a setup (ListsSetup) for these points. When it
-// is at this sigma, the run starts from it instead of searching; at a wider
-// sigma, from its narrowed copy (Narrow); with `fill`, when it is empty
-// (sigma 0) and the lists are stored, it is filled. The run is the same
-// either way: the setup is what the search would compute.
+// `store` (may be null): setups of these points (SetupStore). One at this
+// sigma is started from instead of searching, else the narrowest wider one,
+// narrowed (Narrow); a crowding sample at this sigma answers the crowding
+// test without a grid; a search's setup (or crowding sample) is added when
+// there is room. The run is the same either way: the setup is what the
+// search would compute.
 bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
              uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
              SubsampleResult* result, const std::function<void()>& tick,
              subsample_internal::NeighbourSample* crowding = nullptr,
-             ListsSetup* setup = nullptr, bool fill = false) {
+             SetupStore* store = nullptr) {
   const uint32_t n = static_cast<uint32_t>(points.size());
   // Neighbours (self excluded): stored lists when they fit the budget (the
   // fast path), else enumerated from the grid at each use, so memory stays
@@ -194,22 +244,38 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   const int frac_bits = subsample_internal::FixedFracBits(n);
   const double scale = std::ldexp(1.0, frac_bits);
   const double unscale = std::ldexp(1.0, -frac_bits);
+  const ListsSetup* setup = nullptr;
   ListsSetup narrowed;
-  if (setup != nullptr && setup->sigma > sigma && sigma > 0) {
-    narrowed = Narrow(*setup, sigma);
-    setup = &narrowed;
+  if (store != nullptr && sigma > 0) {
+    if (const subsample_internal::NeighbourSample* known = store->CrowdedAt(sigma);
+        known != nullptr && crowded > 0 && known->visit_weighted > crowded) {
+      if (crowding) *crowding = *known;
+      return false;
+    }
+    setup = store->At(sigma);
+    if (setup == nullptr) {
+      if (const ListsSetup* wide = store->Wider(sigma)) {
+        narrowed = Narrow(*wide, sigma);
+        setup = &narrowed;
+      }
+    }
   }
-  const bool reuse = setup != nullptr && setup->sigma == sigma && sigma > 0;
+  const bool reuse = setup != nullptr;
   std::optional<subsample_internal::NeighbourGrid> grid;
   subsample_internal::NeighbourSample sample;
   if (reuse) {
     sample = setup->sample;
+  } else if (store != nullptr && store->grid && store->grid_sigma == sigma) {
+    grid = std::move(store->grid);
+    store->grid.reset();
+    sample = store->grid_sample;
   } else {
     grid.emplace(points, sigma);
     sample = subsample_internal::SampleNeighbours(*grid);
   }
   if (crowded > 0 && sample.visit_weighted > crowded) {
     if (crowding) *crowding = sample;
+    if (store != nullptr && !reuse) store->crowded.emplace_back(sigma, sample);
     return false;
   }
   const double mean_neighbours = sample.mean;
@@ -249,20 +315,24 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
           *grid, mean_neighbours, &state[0].sum, sizeof(PointState) / sizeof(int64_t), frac_bits);
       own_item = grid->ReleaseItems();
       grid.reset();  // not needed any more: its memory goes back before the run
-      if (fill && setup != nullptr && setup->sigma == 0) {
-        // Kept for later runs at this sigma (the lists move, nothing is copied twice).
-        setup->sigma = sigma;
-        setup->sample = sample;
-        setup->lists = std::move(own_lists);
-        setup->item = std::move(own_item);
-        setup->pos.resize(n);
-        setup->sums.resize(n);
+      const uint64_t bytes = 4 * own_lists.indices.size();
+      if (store != nullptr && store->HasRoom(bytes, max_list_bytes)) {
+        // Kept for later runs (the lists move, nothing is copied twice).
+        auto kept = std::make_unique<ListsSetup>();
+        kept->sigma = sigma;
+        kept->sample = sample;
+        kept->lists = std::move(own_lists);
+        kept->item = std::move(own_item);
+        kept->pos.resize(n);
+        kept->sums.resize(n);
         for (uint32_t s = 0; s < n; ++s) {
-          setup->pos[s] = state[s].p;
-          setup->sums[s] = state[s].sum;
+          kept->pos[s] = state[s].p;
+          kept->sums[s] = state[s].sum;
         }
-        lists = &setup->lists;
-        item = setup->item.data();
+        lists = &kept->lists;
+        item = kept->item.data();
+        store->list_bytes += bytes;
+        store->setups.push_back(std::move(kept));
       }
     } else {
       own_item.resize(n);
@@ -407,14 +477,15 @@ void Gather(std::span<const Vec3> points, std::span<const double> curvature,
 // the previous one's survivors and each to its kDecrowdAlone density, and
 // the run at sigma over the last survivors. result->removal_order holds the
 // decrowding removals first; returns how many there are (where the run at
-// sigma starts). `setup`, `fill`: RunCore's, for the run at sigma.
+// sigma starts). `store`: RunCore's, for the runs over every point (the one
+// at sigma, or the first decrowding level).
 size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_curvature,
                 uint64_t target, uint32_t alone, uint64_t max_list_bytes, double crowded,
                 SubsampleResult* result, const std::function<void()>& tick,
-                ListsSetup* setup = nullptr, bool fill = false) {
+                SetupStore* store = nullptr) {
   subsample_internal::NeighbourSample crowding;
   if (RunCore(points, max_abs_curvature, target, alone, max_list_bytes, crowded, result, tick,
-              &crowding, setup, fill)) {
+              &crowding, store)) {
     return 0;
   }
   // The visit-weighted count falls about 4x per halving of the radius (the
@@ -438,7 +509,9 @@ size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_cu
     SubsampleResult r;
     r.sigma = radius;
     r.epsilon = result->epsilon;
-    RunCore(sub_points, sub_curvature, level_target, level_alone, max_list_bytes, 0, &r, tick);
+    // The first level runs over every point: the store's.
+    RunCore(sub_points, sub_curvature, level_target, level_alone, max_list_bytes, 0, &r, tick,
+            nullptr, alive.size() == points.size() ? store : nullptr);
     for (uint32_t i : r.removal_order) order.push_back(alive[i]);
     costs.insert(costs.end(), r.removal_cost.begin(), r.removal_cost.end());
     for (uint32_t& i : r.kept) i = alive[i];
@@ -457,6 +530,31 @@ size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_cu
   result->kept = std::move(alive);
   result->median_initial_count = median_initial_count;
   return begin;
+}
+
+// The squared 10th-neighbour distance of every point whose list in the
+// store's narrowest setup holds at least kSupportSizeNeighbour others, -1
+// for the others (TenthNeighbourSquaredDistances' `known`; empty without a
+// setup). A list holds every point closer than its sigma, so its 10th
+// smallest squared distance (SquaredDistance of the same two points) is
+// the point's, the double an exact search finds.
+std::vector<double> TenthFromLists(const SetupStore& store) {
+  const ListsSetup* setup = store.Wider(0);
+  if (setup == nullptr) return {};
+  const size_t n = setup->item.size();
+  std::vector<double> known(n, -1.0);
+  std::vector<double> d2;
+  for (size_t s = 0; s < n; ++s) {
+    const uint64_t begin = setup->lists.start[s], end = setup->lists.start[s + 1];
+    if (end - begin < kSupportSizeNeighbour) continue;
+    d2.clear();
+    for (uint64_t e = begin; e < end; ++e) {
+      d2.push_back(SquaredDistance(setup->pos[s], setup->pos[setup->lists.indices[e]]));
+    }
+    std::nth_element(d2.begin(), d2.begin() + (kSupportSizeNeighbour - 1), d2.end());
+    known[setup->item[s]] = d2[kSupportSizeNeighbour - 1];
+  }
+  return known;
 }
 
 // Auto alpha (SubsampleOptions::alpha = 0): the minimal-density count falls
@@ -539,15 +637,6 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
   if (options.target_ratio != 0) {
     target = static_cast<uint64_t>(std::ceil(options.target_ratio * static_cast<double>(n)));
   }
-  double rec = 0;
-  if (!(options.sigma > 0)) {
-    if (cache != nullptr && cache->support_size > 0) {
-      rec = cache->support_size;
-    } else {
-      CSRBF_ASSIGN_OR_RETURN(rec, RecommendedSupportSize(points));
-      if (cache != nullptr) cache->support_size = rec;
-    }
-  }
   double epsilon = 0;
   if (options.epsilon_absolute > 0) {
     epsilon = options.epsilon_absolute;
@@ -563,18 +652,39 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
     // A flat input (median 0): any positive constant gives the same order.
     if (!(epsilon > 0)) epsilon = 1.0;
   }
+  // Every point's 10th-neighbour distance, for the density weights.
+  std::vector<double> own_d2;
+  std::vector<double>* tenth_d2 = cache != nullptr ? &cache->tenth_d2 : &own_d2;
+  if (options.density_exponent != 0 && tenth_d2->empty()) {
+    *tenth_d2 = subsample_internal::TenthNeighbourSquaredDistances(
+        points, 1, cache != nullptr ? TenthFromLists(cache->setups) : std::vector<double>{});
+  }
+  // sigma_rec as RecommendedSupportSize computes it, bit for bit, from the
+  // grid's exact 10th-neighbour search (the same doubles as its kd-tree's,
+  // faster), or from the distances above when they are there.
+  double rec = 0;
+  if (!(options.sigma > 0)) {
+    if (cache != nullptr && cache->support_size > 0) {
+      rec = cache->support_size;
+    } else {
+      CSRBF_ASSIGN_OR_RETURN(
+          rec, support_internal::SupportSizeFrom(points, [&](std::span<const Vec3> p, size_t stride) {
+            if (tenth_d2->size() != p.size()) {
+              return subsample_internal::TenthNeighbourSquaredDistances(p, stride);
+            }
+            std::vector<double> strided;
+            for (size_t i = 0; i < p.size(); i += stride) strided.push_back((*tenth_d2)[i]);
+            return strided;
+          }));
+      if (cache != nullptr) cache->support_size = rec;
+    }
+  }
   // SubsampleOptions::density_exponent: K_i becomes K_i * w_i. RunCore
   // adds epsilon to the curvature it is given, so it is given
   // (epsilon + k_i) * w_i - epsilon.
   std::vector<double> weighted_curvature;
   if (options.density_exponent != 0) {
-    std::vector<double> own_d2;
-    if (cache == nullptr || cache->tenth_d2.empty()) {
-      own_d2 = subsample_internal::TenthNeighbourSquaredDistances(points, 1);
-      if (cache != nullptr) cache->tenth_d2 = std::move(own_d2);
-    }
-    const std::vector<double> w =
-        DensityWeights(cache != nullptr ? cache->tenth_d2 : own_d2, options.density_exponent);
+    const std::vector<double> w = DensityWeights(*tenth_d2, options.density_exponent);
     weighted_curvature.resize(n);
     for (uint32_t i = 0; i < n; ++i) {
       weighted_curvature[i] = (epsilon + max_abs_curvature[i]) * w[i] - epsilon;
@@ -600,6 +710,9 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
   // the probe of automatic alpha. Levels depend on their alpha only, so the
   // retries of meet_target reuse them.
   std::vector<Level> levels;
+  // Setups of runs over every point: the cache's, or this call's own.
+  SetupStore own_store;
+  SetupStore* const store = cache != nullptr ? &cache->setups : &own_store;
   auto level = [&](size_t k, double alpha) -> const Level& {
     if (k < levels.size()) return levels[k];
     SubsampleResult run;
@@ -610,7 +723,7 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
       // next call's level 0 (another density exponent, another target).
       RunLevel(points, max_abs_curvature, /*target=*/0, /*alone=*/1,
                options.max_neighbour_list_bytes, crowded, &run, tick,
-               cache != nullptr ? &cache->level0 : nullptr, /*fill=*/true);
+               store);
     } else {
       const std::vector<uint32_t>& survivors = levels[k - 1].kept;
       std::vector<Vec3> sub_points;
@@ -644,19 +757,23 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
     size_t below = 0;  // levels run before the one at sigma
     if (options.two_level && !(options.sigma > 0) && result.alpha > 1.0 &&
         (result.alpha > kTwoLevelAlpha || [&] {
-          const subsample_internal::NeighbourGrid g(points, result.sigma);
-          return ListBytes(g, subsample_internal::EstimateMeanNeighbours(g));
+          // The run at sigma takes this grid if it runs on one level.
+          store->grid.emplace(points, result.sigma);
+          store->grid_sigma = result.sigma;
+          store->grid_sample = subsample_internal::SampleNeighbours(*store->grid);
+          return ListBytes(*store->grid, store->grid_sample.mean);
         }() > static_cast<double>(options.max_neighbour_list_bytes))) {
       const std::vector<double> alphas = LevelAlphas(result.alpha);
       // A level whose minimal density is already at or under the target is
       // not used: the level at sigma starts from the one before it.
       while (below + 1 < alphas.size() && level(below, alphas[below]).kept.size() > target) ++below;
     }
+    if (below > 0) store->grid.reset();  // the run at sigma is over survivors
     if (below == 0) {
       // At alpha <= 1 its lists are the cached first level's, narrowed.
       const size_t decrowding =
           RunLevel(points, max_abs_curvature, target, alone, options.max_neighbour_list_bytes,
-                   crowded, &result, tick, cache != nullptr ? &cache->level0 : nullptr);
+                   crowded, &result, tick, store);
       result.second_level_begin = decrowding > 0 ? decrowding : result.removal_order.size();
       return result;
     }

@@ -26,6 +26,7 @@
 #include "csrbf/kernel.h"
 #include "csrbf/ply.h"
 #include "csrbf/subsample.h"
+#include "csrbf/support_size.h"
 #include "fit/neighbours/kd_tree.h"
 
 namespace csrbf {
@@ -206,6 +207,54 @@ TEST(SubsampleReferenceTest, BunnyEncoderSettingsAreTheReferenceRun) {
   ASSERT_EQ(r->second_level_begin, r->removal_order.size());
   ExpectSameRun(*r, RunReference(b->points, b->kmax, r->sigma, r->epsilon,
                                  (b->points.size() + 9) / 10, true));
+}
+
+// SubsampleOptions::density_exponent's K_i * w_i, less epsilon (what the
+// subsampler hands its runs), from a kd-tree's 10th neighbours.
+std::vector<double> DensityWeighted(const std::vector<Vec3>& p, const std::vector<double>& kmax,
+                                    double epsilon, double exponent) {
+  constexpr size_t k = kSupportSizeNeighbour + 1;
+  const KdTree index(p, 16);
+  uint32_t idx[k];
+  double d2[k];
+  std::vector<double> tenth(p.size());
+  for (size_t i = 0; i < p.size(); ++i) tenth[i] = d2[index.Knn(p[i], k, idx, d2) - 1];
+  std::vector<double> sorted = tenth;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(p.size() / 2),
+                   sorted.end());
+  const double median = sorted[p.size() / 2];
+  std::vector<double> out(p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double rel = tenth[i] > 0 ? median / tenth[i] : 1.0;
+    out[i] = (epsilon + kmax[i]) * std::pow(rel, 2 * exponent) - epsilon;
+  }
+  return out;
+}
+
+TEST(SubsampleReferenceTest, BunnyRunsFromKeptListsAreTheReferenceRun) {
+  // The encoder's order of calls on one cache (the paper's cost, then
+  // density exponent 0.5) at targets whose alpha is below 1 (the probe's
+  // lists narrowed, within one call and across calls, and the 10th
+  // neighbours read off them) and between 1 and 2 (the size estimate's grid
+  // handed to the run, and the second call's lists narrowed from the
+  // first's): each run at its sigma is the reference run.
+  const Model* b = LoadBunny();
+  if (!b) GTEST_SKIP() << "bunny.ply not available";
+  for (uint32_t target : {10000u, 2000u}) {
+    SubsampleCache cache;
+    for (double exponent : {0.0, 0.5}) {
+      SubsampleOptions o;
+      o.target_points = target;
+      o.density_exponent = exponent;
+      auto r = Subsample(b->points, b->kmax, o, &cache);
+      ASSERT_TRUE(r.ok()) << r.status().ToString();
+      ASSERT_EQ(r->second_level_begin, r->removal_order.size());
+      EXPECT_EQ(r->alpha < 1.0, target == 10000u) << r->alpha;
+      const std::vector<double> k =
+          exponent > 0 ? DensityWeighted(b->points, b->kmax, r->epsilon, exponent) : b->kmax;
+      ExpectSameRun(*r, RunReference(b->points, k, r->sigma, r->epsilon, target, true));
+    }
+  }
 }
 
 TEST(SubsampleReferenceTest, BunnyCostsFallAndTargetsNest) {

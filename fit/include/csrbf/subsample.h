@@ -38,7 +38,10 @@
 // keeps the same removal order up to floating-point ties.
 // Memory: about 100 bytes per point besides the input and the result, plus
 // 4 * (mean N_i) per point for stored neighbour lists up to
-// max_neighbour_list_bytes; automatic alpha runs twice, serially.
+// max_neighbour_list_bytes; automatic alpha runs twice, serially, and the
+// lists of the runs over every point (at most four radii, within
+// max_neighbour_list_bytes in all) are kept until the call returns (in the
+// SubsampleCache when there is one), for the later runs to start from.
 // Time: about 0.8 microseconds of CPU per removal on the bunny at alpha = 1
 // (to 10%: 32,352 removals in 24-28 ms of CPU, RecommendedSupportSize and
 // the neighbour search included, repeated calls on a shared machine; about
@@ -48,8 +51,10 @@
 // and "Subsampling adaptive input" for the encoder's path per model. On adaptively sampled input (density varying 100:1) removals
 // visit hundreds of neighbours; decrowding (crowded_neighbours) keeps the
 // rate near the bunny's (BENCHMARKS.md, "Subsampling adaptive input").
-// density_exponent > 0 adds a 10th-nearest-neighbour search of the input
-// (the grid search of RecommendedSupportSize, over every point).
+// density_exponent > 0 adds an exact 10th-nearest-neighbour search of the
+// input (read off the stored lists where they hold 10 points, else a grid
+// search). sigma_rec is RecommendedSupportSize's, bit for bit, from the
+// same grid search instead of its kd-tree.
 // Thread-safety: reentrant.
 #ifndef CSRBF_SUBSAMPLE_H_
 #define CSRBF_SUBSAMPLE_H_
@@ -228,16 +233,18 @@ struct SubsampleResult {
 // What Subsample calls on the same points can share: the work that depends
 // on the points alone and not on the curvatures or the options (the support
 // size, every point's 10th-neighbour distance for density_exponent, and the
-// first level's neighbour lists with their initial sums, those of the
-// automatic-alpha probe at alpha = 1, which a run at a smaller alpha filters
-// instead of searching again). The encoder subsamples its input once per
+// neighbour lists with their initial sums of the runs over every point, at
+// most four radii, the automatic-alpha probe's at alpha = 1 first: a run at
+// one of those radii starts from them, a run at a smaller radius filters the
+// narrowest wider ones instead of searching again; and which radii were
+// crowded, so that their decrowding starts without a grid). The encoder subsamples its input once per
 // candidate density exponent (EncodeOptions::density_exponent) and
 // EncodeToTarget once per probe; each call after the first skips that work.
 // Results are the same with or without a cache, bit for bit
 // (tests/fit_curvature/subsample_cache_test.cc). A call on other points
 // (compared byte for byte with a copy the cache keeps) empties it first.
-// Memory: about 76 + 4 * (mean N_i at alpha 1, ~16 on scans) bytes per
-// point, until it is destroyed. One call at a time (not thread-safe).
+// Memory: about 76 + 4 * (mean N_i, ~16 on scans at alpha 1) bytes per
+// point and radius kept, until it is destroyed. One call at a time (not thread-safe).
 class SubsampleCache {
  public:
   SubsampleCache();
