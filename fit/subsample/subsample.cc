@@ -205,8 +205,8 @@ Status CheckInput(std::span<const Vec3> points, std::span<const double> curvatur
 }
 
 // Estimated bytes of stored neighbour lists at this radius.
-double ListBytes(const subsample_internal::NeighbourGrid& grid, double mean_neighbours) {
-  return 4.0 * mean_neighbours * grid.size();
+double ListBytes(uint32_t points, double mean_neighbours) {
+  return 4.0 * mean_neighbours * points;
 }
 
 // One greedy run of eq. 9 with result->sigma and result->epsilon already set.
@@ -280,7 +280,7 @@ bool RunCore(std::span<const Vec3> points, std::span<const double> max_abs_curva
   }
   const double mean_neighbours = sample.mean;
   const bool stored =
-      reuse || ListBytes(*grid, mean_neighbours) <= static_cast<double>(max_list_bytes);
+      reuse || ListBytes(n, mean_neighbours) <= static_cast<double>(max_list_bytes);
   // What a removal reads and writes of each neighbour, in one place (slot
   // order): one cache line instead of four arrays.
   struct PointState {
@@ -533,7 +533,7 @@ size_t RunLevel(std::span<const Vec3> points, std::span<const double> max_abs_cu
 }
 
 // The squared 10th-neighbour distance of every point whose list in the
-// store's narrowest setup holds at least kSupportSizeNeighbour others, -1
+// store's narrowest setup (Wider(0)) holds at least kSupportSizeNeighbour others, -1
 // for the others (TenthNeighbourSquaredDistances' `known`; empty without a
 // setup). A list holds every point closer than its sigma, so its 10th
 // smallest squared distance (SquaredDistance of the same two points) is
@@ -757,11 +757,14 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
     size_t below = 0;  // levels run before the one at sigma
     if (options.two_level && !(options.sigma > 0) && result.alpha > 1.0 &&
         (result.alpha > kTwoLevelAlpha || [&] {
+          if (const ListsSetup* kept = store->At(result.sigma)) {
+            return ListBytes(n, kept->sample.mean);
+          }
           // The run at sigma takes this grid if it runs on one level.
           store->grid.emplace(points, result.sigma);
           store->grid_sigma = result.sigma;
           store->grid_sample = subsample_internal::SampleNeighbours(*store->grid);
-          return ListBytes(*store->grid, store->grid_sample.mean);
+          return ListBytes(n, store->grid_sample.mean);
         }() > static_cast<double>(options.max_neighbour_list_bytes))) {
       const std::vector<double> alphas = LevelAlphas(result.alpha);
       // A level whose minimal density is already at or under the target is
@@ -770,7 +773,7 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
     }
     if (below > 0) store->grid.reset();  // the run at sigma is over survivors
     if (below == 0) {
-      // At alpha <= 1 its lists are the cached first level's, narrowed.
+      // Its lists may be a kept setup's (SetupStore), narrowed below alpha 1.
       const size_t decrowding =
           RunLevel(points, max_abs_curvature, target, alone, options.max_neighbour_list_bytes,
                    crowded, &result, tick, store);
@@ -827,6 +830,7 @@ Result<SubsampleResult> SubsampleUnguarded(std::span<const Vec3> points,
             kWidenMargin;
     result = run_at(alpha);
   }
+  store->grid.reset();
   return result;
 }
 
