@@ -101,6 +101,7 @@ bool GridDistances(std::span<const Vec3> points, size_t stride, double cell, boo
     const double edge = grid.cell_size();
     const double margin = 1e-6 * edge;  // far above the binning's rounding
     for (uint32_t s = first; s < end; ++s) {
+      if (*visits > budget) return;
       const uint32_t i = grid.item(s);
       if (i % stride != 0 || d10[i / stride] >= 0) continue;
       const Vec3 p = grid.sorted_point(s);
@@ -150,19 +151,23 @@ bool GridDistances(std::span<const Vec3> points, size_t stride, double cell, boo
   return true;
 }
 
+bool AllAnswered(const std::vector<double>& d10) {
+  return std::none_of(d10.begin(), d10.end(), [](double d) { return d < 0; });
+}
+
 // Every query's distance through grids of cells `cell`, cell / 2, ...
 // (GridDistances), or nothing when the scans exceed `budget`.
 // `d10`: one entry per query, the pending ones negative.
 std::vector<double> MultiGridDistances(std::span<const Vec3> points, size_t stride, double cell,
                                        uint64_t budget, std::vector<double> d10) {
-  if (std::none_of(d10.begin(), d10.end(), [](double d) { return d < 0; })) return d10;
+  if (AllAnswered(d10)) return d10;
   uint64_t visits = 0;
   bool finest = false;  // no finer grid can be built: this one answers all
   for (int level = 0;; ++level) {
     double next_cell = 0;
     const bool last = finest || level + 1 == kMaxLevels;
     if (!GridDistances(points, stride, cell, last, budget, &visits, &d10, &next_cell)) return {};
-    if (last || std::none_of(d10.begin(), d10.end(), [](double d) { return d < 0; })) break;
+    if (last || AllAnswered(d10)) break;
     if (next_cell > 0) {
       cell = next_cell;
     } else {
