@@ -237,14 +237,16 @@ struct SubsampleResult {
 // most four radii, the automatic-alpha probe's at alpha = 1 first: a run at
 // one of those radii starts from them, a run at a smaller radius filters the
 // narrowest wider ones instead of searching again; and which radii were
-// crowded, so that their decrowding starts without a grid). The encoder subsamples its input once per
-// candidate density exponent (EncodeOptions::density_exponent) and
-// EncodeToTarget once per probe; each call after the first skips that work.
+// crowded, so that their decrowding starts without a grid). The encoder
+// subsamples its input once per candidate density exponent
+// (EncodeOptions::density_exponent) and EncodeToTarget once per probe; each
+// call after the first skips that work.
 // Results are the same with or without a cache, bit for bit
 // (tests/fit_curvature/subsample_cache_test.cc). A call on other points
 // (compared byte for byte with a copy the cache keeps) empties it first.
 // Memory: about 76 + 4 * (mean N_i, ~16 on scans at alpha 1) bytes per
-// point and radius kept, until it is destroyed. One call at a time (not thread-safe).
+// point and radius kept, until it is destroyed. One call at a time (not
+// thread-safe).
 class SubsampleCache {
  public:
   SubsampleCache();
