@@ -414,6 +414,24 @@ void BM_NeighbourRowsKdTree(benchmark::State& state) {
 }
 BENCHMARK(BM_NeighbourRowsKdTree)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// The rows on generated sets the single grid does not fit (10,000 points,
+// fixed seed): kind 0, a dense core (7 points in 8, sigma 10^-3) inside a
+// unit cube of sparse points; kind 1, half the points at one position.
+void BM_NeighbourRowsClustered(benchmark::State& state) {
+  std::mt19937_64 rng(16);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3> p(10000);
+  for (size_t i = 0; i < p.size(); ++i) {
+    p[i] = Vec3{u(rng), u(rng), u(rng)};
+    if (state.range(0) == 0 && i % 8 != 0) p[i] = Vec3{0.5 + 1e-3 * g(rng), 0.5 + 1e-3 * g(rng), 0.5 + 1e-3 * g(rng)};
+    if (state.range(0) == 1 && i % 2 != 0) p[i] = Vec3{0.5, 0.5, 0.5};
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(geom::NearestNeighbours(p, 8, nullptr));
+  state.SetItemsProcessed(state.iterations() * int64_t(p.size()));
+}
+BENCHMARK(BM_NeighbourRowsClustered)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // Positions alone (POSN set scheme), to see their share of the decode above.
 void BM_DecodePositions(benchmark::State& state) {
   if (!Bunny()) return state.SkipWithError("no bunny");
