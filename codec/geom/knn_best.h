@@ -1,6 +1,6 @@
 // The k best candidates of one nearest-neighbour query under the order of
 // spec §9.4.1: (d, j) ascending, d the rounded squared distance, j the index.
-// Shared by the grid search and the kd-tree fallback so both give the same
+// Shared by the single grid and the nested grids so both give the same
 // rows. Kept sorted by insertion (measured faster than rescanning for the
 // worst entry and than a branch-free insertion network, at k = 8).
 #ifndef CSRBF_CODEC_GEOM_KNN_BEST_H_
@@ -15,7 +15,7 @@ namespace csrbf::geom {
 
 class KnnBest {
  public:
-  // k + 1 for the largest row length (the kd-tree asks for the k + 1 best
+  // k + 1 for the largest row length (the nested grids ask for the k + 1 best
   // of the whole set and drops the query point itself).
   static constexpr int kMaxK = 33;
   // Slots start as (+inf, kNoNeighbour): every real candidate beats them.

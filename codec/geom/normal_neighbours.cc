@@ -1,188 +1,340 @@
-// spec §9.4.1: exact k nearest neighbours: the entry point, and the bucketed
-// kd-tree used when the uniform grid (normal_grid.cc) does not fit the set.
+// spec §9.4.1: exact k nearest neighbours: the entry point, and the nested
+// grids that answer what the single grid (normal_grid.cc) does not.
 //
-// The tree is built over the distinct positions ("sites"), each with the
-// ascending indices of the points there, and answers "the k + 1 best points
-// of the whole set from this site" once per site; the row of each point at
-// the site is that list without the point itself (removing one entry from
-// an order keeps the order of the rest). So n coincident points cost one
-// query and n rows, not n queries that each see n - 1 ties.
-#include "codec/geom/normal_neighbours.h"
-
+// The nested grids are built over the distinct positions ("sites"), each
+// with the ascending indices of the points there, and numbered by their
+// smallest index. A box of sites gets a CellGrid of at most 5 cells per axis
+// (cell edge a quarter of its longest extent); a cell holding more than
+// kMaxGridCellPoints sites becomes a box of its own over its sites'
+// bounding box, so a cell that a search scans never holds many sites,
+// however clustered the set, and a nested box has at most a quarter of its
+// parent's extent.
+//
+// One search per site finds the k + 1 best points of the whole set, and each
+// point there takes that list without itself (removing one entry from an
+// order keeps the order of the rest): n coincident points cost one search
+// and n rows. A search visits a grid in rings of cells around the query's
+// cell; it skips a cell or nested box whose (rounded squared gap, smallest
+// index) is above the current k+1-th best (d, j), descends into the nested
+// boxes it does not skip, and stops once every site beyond the ring is
+// farther than that best. The gap beyond a ring is measured to the sites
+// themselves: per axis and side, the extreme coordinate of the sites beyond,
+// so no rounding margin is needed. Rounding is monotone, so a rounded
+// coordinate difference is at least the rounded gap, and so are the squares
+// and their sums: pruning never drops a candidate. The smallest index is
+// what bounds ties, as in a tree: once the k + 1 best are at d*, a cell or
+// box at gap d* is skipped unless it holds a smaller index, so a tie costs
+// the paths to the winners.
+//
+// Ties. In a box narrower than kTiedExtent on every axis, every coordinate
+// difference squares to 0, so its points are at d = 0 from one another (the
+// ties of squares that underflow); a query that sees the whole box at one d
+// (0 from inside it) takes its points in ascending index until one is not
+// among its best. At the other end, a ring beyond which every square
+// overflows (d = +inf, the k+1-th best too) ends the search with the box's
+// sites in ascending index.
+//
+// Depth: a nested box has at most a quarter of its parent's extent, so
+// positions within 2^64 nest at most about 570 levels (a few for scanned
+// shapes); the search recurses once per level.
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numeric>
+#include <optional>
+#include <utility>
 
 #include "codec/geom/knn_best.h"
+#include "codec/geom/normal_neighbours.h"
+#include "format/cell_grid.h"
 #include "format/position_order.h"
 
 namespace csrbf::geom {
 namespace {
 
-constexpr uint32_t kBucket = 16;
-// A bucket whose shared candidate list would hold more buckets than this
-// (its points have ties or no near neighbours) answers each query best-first.
-constexpr size_t kMaxCandidateBuckets = 64;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// 2^-539 squared is 2^-1078, below half the smallest subnormal (2^-1075),
+// so it rounds to 0.
+constexpr double kTiedExtent = 0x1p-539;
+// A box's cell edge as a fraction of its longest extent: at most 5 cells per
+// axis, so a search meets few cells per box and skips whole boxes by their
+// (gap, smallest index), as a tree would.
+constexpr double kBoxCellOfExtent = 0.25;
+constexpr uint64_t kBoxCells = 5 * 5 * 5;
 
-// A distinct position and its points: members_[first .. first + count),
-// ascending.
 struct Site {
-  double c[3];
-  uint32_t first, count;
+  Vec3 p;
+  uint32_t first, count;  // its points: members_[first .. first + count), ascending
 };
 
-struct Node {
-  uint32_t lo = 0, hi = 0;        // range of Tree::sites_
-  int32_t left = -1, right = -1;  // children; -1 for a bucket
-  uint32_t min_j = 0;             // the smallest point index under the node
-  uint32_t points = 0;            // points (not sites) under the node
-  double box_lo[3] = {}, box_hi[3] = {};
+// One box of the nesting: a grid over its sites, or, when tied, its points.
+struct Box {
+  std::optional<CellGrid> grid;  // none for a tied box
+  double scale = 1;              // the grid indexes scale * position (0.5 when a span overflows)
+  // Grid: the site at each rank and, for a rank in a crowded cell, that
+  // cell's box (else -1). Tied: its sites.
+  std::vector<uint32_t> site;
+  std::vector<int32_t> child;
+  std::vector<uint32_t> cell_end;  // grid: the rank after the cell of each rank
+  std::vector<uint32_t> ascending;  // grid: its sites in ascending index
+  // low[a][b]: the smallest coordinate on axis a of a site whose cell
+  // coordinate is at least b (+inf if none); high[a][b]: the largest of one
+  // whose coordinate is at most b (-inf if none).
+  std::vector<double> low[3], high[3];
+  std::vector<uint32_t> tied;  // tied: its points, ascending
+  double lo[3] = {}, hi[3] = {};
+  uint32_t min_j = 0;  // the smallest point index in the box
+  uint32_t end = 0;    // the rank after its cell in the parent's grid
 };
 
-// A lower bound of the rounded d between any point of box a and any point of
-// box b: each rounded coordinate difference is at least the rounded gap
-// (rounding is monotone), and so are the squares and their sums.
-double BoxGap2(const double* alo, const double* ahi, const double* blo, const double* bhi) {
-  double d = 0;
-  for (int a = 0; a < 3; ++a) {
-    double g = 0;
-    if (alo[a] > bhi[a]) {
-      g = alo[a] - bhi[a];
-    } else if (blo[a] > ahi[a]) {
-      g = blo[a] - ahi[a];
-    }
-    d = d + g * g;
-  }
-  return d;
+// A lower bound of the rounded d from q to any point whose coordinates on
+// each axis a differ from q's by at least g[a] (spec order of the sum).
+double SquaredSum(const double* g) { return (g[0] * g[0] + g[1] * g[1]) + g[2] * g[2]; }
+
+double BoxGap2(const double* q, const Box& b) {
+  double g[3];
+  for (int a = 0; a < 3; ++a) g[a] = q[a] < b.lo[a] ? b.lo[a] - q[a] : q[a] > b.hi[a] ? q[a] - b.hi[a] : 0.0;
+  return SquaredSum(g);
 }
 
-// True when no point under a node whose d is at least `gap` and whose index
-// is at least `min_j` can enter `best`: (d, j) >= (gap, min_j) is not below
-// the k-th best (d, j). The index half is what bounds ties: once the k best
-// are at distance d*, a subtree at gap d* is skipped unless it holds a
-// smaller index.
+// True when no point whose d is at least `gap` and whose index is at least
+// `min_j` can enter `best`: (d, j) >= (gap, min_j) is not below the k-th
+// best (d, j). The index half is what bounds ties: once the k best are at
+// distance d*, a box at gap d* is skipped unless it holds a smaller index.
 bool Prunable(double gap, uint32_t min_j, const KnnBest& best) {
   return gap > best.Worst() || (gap == best.Worst() && min_j > best.WorstIndex());
 }
 
-class Tree {
+class NestedGrids {
  public:
-  // `order` lists the point indices sorted by position, equal positions
-  // adjacent and each run ascending.
-  Tree(std::span<const Vec3> p, const std::vector<uint32_t>& order, uint64_t* work)
-      : members_(order), work_(work) {
-    for (uint32_t r = 0; r < order.size();) {
-      const Vec3& a = p[order[r]];
+  NestedGrids(std::span<const Vec3> p, std::vector<uint32_t> order, uint64_t* work)
+      : members_(std::move(order)), work_(work) {
+    for (uint32_t r = 0; r < members_.size();) {
+      const Vec3& a = p[members_[r]];
       uint32_t e = r + 1;
-      while (e < order.size() && p[order[e]] == a) ++e;
-      sites_.push_back({{a.x, a.y, a.z}, r, e - r});
+      while (e < members_.size() && p[members_[e]] == a) ++e;
+      sites_.push_back({a, r, e - r});
       r = e;
     }
-    nodes_.reserve(4 * (sites_.size() / kBucket + 1));
-    Build(0, static_cast<uint32_t>(sites_.size()));
+    std::sort(sites_.begin(), sites_.end(),
+              [this](const Site& a, const Site& b) { return members_[a.first] < members_[b.first]; });
+    site_of_.resize(members_.size());
+    for (uint32_t s = 0; s < sites_.size(); ++s) {
+      for (uint32_t m = sites_[s].first; m < sites_[s].first + sites_[s].count; ++m)
+        site_of_[members_[m]] = s;
+    }
+    std::vector<uint32_t> all(sites_.size());
+    std::iota(all.begin(), all.end(), 0u);
+    boxes_.push_back(MakeBox(std::move(all)));
+    for (size_t b = 0; b < boxes_.size(); ++b) Divide(b);  // appends the nested boxes
   }
 
-  size_t sites() const { return sites_.size(); }
-
-  // Fills out (k entries per point). Bucket by bucket: the queries of a
-  // bucket share one list of candidate buckets, found with the largest
-  // (k+1)-th distance its queries see inside their own bucket; each query
-  // then skips the candidates that cannot improve its current best. A
-  // bucket whose list grows past kMaxCandidateBuckets queries best-first.
-  void AllQueries(int k, uint32_t* out) {
-    std::vector<int32_t> cand;
-    for (const int32_t b : buckets_) {
-      const Node& own = nodes_[b];
-      // With more than k points in the bucket, every query's (k+1)-th best
-      // (itself included) is within the bucket's box; the rounded squared
-      // diagonal bounds it.
-      double radius = kInf;
-      if (own.points > static_cast<uint32_t>(k)) {
-        radius = 0;
-        for (int a = 0; a < 3; ++a) {
-          const double e = own.box_hi[a] - own.box_lo[a];
-          radius = radius + e * e;
-        }
-      }
-      cand.clear();
-      const bool listed = Collect(0, own, radius, &cand);
-      for (uint32_t r = own.lo; r < own.hi; ++r) {
-        const Site& q = sites_[r];
-        KnnBest best(k + 1, kNoNeighbour);
-        if (listed) {
-          Scan(q.c, own, &best);
-          for (const int32_t c : cand) {
-            if (c == b) continue;
-            const Node& n = nodes_[c];
-            Count(1);
-            if (Prunable(BoxGap2(q.c, q.c, n.box_lo, n.box_hi), n.min_j, best)) continue;
-            Scan(q.c, n, &best);
-          }
-        } else {
-          BestFirst(q.c, &best);
-        }
-        WriteRows(q, best, k, out);
-      }
+  // Every row (k entries per point).
+  void AllRows(int k, uint32_t* out) {
+    for (const Site& s : sites_) {
+      const KnnBest best = Best(s.p, k);
+      Count(uint64_t{s.count} * uint64_t(k + 1));
+      for (uint32_t m = s.first; m < s.first + s.count; ++m)
+        WriteRow(best, members_[m], k, out + size_t{members_[m]} * k);
     }
   }
 
-  // The row of point `self` at p (the grid search's fallback).
-  void Query(const Vec3& p, uint32_t self, int k, uint32_t* row) {
-    const double c[3] = {p.x, p.y, p.z};
-    KnnBest best(k + 1, kNoNeighbour);
-    BestFirst(c, &best);
-    WriteRow(best, self, k, row);
-  }
+  // The row of point i.
+  void Row(uint32_t i, int k, uint32_t* row) { WriteRow(Best(sites_[site_of_[i]].p, k), i, k, row); }
 
  private:
   void Count(uint64_t n) {
     if (work_) *work_ += n;
   }
 
-  // Nodes in ascending (gap, min_j), a node's key bounding every (d, j)
-  // under it, so the first prunable node ends the search. Every node it
-  // visits has gap below the final k-th best d, or gap equal to it and an
-  // index no larger than the final k-th best index: ties cost the paths to
-  // the k winners' buckets, not the whole tied set.
-  void BestFirst(const double* q, KnnBest* best) {
-    heap_.clear();
-    auto later = [](const Entry& a, const Entry& b) {
-      return a.gap > b.gap || (a.gap == b.gap && a.min_j > b.min_j);
+  Box MakeBox(std::vector<uint32_t> ids) {
+    Box b;
+    const Vec3& first = sites_[ids[0]].p;
+    for (int a = 0; a < 3; ++a) b.lo[a] = b.hi[a] = first[a];
+    for (const uint32_t s : ids) {
+      for (int a = 0; a < 3; ++a) {
+        b.lo[a] = std::min(b.lo[a], sites_[s].p[a]);
+        b.hi[a] = std::max(b.hi[a], sites_[s].p[a]);
+      }
+    }
+    b.min_j = members_[sites_[ids[0]].first];  // ids ascend, and so do their smallest indices
+    bool tied = true;
+    for (int a = 0; a < 3; ++a) tied = tied && b.hi[a] - b.lo[a] < kTiedExtent;
+    if (tied) {
+      for (const uint32_t s : ids) {
+        b.tied.insert(b.tied.end(), members_.begin() + sites_[s].first,
+                      members_.begin() + sites_[s].first + sites_[s].count);
+      }
+      std::sort(b.tied.begin(), b.tied.end());
+    }
+    b.site = std::move(ids);
+    return b;
+  }
+
+  // Builds box b's grid and appends a box for each crowded cell.
+  void Divide(size_t b) {
+    std::vector<Box> nested;
+    {
+      Box& x = boxes_[b];
+      double e[3], emax = 0;
+      for (int a = 0; a < 3; ++a) x.scale = std::isfinite(x.hi[a] - x.lo[a]) ? x.scale : 0.5;
+      for (int a = 0; a < 3; ++a) {
+        e[a] = x.scale * x.hi[a] - x.scale * x.lo[a];
+        emax = std::max(emax, e[a]);
+      }
+      // A quarter of the longest extent (at least the smallest subnormal, so
+      // at most all of it): the extreme sites on that axis fall in different
+      // cells, so every crowded cell holds fewer sites than x.
+      const size_t m = x.site.size();
+      if (!(emax > 0)) return;  // one site: tied
+      const double h = std::max(kBoxCellOfExtent * emax, std::numeric_limits<double>::denorm_min());
+      std::vector<Vec3> scaled(m);
+      for (size_t i = 0; i < m; ++i) scaled[i] = x.scale * sites_[x.site[i]].p;
+      x.grid.emplace(scaled, h, kBoxCells);
+      const CellGrid& g = *x.grid;
+      std::vector<uint32_t> by_rank(m);
+      for (size_t q = 0; q < m; ++q) by_rank[q] = x.site[g.order()[q]];
+      x.ascending = std::exchange(x.site, std::move(by_rank));
+      for (int a = 0; a < 3; ++a) {
+        const size_t dims = size_t(g.dims(a));
+        x.low[a].assign(dims, kInf);
+        x.high[a].assign(dims, -kInf);
+        for (const uint32_t s : x.site) {
+          const double v = sites_[s].p[a];
+          const size_t c = size_t(g.Coord(x.scale * v, a));
+          x.low[a][c] = std::min(x.low[a][c], v);
+          x.high[a][c] = std::max(x.high[a][c], v);
+        }
+        for (size_t c = dims - 1; c > 0; --c) x.low[a][c - 1] = std::min(x.low[a][c - 1], x.low[a][c]);
+        for (size_t c = 1; c < dims; ++c) x.high[a][c] = std::max(x.high[a][c], x.high[a][c - 1]);
+      }
+      x.child.assign(m, -1);
+      x.cell_end.resize(m);
+      g.ForEachCell([&](const int64_t*, uint32_t first, uint32_t last) {
+        std::fill(x.cell_end.begin() + first, x.cell_end.begin() + last, last);
+        if (last - first <= kMaxGridCellPoints) return;
+        // Ranks within a cell ascend by site, so the nested ids ascend too.
+        nested.push_back(MakeBox({x.site.begin() + first, x.site.begin() + last}));
+        nested.back().end = last;
+        std::fill(x.child.begin() + first, x.child.begin() + last,
+                  int32_t(boxes_.size() + nested.size() - 1));
+      });
+      Count(m);
+    }
+    for (Box& n : nested) boxes_.push_back(std::move(n));
+  }
+
+  KnnBest Best(const Vec3& p, int k) {
+    KnnBest best(k + 1, kNoNeighbour);
+    const double q[3] = {p.x, p.y, p.z};
+    Visit(boxes_[0], q, &best);
+    return best;
+  }
+
+  void Visit(const Box& x, const double* q, KnnBest* best) {
+    Count(1);
+    if (!x.tied.empty() && TakeTied(x, q, best)) return;
+    const CellGrid& g = *x.grid;
+    const int64_t c[3] = {g.Coord(x.scale * q[0], 0), g.Coord(x.scale * q[1], 1),
+                          g.Coord(x.scale * q[2], 2)};
+    for (int64_t r = 0;; ++r) {
+      double key = 0;  // a lower bound of d over ring r
+      if (r > 0) {
+        key = kInf;
+        if (!BeyondRing(x, q, c, r - 1, &key) || key > best->Worst()) return;
+        if (key == kInf) return ScanTiedAtInfinity(x, q, c, r - 1, best);
+      }
+      g.ForEachRingRow(c, r, [&](uint32_t first, uint32_t last, uint64_t) {
+        Count(1);
+        for (uint32_t s = first; s < last;) {
+          const int32_t n = x.child[s];
+          if (n >= 0) {
+            const Box& y = boxes_[size_t(n)];
+            if (!Prunable(BoxGap2(q, y), y.min_j, *best)) Visit(y, q, best);
+            s = y.end;
+            continue;
+          }
+          // A cell's first site holds its smallest index.
+          const uint32_t end = x.cell_end[s];
+          Count(1);
+          if (Prunable(key, members_[sites_[x.site[s]].first], *best)) {
+            s = end;
+            continue;
+          }
+          for (; s < end; ++s) Scan(x.site[s], q, best);
+        }
+      });
+    }
+  }
+
+  // False when no site of x lies beyond the cells within Chebyshev distance
+  // r of cell c; otherwise *key is a lower bound of the d of each of them.
+  static bool BeyondRing(const Box& x, const double* q, const int64_t* c, int64_t r, double* key) {
+    double box[3];  // the gap from q to x's box on each axis
+    for (int a = 0; a < 3; ++a) box[a] = q[a] < x.lo[a] ? x.lo[a] - q[a] : q[a] > x.hi[a] ? q[a] - x.hi[a] : 0.0;
+    bool any = false;
+    auto side = [&](int a, double gap) {
+      double g[3] = {box[0], box[1], box[2]};
+      g[a] = std::max(g[a], gap);
+      *key = std::min(*key, SquaredSum(g));
+      any = true;
     };
-    auto push = [&](int32_t id) {
-      const Node& n = nodes_[id];
-      heap_.push_back({BoxGap2(q, q, n.box_lo, n.box_hi), n.min_j, id});
-      std::push_heap(heap_.begin(), heap_.end(), later);
-    };
-    push(0);
-    while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), later);
-      const Entry e = heap_.back();
-      heap_.pop_back();
-      Count(1);
-      if (Prunable(e.gap, e.min_j, *best)) break;
-      const Node& n = nodes_[e.node];
-      if (n.left < 0) {
-        Scan(q, n, best);
+    for (int a = 0; a < 3; ++a) {
+      const int64_t below = c[a] - r - 1, above = c[a] + r + 1;
+      if (below >= 0 && x.high[a][size_t(below)] > -kInf) side(a, q[a] - x.high[a][size_t(below)]);
+      if (above < x.grid->dims(a) && x.low[a][size_t(above)] < kInf) side(a, x.low[a][size_t(above)] - q[a]);
+    }
+    return any;
+  }
+
+  // Every site beyond ring r is at d = +inf, and so is the k+1-th best (the
+  // squares overflow): only a smaller index can enter, so the sites are
+  // taken in ascending index until one is above the k+1-th best's. Those in
+  // the rings were scanned already (or their box pruned: all its indices are
+  // above the k+1-th best's).
+  void ScanTiedAtInfinity(const Box& x, const double* q, const int64_t* c, int64_t r,
+                          KnnBest* best) {
+    for (const uint32_t s : x.ascending) {
+      if (members_[sites_[s].first] > best->WorstIndex()) return;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        const int64_t t = x.grid->Coord(x.scale * sites_[s].p[a], a);
+        inside = inside && t >= c[a] - r && t <= c[a] + r;
+      }
+      if (!inside) {
+        Scan(s, q, best);
       } else {
-        push(n.left);
-        push(n.right);
+        Count(1);
       }
     }
   }
 
-  // The points of a bucket, site by site. A site's points share d and are
-  // in ascending index, so the first one rejected rejects the rest.
-  void Scan(const double* q, const Node& n, KnnBest* best) {
-    Count(n.hi - n.lo);
-    for (uint32_t r = n.lo; r < n.hi; ++r) {
-      const Site& p = sites_[r];
-      const double dx = q[0] - p.c[0], dy = q[1] - p.c[1], dz = q[2] - p.c[2];
-      const double d = (dx * dx + dy * dy) + dz * dz;
-      if (d > best->Worst()) continue;  // the common case
-      for (uint32_t m = p.first; m < p.first + p.count; ++m)
-        if (!best->Consider(members_[m], d)) break;
+  // When the nearest and farthest corners of a tied box give one rounded d
+  // (always from inside it, where both are 0, and from farther than about
+  // 2^-487), every point in it is at that d: they enter in ascending index
+  // until one does not (true). Otherwise (false) its grid is searched.
+  bool TakeTied(const Box& x, const double* q, KnnBest* best) {
+    double far[3];
+    for (int a = 0; a < 3; ++a) far[a] = std::max(q[a] - x.lo[a], x.hi[a] - q[a]);
+    const double d = SquaredSum(far);
+    if (d != BoxGap2(q, x)) return false;
+    for (const uint32_t j : x.tied) {
+      Count(1);
+      if (!best->Consider(j, d)) break;
     }
+    return true;
+  }
+
+  // A site's points share d and ascend, so the first one rejected rejects
+  // the rest.
+  void Scan(uint32_t id, const double* q, KnnBest* best) {
+    Count(1);
+    const Site& p = sites_[id];
+    const double dx = q[0] - p.p.x, dy = q[1] - p.p.y, dz = q[2] - p.p.z;
+    const double d = (dx * dx + dy * dy) + dz * dz;
+    if (d > best->Worst()) return;
+    for (uint32_t m = p.first; m < p.first + p.count; ++m)
+      if (!best->Consider(members_[m], d)) return;
   }
 
   // The k best without `self` from the k + 1 best of the whole set.
@@ -195,107 +347,42 @@ class Tree {
     for (; w < k; ++w) row[w] = kNoNeighbour;
   }
 
-  void WriteRows(const Site& q, const KnnBest& best, int k, uint32_t* out) {
-    Count(uint64_t{q.count} * uint64_t(k + 1));
-    for (uint32_t m = q.first; m < q.first + q.count; ++m)
-      WriteRow(best, members_[m], k, out + size_t{members_[m]} * k);
-  }
-
-  // Buckets under `node` whose box may hold a point within squared distance
-  // `radius` of a point of `own`'s box; ties are kept (<=). False when more
-  // than kMaxCandidateBuckets are found (the list is then incomplete).
-  bool Collect(int32_t node, const Node& own, double radius, std::vector<int32_t>* out) {
-    const Node& n = nodes_[node];
-    Count(1);
-    if (BoxGap2(own.box_lo, own.box_hi, n.box_lo, n.box_hi) > radius) return true;
-    if (n.left < 0) {
-      out->push_back(node);
-      return out->size() <= kMaxCandidateBuckets;
-    }
-    return Collect(n.left, own, radius, out) && Collect(n.right, own, radius, out);
-  }
-
-  int32_t Build(uint32_t lo, uint32_t hi) {
-    const int32_t id = static_cast<int32_t>(nodes_.size());
-    nodes_.emplace_back();
-    Node box;
-    for (int a = 0; a < 3; ++a) box.box_lo[a] = box.box_hi[a] = sites_[lo].c[a];
-    box.min_j = std::numeric_limits<uint32_t>::max();
-    for (uint32_t r = lo; r < hi; ++r) {
-      for (int a = 0; a < 3; ++a) {
-        box.box_lo[a] = std::min(box.box_lo[a], sites_[r].c[a]);
-        box.box_hi[a] = std::max(box.box_hi[a], sites_[r].c[a]);
-      }
-      box.min_j = std::min(box.min_j, members_[sites_[r].first]);
-      box.points += sites_[r].count;
-    }
-    box.lo = lo;
-    box.hi = hi;
-    if (hi - lo <= kBucket) {
-      nodes_[id] = box;
-      buckets_.push_back(id);
-      return id;
-    }
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-      if (box.box_hi[a] - box.box_lo[a] > box.box_hi[axis] - box.box_lo[axis]) axis = a;
-    const uint32_t mid = lo + (hi - lo) / 2;
-    // Sites are distinct, so this order is strict up to the other axes; the
-    // first member breaks the remaining ties (any order would be exact).
-    std::nth_element(sites_.begin() + lo, sites_.begin() + mid, sites_.begin() + hi,
-                     [this, axis](const Site& a, const Site& b) {
-                       return a.c[axis] < b.c[axis] ||
-                              (a.c[axis] == b.c[axis] && members_[a.first] < members_[b.first]);
-                     });
-    box.left = Build(lo, mid);
-    box.right = Build(mid, hi);
-    nodes_[id] = box;
-    return id;
-  }
-
-  struct Entry {
-    double gap;
-    uint32_t min_j;
-    int32_t node;
-  };
-
-  std::vector<uint32_t> members_;
+  std::vector<uint32_t> members_;  // point indices, grouped by site
   std::vector<Site> sites_;
-  std::vector<int32_t> buckets_;
-  std::vector<Node> nodes_;
-  std::vector<Entry> heap_;
+  std::vector<uint32_t> site_of_;  // the site of each point
+  std::vector<Box> boxes_;         // boxes_[0] holds every site
   uint64_t* work_;
 };
 
 }  // namespace
 
-std::vector<uint32_t> NearestNeighboursKdTree(std::span<const Vec3> positions, int k,
+std::vector<uint32_t> NearestNeighboursNested(std::span<const Vec3> positions, int k,
                                               uint64_t* work) {
   std::vector<uint32_t> out(positions.size() * static_cast<size_t>(k), kNoNeighbour);
   if (positions.size() < 2) return out;
-  Tree tree(positions, PositionOrder(positions), work);
-  tree.AllQueries(k, out.data());
+  NestedGrids grids(positions, PositionOrder(positions), work);
+  grids.AllRows(k, out.data());
   return out;
 }
 
 std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k, uint64_t* work) {
   std::vector<uint32_t> out(positions.size() * static_cast<size_t>(k), kNoNeighbour);
   if (positions.size() < 2) return out;
-  const std::vector<uint32_t> order = PositionOrder(positions);
+  std::vector<uint32_t> order = PositionOrder(positions);
   bool distinct = true;
   for (size_t r = 1; r < order.size() && distinct; ++r)
     distinct = !(positions[order[r]] == positions[order[r - 1]]);
-  // Coincident positions go to the tree, which groups them; the grid would
-  // see each as a cell full of ties.
+  // Coincident positions go to the nested grids, which group them; the
+  // single grid would see each as a cell full of ties.
   std::vector<uint32_t> unresolved;
   if (!distinct || !GridNeighbours(positions, k, out.data(), &unresolved, work)) {
-    Tree tree(positions, order, work);
-    tree.AllQueries(k, out.data());
+    NestedGrids grids(positions, std::move(order), work);
+    grids.AllRows(k, out.data());
     return out;
   }
   if (!unresolved.empty()) {
-    Tree tree(positions, order, work);
-    for (const uint32_t i : unresolved) tree.Query(positions[i], i, k, out.data() + size_t{i} * k);
+    NestedGrids grids(positions, std::move(order), work);
+    for (const uint32_t i : unresolved) grids.Row(i, k, out.data() + size_t{i} * k);
   }
   return out;
 }

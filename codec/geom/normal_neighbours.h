@@ -4,34 +4,34 @@
 // The result is defined by the spec, not by the search: for point i, the k
 // points j != i with the smallest d_ij = ((dx * dx + dy * dy) + dz * dz)
 // (binary64, dx = p_i.x - p_j.x ...), ties broken by the smaller j, listed
-// best first. Two exact searches give that answer:
-// - a uniform grid over the bounding box (normal_grid.cc, the fast path):
+// best first. Two exact searches, both on CellGrid, give that answer:
+// - one uniform grid over the bounding box (normal_grid.cc, the fast path):
 //   cells of one size h, at most 2N + 8 of them; a query scans rings of cells
 //   around its own until the rounded squared gap to the unscanned cells
 //   (lowered by a margin far above the rounding error of the cell index) is
 //   strictly greater than its k-th best. A query that needs more than
-//   kMaxGridRing rings is left to the kd-tree; a set whose fullest cell holds
-//   more than kMaxGridCellPoints points, or whose box is degenerate or not
-//   finite, goes to the kd-tree whole. So grid work is O(N) with a constant
-//   bound per query.
-// - a kd-tree over the distinct positions (median splits, buckets of up to
-//   16), each with its points: one search per distinct position finds the
-//   k + 1 best points of the whole set, and each point there takes that
-//   list without itself. A subtree is pruned when the rounded squared
-//   distance to its box is strictly greater than the current k-th best d,
-//   or equal to it while every index in it is greater than the k-th best's.
+//   kMaxGridRing rings is left to the nested grids; a set whose fullest cell
+//   holds more than kMaxGridCellPoints points, whose box is degenerate or not
+//   finite, or that has coincident positions goes to them whole. So its work
+//   is O(N) with a constant bound per query.
+// - nested grids over the distinct positions (normal_neighbours.cc): a grid
+//   of at most 5 cells per axis over their box, and one of its own for each
+//   cell holding more than kMaxGridCellPoints distinct positions,
+//   recursively; one search per distinct position, in rings of cells,
+//   skipping a cell or nested grid whose (rounded squared gap, smallest
+//   index) is above the current k-th best (d, j).
 // Pruning never drops a candidate in either search: rounding is monotone,
 // so a rounded coordinate difference is at least the rounded gap, and so
 // are the squares and their sums.
-// Cost: the grid's work is O(N) (a constant bound per query); the tree's is
-// that of a kd-tree on distinct points, plus, for ties (coincident
-// positions, or equal rounded distances: distinct cells can dequantize to
-// one position, and squares can underflow to 0), only the paths to the k
-// winners' buckets: coincident points are one site, and a subtree tied at
-// the k-th best distance is skipped unless it holds a smaller index. So
-// every input costs O(N log N) plus the kd-tree's geometric cost, with no
-// quadratic case for ties. Precondition: every coordinate finite (callers
-// check).
+// Cost: the fast path's work is O(N); the nested grids' is O(N) per level of
+// nesting (each level at most quarters a box's extent, and holds only the
+// sites of crowded cells), plus, for ties (coincident positions, or equal
+// rounded distances: distinct cells can dequantize to one position, and
+// squares can underflow to 0), only the winners: coincident points are one
+// site, a cell or box tied at the k-th best distance is skipped unless it
+// holds a smaller index, and a box seen at one d from the query (its squares
+// underflow) is one tie whose points are taken in index order. Precondition: every coordinate finite
+// (callers check).
 #ifndef CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 #define CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 
@@ -54,8 +54,8 @@ inline constexpr uint32_t kMaxGridCellPoints = 64;
 std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k,
                                         uint64_t* work = nullptr);
 
-// The same rows by the kd-tree alone (for tests).
-std::vector<uint32_t> NearestNeighboursKdTree(std::span<const Vec3> positions, int k,
+// The same rows by the nested grids alone (for tests and benchmarks).
+std::vector<uint32_t> NearestNeighboursNested(std::span<const Vec3> positions, int k,
                                               uint64_t* work = nullptr);
 
 // The grid search: false (nothing written) when the grid does not fit the

@@ -58,19 +58,19 @@ TEST(NormalNeighboursTest, EqualsBruteForceWithTiesAndSmallSets) {
   }
 }
 
-// The kd-tree alone (the fallback of the grid search) is exact too.
-TEST(NormalNeighboursTest, KdTreeEqualsBruteForce) {
+// The nested grids alone (the fallback of the single grid) are exact too.
+TEST(NormalNeighboursTest, NestedGridsEqualBruteForce) {
   std::mt19937_64 rng(testing::TestSeed() + 7);
   std::uniform_int_distribution<int> cell(0, 9);
   std::vector<Vec3> p;
   for (int i = 0; i < 600; ++i) p.push_back({double(cell(rng)), double(cell(rng)), 0.5 * cell(rng)});
-  for (int k : {1, 8}) ASSERT_EQ(geom::NearestNeighboursKdTree(p, k), BruteRows(p, k)) << k;
+  for (int k : {1, 8}) ASSERT_EQ(geom::NearestNeighboursNested(p, k), BruteRows(p, k)) << k;
 }
 
 // The grid search on sets that exercise its exits: far outliers (rings beyond
-// kMaxGridRing, answered by the kd-tree), crowded cells (a dense core, a line
-// of repeated points: the whole set goes to the kd-tree), a flat set (one cell
-// thick), lattice ties, large offsets.
+// kMaxGridRing, answered by the nested grids), crowded cells (a dense core, a
+// line of repeated points: the whole set goes to the nested grids), a flat set
+// (one cell thick), lattice ties, large offsets.
 TEST(NormalNeighboursTest, GridExitsEqualBruteForce) {
   std::mt19937_64 rng(testing::TestSeed() + 3);
   std::normal_distribution<double> g;
@@ -94,7 +94,7 @@ TEST(NormalNeighboursTest, GridExitsEqualBruteForce) {
     std::vector<uint32_t> unresolved;
     std::vector<uint32_t> rows(p.size() * 8, geom::kNoNeighbour);
     const bool grid = geom::GridNeighbours(p, 8, rows.data(), &unresolved);
-    if (trial == 1 || trial == 5) {  // crowded cells: all by the kd-tree
+    if (trial == 1 || trial == 5) {  // crowded cells: all by the nested grids
       EXPECT_FALSE(grid);
     } else {
       ASSERT_TRUE(grid) << trial;
@@ -111,12 +111,16 @@ TEST(NormalNeighboursTest, GridExitsEqualBruteForce) {
 // that dequantize to one double next to a huge bbox_min), clusters of them,
 // and distinct positions whose squared distances underflow to 0 give the
 // rows of spec §9.4.1 (smallest index first among equal d), and cost work
-// near linear, not the n^2 of the kd-tree scanning every tie.
+// near linear, not the n^2 of a search scanning every tie. So do clusters of
+// distinct points (nested down to 2^-56), spans of +-1e300 (squares that
+// overflow to a tie at +inf), spans that overflow, and squares that are
+// subnormal.
 std::vector<std::vector<Vec3>> TiedSets(size_t n, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> pick(0, 5);
   std::uniform_real_distribution<double> u(0, 1);
-  std::vector<std::vector<Vec3>> sets(5);
+  std::normal_distribution<double> g;
+  std::vector<std::vector<Vec3>> sets(13);
   for (size_t i = 0; i < n; ++i) {
     sets[0].push_back({0.25, -3.0, 7.0});                      // all coincident
     sets[1].push_back({double(pick(rng)), 0.0, double(pick(rng) % 2)});  // 12 clusters
@@ -125,6 +129,22 @@ std::vector<std::vector<Vec3>> TiedSets(size_t n, uint64_t seed) {
     sets[3].push_back({0x1p60 + 256.0 * pick(rng), 0x1p60, -0x1p60 + 512.0 * (i % 3)});
     // A cluster of coincident points inside an ordinary surface.
     sets[4].push_back(i % 2 ? Vec3{0.5, 0.5, 0.5} : Vec3{u(rng), u(rng), u(rng)});
+    // Clusters without coincident points: a dense core in sparse points; a
+    // sheet and two far outliers; eight clusters nested at scales 2^-8s.
+    sets[5].push_back(i % 8 ? 1e-3 * Vec3{g(rng), g(rng), g(rng)} : Vec3{u(rng), u(rng), u(rng)});
+    sets[6].push_back(i < 2 ? Vec3{1e3 * double(i + 1), 0.0, 0.0} : Vec3{u(rng), u(rng), 0.0});
+    sets[7].push_back(std::ldexp(1.0, -8 * int(i % 8)) * Vec3{u(rng), u(rng), u(rng)});
+    // Spans near the limits of binary64: +-1e300 (with a cluster), squares
+    // that are subnormal (few distinct d), and spans that overflow.
+    sets[8].push_back(i % 4 ? 1e300 * Vec3{2 * u(rng) - 1, 2 * u(rng) - 1, 0.0} : Vec3{u(rng), u(rng), 0.0});
+    sets[9].push_back(1e-160 * Vec3{u(rng), u(rng), u(rng)});
+    sets[10].push_back(i % 2 ? 1.5e308 * Vec3{2 * u(rng) - 1, 0.0, 0.0} : Vec3{u(rng), u(rng), 1.0});
+    // Two clusters whose squares underflow inside each, about 2^-537.5
+    // apart, where squares between them round to 0 or to 2^-1074.
+    const double sep = i % 2 ? 0x1.6a09e667f3bcdp-538 + 0x1p-544 * (u(rng) - 0.5) : 0.0;
+    sets[11].push_back(Vec3{sep + 1e-300 * u(rng), 1e-300 * u(rng), 0.0});
+    // Subnormal coordinates a few units in the last place apart.
+    sets[12].push_back(Vec3{0x1p-1074 * double(pick(rng)), 0x1p-1074 * double(i % 7), 0.0});
   }
   return sets;
 }
@@ -135,7 +155,7 @@ TEST(NormalNeighboursTest, TiesEqualBruteForce) {
     for (size_t c = 0; c < sets.size(); ++c) {
       for (int k : {1, 8}) {
         ASSERT_EQ(geom::NearestNeighbours(sets[c], k), BruteRows(sets[c], k)) << n << " " << c;
-        ASSERT_EQ(geom::NearestNeighboursKdTree(sets[c], k), BruteRows(sets[c], k)) << n << " " << c;
+        ASSERT_EQ(geom::NearestNeighboursNested(sets[c], k), BruteRows(sets[c], k)) << n << " " << c;
       }
     }
   }
@@ -147,8 +167,8 @@ TEST(NormalNeighboursTest, TiesCostNearLinearWork) {
     for (size_t c = 0; c < sets.size(); ++c) {
       uint64_t work = 0;
       (void)geom::NearestNeighbours(sets[c], 8, &work);
-      // At most a few dozen operations per point and level of the tree; the
-      // quadratic search did n / 2 per point (16,000 at n = 32,000).
+      // At most a few hundred operations per point; a single grid scanning
+      // the clusters and ties did up to 2n per point (65,934 at n = 32,000).
       EXPECT_LE(double(work), 64.0 * double(n) * std::log2(double(n))) << n << " set " << c;
       EXPECT_GE(work, 8u * n);  // every row is written: the count is not vacuous
       std::printf("n %zu set %zu: %.1f operations per point\n", n, c, double(work) / double(n));
@@ -156,14 +176,15 @@ TEST(NormalNeighboursTest, TiesCostNearLinearWork) {
   }
 }
 
-// A large scanned-like set: the grid (the decoder's path) equals the kd-tree.
-TEST(NormalNeighboursTest, GridEqualsKdTreeOnALargeSurface) {
+// A large scanned-like set: the single grid (the decoder's path) equals the
+// nested grids.
+TEST(NormalNeighboursTest, GridEqualsNestedGridsOnALargeSurface) {
   const testing::Oriented o = testing::Torus(20000, testing::TestSeed());
   std::vector<uint32_t> unresolved;
   std::vector<uint32_t> rows(o.points.size() * 8);
   ASSERT_TRUE(geom::GridNeighbours(o.points, 8, rows.data(), &unresolved));
   EXPECT_LT(unresolved.size(), o.points.size() / 100);
-  EXPECT_EQ(geom::NearestNeighbours(o.points, 8), geom::NearestNeighboursKdTree(o.points, 8));
+  EXPECT_EQ(geom::NearestNeighbours(o.points, 8), geom::NearestNeighboursNested(o.points, 8));
 }
 
 TEST(PredictedNormalsTest, GridSizes) {

@@ -398,7 +398,7 @@ void BM_DecodeNormals(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeNormals)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-// The grid search the decoder uses, and the kd-tree it falls back to.
+// The single grid the decoder uses, and the nested grids it falls back to.
 template <std::vector<uint32_t> (*Rows)(std::span<const Vec3>, int, uint64_t*)>
 void NeighbourRowsWith(benchmark::State& state) {
   if (!Bunny()) return state.SkipWithError("no bunny");
@@ -409,10 +409,10 @@ void NeighbourRowsWith(benchmark::State& state) {
 }
 void BM_NeighbourRows(benchmark::State& state) { NeighbourRowsWith<geom::NearestNeighbours>(state); }
 BENCHMARK(BM_NeighbourRows)->Arg(10000)->Unit(benchmark::kMillisecond);
-void BM_NeighbourRowsKdTree(benchmark::State& state) {
-  NeighbourRowsWith<geom::NearestNeighboursKdTree>(state);
+void BM_NeighbourRowsNested(benchmark::State& state) {
+  NeighbourRowsWith<geom::NearestNeighboursNested>(state);
 }
-BENCHMARK(BM_NeighbourRowsKdTree)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourRowsNested)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // The rows on generated sets the single grid does not fit (10,000 points,
 // fixed seed): kind 0, a dense core (7 points in 8, sigma 10^-3) inside a
