@@ -46,6 +46,30 @@ double CellCount(const double e[3], double inv) {
 
 }  // namespace
 
+double NeighbourGridCell(const double e[3], size_t points) {
+  double emax = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(e[a])) return 0;
+    emax = std::max(emax, e[a]);
+  }
+  if (!(emax > 0)) return 0;
+  // The finest cells within the budget: inv (cells per unit length) by
+  // bisection between 1 / emax (at most 8 cells) and budget / emax (too many).
+  const double budget = kCellsPerPoint * static_cast<double>(points) + 8;
+  double inv_lo = 1.0 / emax, inv_hi = budget / emax;
+  if (!std::isfinite(inv_hi) || !std::isfinite(emax * inv_hi)) return 0;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = std::sqrt(inv_lo * inv_hi);
+    (CellCount(e, mid) <= budget ? inv_lo : inv_hi) = mid;
+  }
+  return 1.0 / inv_lo;
+}
+
+uint64_t NeighbourGridDenseCells(size_t points) {
+  // The margin covers the rounding of floor(e / h) against floor(e * inv).
+  return 2 * uint64_t(kCellsPerPoint * static_cast<double>(points) + 8) + 64;
+}
+
 bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
                     std::vector<uint32_t>* unresolved, uint64_t* work) {
   uint64_t counted = 0;  // distances and cells, added to *work at the end
@@ -58,26 +82,10 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       hi[a] = std::max(hi[a], p[a]);
     }
   }
-  double emax = 0;
-  for (int a = 0; a < 3; ++a) {
-    e[a] = hi[a] - lo[a];
-    if (!std::isfinite(e[a])) return false;
-    emax = std::max(emax, e[a]);
-  }
-  if (!(emax > 0)) return false;
-  // The finest cells within the budget: inv (cells per unit length) by
-  // bisection between 1 / emax (at most 8 cells) and budget / emax (too many).
-  const double budget = kCellsPerPoint * static_cast<double>(n) + 8;
-  double inv_lo = 1.0 / emax, inv_hi = budget / emax;
-  if (!std::isfinite(inv_hi) || !std::isfinite(emax * inv_hi)) return false;
-  for (int it = 0; it < 40; ++it) {
-    const double mid = std::sqrt(inv_lo * inv_hi);
-    (CellCount(e, mid) <= budget ? inv_lo : inv_hi) = mid;
-  }
-  const double h = 1.0 / inv_lo;
-  // Dense for every set the bisection sizes (the margin covers the rounding
-  // of floor(e / h) against floor(e * inv)).
-  const CellGrid grid(positions, h, 2 * uint64_t(budget) + 64);
+  for (int a = 0; a < 3; ++a) e[a] = hi[a] - lo[a];
+  const double h = NeighbourGridCell(e, n);
+  if (!(h > 0)) return false;
+  const CellGrid grid(positions, h, NeighbourGridDenseCells(n));
   // The index boundaries in space are lo + c h up to a few rounding errors
   // of |lo| + |hi|; this margin is ~10^4 times larger.
   double eps = 0;

@@ -3,12 +3,12 @@
 //
 // The nested grids are built over the distinct positions ("sites"), each
 // with the ascending indices of the points there, and numbered by their
-// smallest index. A box of sites gets a CellGrid of at most 5 cells per axis
-// (cell edge a quarter of its longest extent); a cell holding more than
-// kMaxGridCellPoints sites becomes a box of its own over its sites'
-// bounding box, so a cell that a search scans never holds many sites,
-// however clustered the set, and a nested box has at most a quarter of its
-// parent's extent.
+// smallest index. A box of sites gets a CellGrid: the single grid's cells
+// (2 per site, at most half its longest extent) where they are at least
+// kFineCellMin wide, else at most 5 cells per axis; a cell holding more than
+// kMaxGridCellPoints sites becomes a box of its own over its sites' bounding
+// box, so a cell that a search scans never holds many sites, however
+// clustered the set, and a nested box has at most half its parent's extent.
 //
 // One search per site finds the k + 1 best points of the whole set, and each
 // point there takes that list without itself (removing one entry from an
@@ -34,9 +34,9 @@
 // overflows (d = +inf, the k+1-th best too) ends the search with the box's
 // sites in ascending index.
 //
-// Depth: a nested box has at most a quarter of its parent's extent, so
-// positions within 2^64 nest at most about 570 levels (a few for scanned
-// shapes); the search recurses once per level.
+// Depth: a nested box has at most half its parent's extent, so positions
+// within 2^64 nest at most about 1,140 levels (a few for scanned shapes);
+// the search recurses once per level.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,11 +56,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // 2^-539 squared is 2^-1078, below half the smallest subnormal (2^-1075),
 // so it rounds to 0.
 constexpr double kTiedExtent = 0x1p-539;
-// A box's cell edge as a fraction of its longest extent: at most 5 cells per
-// axis, so a search meets few cells per box and skips whole boxes by their
-// (gap, smallest index), as a tree would.
+// Near the underflow, a box's cell edge as a fraction of its longest extent:
+// at most 5 cells per axis, so a search meets few cells per box and skips
+// whole boxes by their (gap, smallest index), as a tree would, where every
+// gap squares to 0.
 constexpr double kBoxCellOfExtent = 0.25;
 constexpr uint64_t kBoxCells = 5 * 5 * 5;
+// A box whose fine cells (2 per site, as the single grid's) would be at least
+// this wide uses them: their squares are normal, so rings beyond the first
+// have a positive gap and an underflow tie cannot span many cells.
+constexpr double kFineCellMin = 0x1p-500;
 
 struct Site {
   Vec3 p;
@@ -187,10 +192,18 @@ class NestedGrids {
       // cells, so every crowded cell holds fewer sites than x.
       const size_t m = x.site.size();
       if (!(emax > 0)) return;  // one site: tied
-      const double h = std::max(kBoxCellOfExtent * emax, std::numeric_limits<double>::denorm_min());
+      double h = std::max(kBoxCellOfExtent * emax, std::numeric_limits<double>::denorm_min());
+      uint64_t dense = kBoxCells;
+      // Far above the underflow, where a ring's gap is positive, the single
+      // grid's finer cells (at most half the extent) are faster.
+      const double fine = std::min(NeighbourGridCell(e, m), 0.5 * emax);
+      if (fine >= kFineCellMin) {
+        h = fine;
+        dense = NeighbourGridDenseCells(m);
+      }
       std::vector<Vec3> scaled(m);
       for (size_t i = 0; i < m; ++i) scaled[i] = x.scale * sites_[x.site[i]].p;
-      x.grid.emplace(scaled, h, kBoxCells);
+      x.grid.emplace(scaled, h, dense);
       const CellGrid& g = *x.grid;
       std::vector<uint32_t> by_rank(m);
       for (size_t q = 0; q < m; ++q) by_rank[q] = x.site[g.order()[q]];

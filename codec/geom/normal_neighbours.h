@@ -15,23 +15,24 @@
 //   finite, or that has coincident positions goes to them whole. So its work
 //   is O(N) with a constant bound per query.
 // - nested grids over the distinct positions (normal_neighbours.cc): a grid
-//   of at most 5 cells per axis over their box, and one of its own for each
-//   cell holding more than kMaxGridCellPoints distinct positions,
-//   recursively; one search per distinct position, in rings of cells,
-//   skipping a cell or nested grid whose (rounded squared gap, smallest
-//   index) is above the current k-th best (d, j).
+//   over their box (the same cells, or at most 5 per axis near the
+//   underflow), and one of its own for each cell holding more than
+//   kMaxGridCellPoints distinct positions, recursively; one search per
+//   distinct position, in rings of cells, skipping a cell or nested grid
+//   whose (rounded squared gap, smallest index) is above the current k-th
+//   best (d, j).
 // Pruning never drops a candidate in either search: rounding is monotone,
 // so a rounded coordinate difference is at least the rounded gap, and so
 // are the squares and their sums.
 // Cost: the fast path's work is O(N); the nested grids' is O(N) per level of
-// nesting (each level at most quarters a box's extent, and holds only the
+// nesting (each level at most halves a box's extent, and holds only the
 // sites of crowded cells), plus, for ties (coincident positions, or equal
 // rounded distances: distinct cells can dequantize to one position, and
 // squares can underflow to 0), only the winners: coincident points are one
 // site, a cell or box tied at the k-th best distance is skipped unless it
 // holds a smaller index, and a box seen at one d from the query (its squares
-// underflow) is one tie whose points are taken in index order. Precondition: every coordinate finite
-// (callers check).
+// underflow) is one tie whose points are taken in index order.
+// Precondition: every coordinate finite (callers check).
 #ifndef CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 #define CSRBF_CODEC_GEOM_NORMAL_NEIGHBOURS_H_
 
@@ -62,6 +63,13 @@ std::vector<uint32_t> NearestNeighboursNested(std::span<const Vec3> positions, i
 // set; otherwise writes every row to out (N * k entries) except those of the
 // points listed in *unresolved (ascending), which the caller must fill.
 // positions.size() >= 2. `work` as above.
+// The cell edge of the single grid for a box of extents e holding `points`
+// positions: the finest (by bisection) with at most 2 * points + 8 cells; 0
+// when an extent is not finite, or every extent is 0 or too small to divide.
+double NeighbourGridCell(const double e[3], size_t points);
+// A dense-table budget that holds every grid NeighbourGridCell sizes.
+uint64_t NeighbourGridDenseCells(size_t points);
+
 bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
                     std::vector<uint32_t>* unresolved, uint64_t* work = nullptr);
 
