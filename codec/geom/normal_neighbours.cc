@@ -112,8 +112,11 @@ bool Prunable(double gap, uint32_t min_j, const KnnBest& best) {
 
 class NestedGrids {
  public:
-  NestedGrids(std::span<const Vec3> p, std::vector<uint32_t> order, uint64_t* work)
-      : members_(std::move(order)), work_(work) {
+  // `fine`: the single grid's cells where they are wide enough (for a search
+  // from every site); else 5 per axis throughout (a cheaper build, for the
+  // few queries the single grid leaves).
+  NestedGrids(std::span<const Vec3> p, std::vector<uint32_t> order, bool fine, uint64_t* work)
+      : members_(std::move(order)), fine_(fine), work_(work) {
     for (uint32_t r = 0; r < members_.size();) {
       const Vec3& a = p[members_[r]];
       uint32_t e = r + 1;
@@ -196,7 +199,7 @@ class NestedGrids {
       uint64_t dense = kBoxCells;
       // Far above the underflow, where a ring's gap is positive, the single
       // grid's finer cells (at most half the extent) are faster.
-      const double fine = std::min(NeighbourGridCell(e, m), 0.5 * emax);
+      const double fine = fine_ ? std::min(NeighbourGridCell(e, m), 0.5 * emax) : 0.0;
       if (fine >= kFineCellMin) {
         h = fine;
         dense = NeighbourGridDenseCells(m);
@@ -364,6 +367,7 @@ class NestedGrids {
   std::vector<Site> sites_;
   std::vector<uint32_t> site_of_;  // the site of each point
   std::vector<Box> boxes_;         // boxes_[0] holds every site
+  bool fine_;
   uint64_t* work_;
 };
 
@@ -373,7 +377,7 @@ std::vector<uint32_t> NearestNeighboursNested(std::span<const Vec3> positions, i
                                               uint64_t* work) {
   std::vector<uint32_t> out(positions.size() * static_cast<size_t>(k), kNoNeighbour);
   if (positions.size() < 2) return out;
-  NestedGrids grids(positions, PositionOrder(positions), work);
+  NestedGrids grids(positions, PositionOrder(positions), true, work);
   grids.AllRows(k, out.data());
   return out;
 }
@@ -389,12 +393,12 @@ std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k, 
   // single grid would see each as a cell full of ties.
   std::vector<uint32_t> unresolved;
   if (!distinct || !GridNeighbours(positions, k, out.data(), &unresolved, work)) {
-    NestedGrids grids(positions, std::move(order), work);
+    NestedGrids grids(positions, std::move(order), true, work);
     grids.AllRows(k, out.data());
     return out;
   }
   if (!unresolved.empty()) {
-    NestedGrids grids(positions, std::move(order), work);
+    NestedGrids grids(positions, std::move(order), false, work);
     for (const uint32_t i : unresolved) grids.Row(i, k, out.data() + size_t{i} * k);
   }
   return out;
