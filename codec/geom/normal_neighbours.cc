@@ -72,16 +72,16 @@ struct Site {
   uint32_t first, count;  // its points: members_[first .. first + count), ascending
 };
 
-// One box of the nesting: a grid over its sites, or, when tied, its points.
+// One box of the nesting: a grid over its sites and, when tied, its points.
 struct Box {
-  std::optional<CellGrid> grid;  // none for a tied box
+  std::optional<CellGrid> grid;  // none for a box of one site
   double scale = 1;              // the grid indexes scale * position (0.5 when a span overflows)
-  // Grid: the site at each rank and, for a rank in a crowded cell, that
-  // cell's box (else -1). Tied: its sites.
+  // The site at each rank (ascending without a grid) and, for a rank in a
+  // crowded cell, that cell's box (else -1).
   std::vector<uint32_t> site;
   std::vector<int32_t> child;
-  std::vector<uint32_t> cell_end;  // grid: the rank after the cell of each rank
-  std::vector<uint32_t> ascending;  // grid: its sites in ascending index
+  std::vector<uint32_t> cell_end;   // the rank after the cell of each rank
+  std::vector<uint32_t> ascending;  // its sites in ascending index
   // low[a][b]: the smallest coordinate on axis a of a site whose cell
   // coordinate is at least b (+inf if none); high[a][b]: the largest of one
   // whose coordinate is at most b (-inf if none).
@@ -250,6 +250,10 @@ class NestedGrids {
   void Visit(const Box& x, const double* q, KnnBest* best) {
     Count(1);
     if (!x.tied.empty() && TakeTied(x, q, best)) return;
+    if (!x.grid) {  // one site (TakeTied takes it)
+      for (const uint32_t s : x.site) Scan(s, q, best);
+      return;
+    }
     const CellGrid& g = *x.grid;
     const int64_t c[3] = {g.Coord(x.scale * q[0], 0), g.Coord(x.scale * q[1], 1),
                           g.Coord(x.scale * q[2], 2)};
