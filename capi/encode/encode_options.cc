@@ -146,6 +146,17 @@ csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_f
   });
 }
 
+csrbf_status csrbf_encode_options_set_least_squares_weight(csrbf_encode_options* options,
+                                                           double weight) {
+  return Setter(options, [&](csrbf_encode_options& o) {
+    if (!(std::isfinite(weight) && weight > 0))
+      return InvalidArgument("least-squares weight " + std::to_string(weight) +
+                             " is not finite and > 0");
+    o.options.least_squares.center_weight = weight;
+    return csrbf::Status::Ok();
+  });
+}
+
 csrbf_status csrbf_encode_options_set_measure_quality(csrbf_encode_options* options, int on) {
   return Setter(options, [&](csrbf_encode_options& o) {
     o.options.measure_quality = on != 0;

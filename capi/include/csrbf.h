@@ -419,6 +419,15 @@ typedef enum csrbf_fit {
                                   is kept */
 } csrbf_fit;
 CSRBF_API csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_fit fit);
+/* The least-squares fit's center weight: how much the interpolation rows (f
+ * at the kept points' centers) count against the input points' rows. 4 by
+ * default: the surface follows the input without inventing surface away from
+ * it (BENCHMARKS.md, "Center weight"); 1 fits the input more closely but can
+ * grow sheets; larger moves toward the interpolating fit. Used by
+ * CSRBF_FIT_LEAST_SQUARES and CSRBF_FIT_AUTOMATIC only. CSRBF_INVALID_ARGUMENT
+ * unless finite and > 0. */
+CSRBF_API csrbf_status csrbf_encode_options_set_least_squares_weight(csrbf_encode_options* options,
+                                                                     double weight);
 /* Whether to measure the PSNR of the written file against the input (on by
  * default; off saves time; a target_psnr search measures regardless). */
 CSRBF_API csrbf_status csrbf_encode_options_set_measure_quality(csrbf_encode_options* options,

@@ -61,7 +61,8 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
                   std::optional<int64_t> target_size, std::optional<double> alpha,
                   std::optional<double> epsilon, std::optional<double> density_exponent,
                   std::optional<double> beta, bool smooth, std::optional<std::string> kernel,
-                  std::optional<std::string> fit, std::optional<int> position_bits,
+                  std::optional<std::string> fit, std::optional<double> least_squares_weight,
+                  std::optional<int> position_bits,
                   std::optional<int> normal_bits, std::optional<std::string> scheme,
                   std::optional<std::string> coefficients, std::optional<int> coefficient_bits,
                   std::optional<int> ppm_order, std::optional<int> prediction_iterations,
@@ -109,6 +110,13 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
     opt.fit = *fit == "least-squares" ? FitMethod::kLeastSquares
               : *fit == "interpolate" ? FitMethod::kInterpolate
                                       : FitMethod::kAutomatic;
+  }
+  if (least_squares_weight) {
+    Require(opt.fit != FitMethod::kInterpolate,
+            "least_squares_weight applies to fit='least-squares' or 'auto'");
+    Require(std::isfinite(*least_squares_weight) && *least_squares_weight > 0,
+            "least_squares_weight must be finite and > 0");
+    opt.least_squares.center_weight = *least_squares_weight;
   }
   // Bit depths the caller chose are not searched (as csrbf-enc --pos-bits).
   if (position_bits) opt.position_bits = *position_bits, opt.search_bit_depths = false;
@@ -282,7 +290,7 @@ void RegisterEncode(py::module_& m) {
         py::arg("epsilon") = py::none(),
         py::arg("density_exponent") = py::none(), py::arg("beta") = py::none(), py::arg("smooth") = true,
         py::arg("kernel") = py::none(), py::arg("fit") = py::none(),
-        py::arg("position_bits") = py::none(),
+        py::arg("least_squares_weight") = py::none(), py::arg("position_bits") = py::none(),
         py::arg("normal_bits") = py::none(), py::arg("scheme") = py::none(),
         py::arg("coefficients") = py::none(), py::arg("coefficient_bits") = py::none(),
         py::arg("ppm_order") = py::none(), py::arg("prediction_iterations") = py::none(),
@@ -317,6 +325,10 @@ The options are csrbf-enc's, with its defaults when left at None:
               coefficients='predicted') | 'auto' ('least-squares', but
               'interpolate' with coefficients='predicted' or when every
               point is kept); csrbf-enc --fit
+  least_squares_weight  the least-squares fit's center weight (4: the
+              surface follows the input without inventing surface away from
+              it; 1 fits closer but can grow sheets); only with fit
+              'least-squares' or 'auto'; csrbf-enc --least-squares-weight
   position_bits, normal_bits
               bits per axis (12) and per octahedral coordinate (8); giving
               either turns off the bit-depth search of the targets

@@ -117,6 +117,22 @@ def test_options_reach_the_file():
     assert "who=test" in csrbf.decode(data).meta
 
 
+def test_least_squares_weight_reaches_the_fit():
+    p, n = sphere(1500)
+    fit = dict(points_kept=200, fit="least-squares")
+    default = csrbf.encode(p, n, **fit)
+    assert csrbf.encode(p, n, least_squares_weight=4.0, **fit) == default
+    assert csrbf.encode(p, n, least_squares_weight=1.0, **fit) != default
+    assert csrbf.encode(p, n, points_kept=200, fit="auto", least_squares_weight=4.0) == default
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="least_squares_weight"):
+            csrbf.encode(p, n, least_squares_weight=bad, **fit)
+    with pytest.raises(ValueError, match="least_squares_weight applies"):
+        csrbf.encode(p, n, points_kept=200, fit="interpolate", least_squares_weight=4.0)
+    with pytest.raises(ValueError, match="least_squares_weight applies"):
+        csrbf.encode(p, n, points_kept=200, least_squares_weight=4.0)
+
+
 def test_lossless_coefficients_and_targets():
     p, n = torus(3000)
     d = csrbf.decode(csrbf.encode(p, n, points_kept=300, coefficients="lossless-ppm", ppm_order=2))

@@ -160,6 +160,40 @@ static void TestCodingOptions(const double* p, const double* n) {
   csrbf_encode_options_free(o);
 }
 
+/* The center weight reaches the fit: 4 is the default's file, 1 another,
+ * and a huge weight comes back to the interpolating fit. `o` is set to
+ * least squares on 200 points; it is left at the default weight. */
+static void TestLeastSquaresWeight(csrbf_encode_options* o, const double* p, const double* n,
+                                   const csrbf_encode_report* interpolated,
+                                   const csrbf_encode_report* fitted) {
+  csrbf_encode_report r;
+  csrbf_decoded* d;
+  double heavy;
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, 4), CSRBF_OK, "weight 4");
+  d = RoundTrip(p, n, o, &r, "weight 4");
+  csrbf_decoded_free(d);
+  CHECK(r.psnr_db == fitted->psnr_db && r.file_bytes == fitted->file_bytes, "4 is the default");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, 1), CSRBF_OK, "weight 1");
+  d = RoundTrip(p, n, o, &r, "weight 1");
+  csrbf_decoded_free(d);
+  CHECK(r.psnr_db != fitted->psnr_db, "weight 1 fits differently");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, 1e6), CSRBF_OK, "weight 1e6");
+  d = RoundTrip(p, n, o, &r, "weight 1e6");
+  csrbf_decoded_free(d);
+  heavy = r.psnr_db;
+  CHECK(fabs(heavy - interpolated->psnr_db) < fabs(fitted->psnr_db - interpolated->psnr_db),
+        "a huge weight comes back to interpolation");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, 0), CSRBF_INVALID_ARGUMENT, "0");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, -1), CSRBF_INVALID_ARGUMENT, "-1");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, NAN), CSRBF_INVALID_ARGUMENT,
+               "NaN");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, INFINITY), CSRBF_INVALID_ARGUMENT,
+               "infinite");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(NULL, 4), CSRBF_INVALID_ARGUMENT,
+               "NULL options");
+  CHECK_STATUS(csrbf_encode_options_set_least_squares_weight(o, 4), CSRBF_OK, "back to 4");
+}
+
 /* Kept to 200 of the sphere's points, the least-squares fit over all of
  * them must measure better than interpolating the 200. */
 static void TestLeastSquaresFit(const double* p, const double* n) {
@@ -182,6 +216,7 @@ static void TestLeastSquaresFit(const double* p, const double* n) {
   csrbf_decoded_free(d);
   CHECK(automatic.psnr_db == fitted.psnr_db && automatic.file_bytes == fitted.file_bytes,
         "automatic fits least squares");
+  TestLeastSquaresWeight(o, p, n, &interpolated, &fitted);
   CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)3), CSRBF_INVALID_ARGUMENT, "fit 3");
   CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)-1), CSRBF_INVALID_ARGUMENT, "fit -1");
   CHECK_STATUS(csrbf_encode_options_set_fit(NULL, CSRBF_FIT_INTERPOLATE), CSRBF_INVALID_ARGUMENT,
