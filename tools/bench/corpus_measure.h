@@ -51,12 +51,12 @@ struct MeasuredSurface {
 };
 
 // The coding knobs a rate-distortion setting changes (everything else: the
-// defaults).
+// defaults); a default-constructed one is the encoder's defaults.
 struct CodingSetting {
   std::string name = "defaults";
-  int position_bits = 12;
-  int normal_bits = 8;
-  int coefficient_bits = 16;  // lossy-adaptive
+  int position_bits = EncodeOptions().position_bits;
+  int normal_bits = EncodeOptions().normal_bits;
+  int coefficient_bits = DefaultCoefficientCoding().bits;  // lossy-adaptive
 };
 
 class ModelRun {

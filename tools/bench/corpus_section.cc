@@ -67,6 +67,17 @@ std::string Diff(const MeasuredSurface* a, const MeasuredSurface* b) {
   return Signed(a->quality.exact.forward.rms_psnr_db - b->quality.exact.forward.rms_psnr_db);
 }
 
+// "V12 N8, lossy-adaptive 16-bit": the encoder's default coding.
+std::string DefaultsLabel() {
+  const CodingSetting d;
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "V" + std::string.
+  std::string label = "V";
+  label += std::to_string(d.position_bits);
+  label += " N" + std::to_string(d.normal_bits);
+  label += ", lossy-adaptive " + std::to_string(d.coefficient_bits) + "-bit";
+  return label;
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -108,8 +119,9 @@ Status WriteCorpusSection(const std::vector<ModelResults>& results, Report* r) {
   r->Text(
       "Every model at three sizes (2,000 / 5,000 / 10,000 points, or 10% / 25% / 50% of a model "
       "under 20,000 points). **ours**: the encoder's defaults as `csrbf-enc --points N` runs them "
-      "(automatic alpha, kept points smoothed onto the MPU surface, V12 N8, lossy-adaptive 16-bit "
-      "coefficients). **uniform random**: random subsets of the same size (seeds 1 to N, "
+      "(automatic alpha, kept points smoothed onto the MPU surface, " +
+      DefaultsLabel() +
+      " coefficients). **uniform random**: random subsets of the same size (seeds 1 to N, "
       "`--random-seeds N`) through the same fitting stage with the same smoothing (the encoder "
       "has no option for a given subset, so the bench calls its staged internal API, "
       "codec/encode/pipeline.h); one draw is a noisy baseline on a small model, so the summary "
