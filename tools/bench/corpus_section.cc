@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tools/bench/bench_model.h"
 #include "tools/bench/corpus_results.h"
 
 namespace csrbf::bench {
@@ -76,13 +77,6 @@ std::string DefaultsLabel() {
   label += " N" + std::to_string(d.normal_bits);
   label += ", lossy-adaptive " + std::to_string(d.coefficient_bits) + "-bit";
   return label;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
 }
 
 // The uniform random subsets measured at one size (every seed): the median
