@@ -13,8 +13,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(CSRBF_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(CSRBF_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(CSRBF_BUILD_TOOLS "Build csrbf-enc, csrbf-dec, csrbf-info, csrbf-bench" ON)
-option(CSRBF_BUILD_BENCHMARKS "Build Google Benchmark throughput benchmarks" ON)
+option(CSRBF_BUILD_TOOLS "Build csrbf-enc, csrbf-dec, csrbf-info" ON)
+option(CSRBF_BUILD_BENCHMARKS "Build csrbf-bench and the Google Benchmark throughput benchmarks (needs CSRBF_BUILD_TOOLS)" ON)
 option(CSRBF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(CSRBF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Under emcmake: only the decoder modules, as csrbf.js + csrbf.wasm and the

@@ -19,7 +19,8 @@
 #     (scripts/i386-toolchain.cmake) and run.
 #  6. Sanitizer build (clang-14, ASan + UBSan, libFuzzer instrumentation) and
 #     the tests again under it, but for the model-scale encodes listed in
-#     scripts/sanitizer-excluded-tests.txt.
+#     scripts/sanitizer-excluded-tests.txt and the benchmark tools (csrbf-bench
+#     and its tests ran in stage 2).
 #  7. Each libFuzzer target for a bounded time (FUZZ_SECONDS, default 20),
 #     one per core side by side.
 #
