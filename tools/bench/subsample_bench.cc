@@ -1,5 +1,6 @@
-// Throughput of MPU curvature and the prioritized subsampler on the bunny
-// and on the generated adaptive blob (tools/common/adaptive_blob.h), plus
+// Throughput of MPU curvature and the prioritized subsampler on the bunny,
+// the generated adaptive blob (tools/common/adaptive_blob.h) and
+// builtin:adaptive (tools/common/builtin_shapes.h), plus
 // measurement modes outside Google Benchmark:
 //
 //   subsample_bench                  Google Benchmark cases (BM_*)
@@ -108,6 +109,21 @@ const Model& Adaptive() {
   static Model m = [] {
     shapes::AdaptiveBlob blob = shapes::MakeAdaptiveBlob(62000);
     return WithCurvatures(std::move(blob.positions), std::move(blob.normals));
+  }();
+  return m;
+}
+
+// The corpus's adaptively sampled generated shape (builtin:adaptive, the
+// peanut of tools/common/builtin_shapes.h, ~40,000 points, density varying
+// 100:1): issue 15 item 5's "adaptively sampled generated shape".
+const Model& Peanut() {
+  static Model m = [] {
+    auto c = tools::GenerateShape("adaptive");
+    if (!c.ok()) {
+      std::fprintf(stderr, "builtin:adaptive: %s\n", c.status().ToString().c_str());
+      return Model{};
+    }
+    return WithCurvatures(std::move(c->positions), std::move(c->normals));
   }();
   return m;
 }
@@ -714,6 +730,18 @@ void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
   TimeSubsample(state, Adaptive(), o);
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
+
+// builtin:adaptive (issue 15 item 5's shape), as the bunny cases: alpha 1
+// to 10% with the default decrowding, and the encoder's settings.
+void BM_SubsamplePeanutTenPercent(benchmark::State& state) {
+  TimeSubsample(state, Peanut(), FixedAlphaTenPercent(1.0));
+}
+BENCHMARK(BM_SubsamplePeanutTenPercent)->Unit(benchmark::kMillisecond);
+
+void BM_SubsamplePeanutTenPercentAuto(benchmark::State& state) {
+  TimeSubsample(state, Peanut(), EncoderTenPercent());
+}
+BENCHMARK(BM_SubsamplePeanutTenPercentAuto)->Unit(benchmark::kMillisecond);
 
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
