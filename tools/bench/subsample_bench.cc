@@ -21,6 +21,11 @@
 //                                    list) against random subsets, exact
 //                                    forward and Taubin PSNR, bytes, on every
 //                                    shared model and the blob (env MODELS)
+//   subsample_bench --encode-table   Encode with the defaults at the corpus
+//                                    sizes on every shared model, the blob
+//                                    and every generated shape: exact
+//                                    forward and paper PSNR, file hash
+//                                    (env MODELS)
 //   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
 //                                    the cost bits on the bunny at several
 //                                    settings: equal before and after a
@@ -651,6 +656,65 @@ int DensityTable() {
   return 0;
 }
 
+// What a change of the encoder's selection does to its files: Encode with
+// the defaults (both candidate density exponents, the higher paper PSNR
+// kept) at the corpus sizes (2k / 5k / 10k points, or 10% / 25% / 50% of a
+// model under 20,000 points) on every shared model, the blob and every
+// generated shape (tools/common/builtin_shapes.h); the exact forward RMS
+// PSNR (at most 30,000 input points, mesh 128 for the fallback search),
+// the paper's PSNR, the chosen exponent, bytes and an FNV-1a of the file
+// (equal: the same file). Env MODELS: comma list of names to restrict to.
+int EncodeTable() {
+  std::vector<Input> inputs = LoadInputs(true);
+  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
+  for (const std::string& g : tools::BuiltinShapes()) {
+    if (g == "adaptive") continue;  // LoadInputs' "adaptive"
+    if (!only.empty() && ("," + only + ",").find("," + g + ",") == std::string::npos) continue;
+    auto c = tools::GenerateShape(g);
+    if (c.ok()) {
+      inputs.push_back({g, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
+    }
+  }
+  std::printf("%-10s %6s %6s %4s %8s %8s %8s %16s\n", "model", "n", "count", "exp", "fwd_rms",
+              "taubin", "bytes", "file_hash");
+  for (const Input& in : inputs) {
+    const size_t n = in.positions.size();
+    std::vector<uint32_t> counts;
+    if (n < 20000) {
+      for (double f : {0.1, 0.25, 0.5}) counts.push_back(static_cast<uint32_t>(std::lround(f * n)));
+    } else {
+      counts = {2000, 5000, 10000};
+    }
+    for (uint32_t count : counts) {
+      EncodeOptions o;
+      o.target_points = count;
+      o.measure_exact_error = true;
+      o.exact_error.mesh_resolution = 128;
+      o.exact_error.reverse_samples = 1000;
+      o.exact_error.max_forward_points = 30000;
+      o.exact_error.threads = 1;
+      o.input_triangles = in.triangles;
+      EncodeReport rep;
+      auto file = Encode(in.positions, in.normals, o, &rep);
+      if (!file.ok()) {
+        std::printf("%-10s %6zu %6u failed: %s\n", in.name.c_str(), n, count,
+                    file.status().ToString().c_str());
+        continue;
+      }
+      uint64_t hash = 1469598103934665603ull;
+      for (uint8_t b : *file) {
+        hash ^= b;
+        hash *= 1099511628211ull;
+      }
+      std::printf("%-10s %6zu %6u %4.1f %8.3f %8.3f %8zu %016llx\n", in.name.c_str(), n, count,
+                  rep.density_exponent, rep.exact_measured ? rep.exact.forward.rms_psnr_db : NAN,
+                  rep.psnr_db, file->size(), static_cast<unsigned long long>(hash));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 void BM_CurvatureBunny(benchmark::State& state) {
   const Model& m = Bunny();
   if (!m.ok) {
@@ -785,6 +849,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
   if (argc >= 2 && std::strcmp(argv[1], "--rate-table") == 0) return csrbf::RateTable();
   if (argc >= 2 && std::strcmp(argv[1], "--density-table") == 0) return csrbf::DensityTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--encode-table") == 0) return csrbf::EncodeTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }
