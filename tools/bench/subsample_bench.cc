@@ -796,11 +796,15 @@ void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
 BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
 // builtin:adaptive (issue 15 item 5's shape), as the bunny cases: alpha 1
-// to 10% with the default decrowding, and the encoder's settings.
+// to 10%, and the encoder's settings. Arg: crowded_neighbours (128 = the
+// default, under which its lists at alpha 1, visit-weighted 49, are not
+// decrowded; 32 decrowds them, changing the kept set).
 void BM_SubsamplePeanutTenPercent(benchmark::State& state) {
-  TimeSubsample(state, Peanut(), FixedAlphaTenPercent(1.0));
+  SubsampleOptions o = FixedAlphaTenPercent(1.0);
+  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
+  TimeSubsample(state, Peanut(), o);
 }
-BENCHMARK(BM_SubsamplePeanutTenPercent)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SubsamplePeanutTenPercent)->Arg(128)->Arg(32)->Unit(benchmark::kMillisecond);
 
 void BM_SubsamplePeanutTenPercentAuto(benchmark::State& state) {
   TimeSubsample(state, Peanut(), EncoderTenPercent());
