@@ -133,6 +133,29 @@ const Model& Peanut() {
   return m;
 }
 
+// 64-bit FNV-1a over the low `bytes` bytes of each value added, low byte
+// first: the fingerprints of runs and files that the tables print.
+struct Fnv1a {
+  uint64_t h = 1469598103934665603ull;
+  void Add(uint64_t v, int bytes) {
+    for (int b = 0; b < bytes; ++b) {
+      h ^= (v >> (8 * b)) & 0xff;
+      h *= 1099511628211ull;
+    }
+  }
+};
+
+// The tables' exact measurement: forward only is reported, so a coarser
+// mesh (its only use there is the global fallback search, each point still
+// ends on f = 0 by projection), few reverse samples, at most 30,000 points.
+ExactErrorOptions TableExactOptions() {
+  ExactErrorOptions eo;
+  eo.mesh_resolution = 128;
+  eo.reverse_samples = 1000;
+  eo.max_forward_points = 30000;
+  return eo;
+}
+
 // A comma-separated list of numbers ("1,2.5,1e6").
 std::vector<double> ParseList(const char* s) {
   std::vector<double> out;
@@ -381,13 +404,8 @@ int OrderHash() {
       std::printf("%-32s %s\n", c.name, r.status().ToString().c_str());
       return 1;
     }
-    uint64_t h = 1469598103934665603ull;
-    auto mix = [&](uint64_t v) {
-      for (int b = 0; b < 8; ++b) {
-        h ^= (v >> (8 * b)) & 0xff;
-        h *= 1099511628211ull;
-      }
-    };
+    Fnv1a fnv;
+    auto mix = [&](uint64_t v) { fnv.Add(v, 8); };
     for (uint32_t i : r->removal_order) mix(i);
     for (double c : r->removal_cost) {
       uint64_t bits;
@@ -398,7 +416,7 @@ int OrderHash() {
     mix(r->second_level_begin);
     std::printf("%-32s removed %6zu kept %6zu alpha %.6f sigma %.9g hash %016llx\n", c.name,
                 r->removal_order.size(), r->kept.size(), r->alpha, r->sigma,
-                static_cast<unsigned long long>(h));
+                static_cast<unsigned long long>(fnv.h));
   }
   return 0;
 }
@@ -489,7 +507,8 @@ int RateTable() {
       const double rec = *rec_or;
       // One encode per count: its own cache (Selection::subsample_cache).
       std::vector<double> cpu(static_cast<size_t>(reps));
-      uint64_t removals = 0, hash = 1469598103934665603ull;
+      uint64_t removals = 0;
+      Fnv1a hash;
       std::string kept_sizes;
       for (int r = 0; r < reps; ++r) {
         double total = 0;
@@ -507,12 +526,7 @@ int RateTable() {
           }
           if (r > 0) continue;
           removals += sel->normalized.size() - kept->size();
-          for (uint32_t i : *kept) {
-            for (int b = 0; b < 4; ++b) {
-              hash ^= (i >> (8 * b)) & 0xff;
-              hash *= 1099511628211ull;
-            }
-          }
+          for (uint32_t i : *kept) hash.Add(i, 4);
           // alpha = sigma / sigma_rec, both in the selection's units.
           const double alpha = sel->transform.ApplyLength(rep.sigma_subsample) / rec;
           char buf[48];
@@ -526,7 +540,7 @@ int RateTable() {
       const double median = cpu[cpu.size() / 2];
       std::printf("%-10s %6zu %6u %-26s %9llu %8.4f %10.0f %016llx\n", in.name.c_str(), n, count,
                   kept_sizes.c_str(), static_cast<unsigned long long>(removals), median,
-                  static_cast<double>(removals) / median, static_cast<unsigned long long>(hash));
+                  static_cast<double>(removals) / median, static_cast<unsigned long long>(hash.h));
       std::fflush(stdout);
     }
   }
@@ -579,14 +593,8 @@ int DensityTable() {
       if (decoded.ok()) {
         auto f = decoded->MakeImplicit();
         if (f.ok()) {
-          ExactErrorOptions eo;
+          ExactErrorOptions eo = TableExactOptions();
           eo.peak = peak;
-          // Forward only is reported: a coarser mesh (its only use there is
-          // the global fallback search, each point still ends on f = 0 by
-          // projection), few reverse samples, at most 30,000 points.
-          eo.mesh_resolution = 128;
-          eo.reverse_samples = 1000;
-          eo.max_forward_points = 30000;
           eo.threads = 1;
           auto ex = MeasureExactError(*f, decoded->positions,
                                       {in.positions, in.normals, in.triangles}, eo);
@@ -622,9 +630,7 @@ int DensityTable() {
         EncodeOptions o;
         o.target_points = count;
         o.density_exponent = e;
-        o.exact_error.mesh_resolution = 128;
-        o.exact_error.reverse_samples = 1000;
-        o.exact_error.max_forward_points = 30000;
+        o.exact_error = TableExactOptions();
         // CPU seconds of the encode alone: a run without the exact
         // measurement (the same file).
         o.measure_exact_error = false;
@@ -689,9 +695,7 @@ int EncodeTable() {
       EncodeOptions o;
       o.target_points = count;
       o.measure_exact_error = true;
-      o.exact_error.mesh_resolution = 128;
-      o.exact_error.reverse_samples = 1000;
-      o.exact_error.max_forward_points = 30000;
+      o.exact_error = TableExactOptions();
       o.exact_error.threads = 1;
       o.input_triangles = in.triangles;
       EncodeReport rep;
@@ -701,14 +705,11 @@ int EncodeTable() {
                     file.status().ToString().c_str());
         continue;
       }
-      uint64_t hash = 1469598103934665603ull;
-      for (uint8_t b : *file) {
-        hash ^= b;
-        hash *= 1099511628211ull;
-      }
+      Fnv1a hash;
+      for (uint8_t b : *file) hash.Add(b, 1);
       std::printf("%-10s %6zu %6u %4.1f %8.3f %8.3f %8zu %016llx\n", in.name.c_str(), n, count,
                   rep.density_exponent, rep.exact_measured ? rep.exact.forward.rms_psnr_db : NAN,
-                  rep.psnr_db, file->size(), static_cast<unsigned long long>(hash));
+                  rep.psnr_db, file->size(), static_cast<unsigned long long>(hash.h));
       std::fflush(stdout);
     }
   }
@@ -781,10 +782,15 @@ BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
 // The generated adaptive blob (density 1..100, ~62,000 points), as the two
 // bunny cases above at alpha 1; Arg: SubsampleOptions::crowded_neighbours
 // (0 = the paper's run without decrowding, 128 = the default).
-void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+// Alpha 1 to 10% on m with crowded_neighbours = the case's argument.
+void TimeAlphaOneCrowded(benchmark::State& state, const Model& m) {
   SubsampleOptions o = FixedAlphaTenPercent(1.0);
   o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
-  TimeSubsample(state, Adaptive(), o);
+  TimeSubsample(state, m, o);
+}
+
+void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+  TimeAlphaOneCrowded(state, Adaptive());
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
@@ -800,9 +806,7 @@ BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark:
 // default, under which its lists at alpha 1, visit-weighted 49, are not
 // decrowded; 32 decrowds them, changing the kept set).
 void BM_SubsamplePeanutTenPercent(benchmark::State& state) {
-  SubsampleOptions o = FixedAlphaTenPercent(1.0);
-  o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
-  TimeSubsample(state, Peanut(), o);
+  TimeAlphaOneCrowded(state, Peanut());
 }
 BENCHMARK(BM_SubsamplePeanutTenPercent)->Arg(128)->Arg(32)->Unit(benchmark::kMillisecond);
 
