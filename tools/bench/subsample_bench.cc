@@ -1,5 +1,6 @@
-// Throughput of MPU curvature and the prioritized subsampler on the bunny
-// and on the generated adaptive blob (tools/common/adaptive_blob.h), plus
+// Throughput of MPU curvature and the prioritized subsampler on the bunny,
+// the generated adaptive blob (tools/common/adaptive_blob.h) and
+// builtin:adaptive (tools/common/builtin_shapes.h), plus
 // measurement modes outside Google Benchmark:
 //
 //   subsample_bench                  Google Benchmark cases (BM_*)
@@ -20,6 +21,11 @@
 //                                    list) against random subsets, exact
 //                                    forward and Taubin PSNR, bytes, on every
 //                                    shared model and the blob (env MODELS)
+//   subsample_bench --encode-table   Encode with the defaults at the corpus
+//                                    sizes on every shared model, the blob
+//                                    and every generated shape: exact
+//                                    forward and paper PSNR, file hash
+//                                    (env MODELS)
 //   subsample_bench --order-hash     a 64-bit FNV-1a of the removal order and
 //                                    the cost bits on the bunny at several
 //                                    settings: equal before and after a
@@ -110,6 +116,44 @@ const Model& Adaptive() {
     return WithCurvatures(std::move(blob.positions), std::move(blob.normals));
   }();
   return m;
+}
+
+// The corpus's adaptively sampled generated shape (builtin:adaptive, the
+// peanut of tools/common/builtin_shapes.h, ~40,000 points, density varying
+// 100:1): issue 15 item 5's "adaptively sampled generated shape".
+const Model& Peanut() {
+  static Model m = [] {
+    auto c = tools::GenerateShape("adaptive");
+    if (!c.ok()) {
+      std::fprintf(stderr, "builtin:adaptive: %s\n", c.status().ToString().c_str());
+      return Model{};
+    }
+    return WithCurvatures(std::move(c->positions), std::move(c->normals));
+  }();
+  return m;
+}
+
+// 64-bit FNV-1a over the low `bytes` bytes of each value added, low byte
+// first: the fingerprints of runs and files that the tables print.
+struct Fnv1a {
+  uint64_t h = 1469598103934665603ull;
+  void Add(uint64_t v, int bytes) {
+    for (int b = 0; b < bytes; ++b) {
+      h ^= (v >> (8 * b)) & 0xff;
+      h *= 1099511628211ull;
+    }
+  }
+};
+
+// The tables' exact measurement: forward only is reported, so a coarser
+// mesh (its only use there is the global fallback search, each point still
+// ends on f = 0 by projection), few reverse samples, at most 30,000 points.
+ExactErrorOptions TableExactOptions() {
+  ExactErrorOptions eo;
+  eo.mesh_resolution = 128;
+  eo.reverse_samples = 1000;
+  eo.max_forward_points = 30000;
+  return eo;
 }
 
 // A comma-separated list of numbers ("1,2.5,1e6").
@@ -360,13 +404,8 @@ int OrderHash() {
       std::printf("%-32s %s\n", c.name, r.status().ToString().c_str());
       return 1;
     }
-    uint64_t h = 1469598103934665603ull;
-    auto mix = [&](uint64_t v) {
-      for (int b = 0; b < 8; ++b) {
-        h ^= (v >> (8 * b)) & 0xff;
-        h *= 1099511628211ull;
-      }
-    };
+    Fnv1a fnv;
+    auto mix = [&](uint64_t v) { fnv.Add(v, 8); };
     for (uint32_t i : r->removal_order) mix(i);
     for (double c : r->removal_cost) {
       uint64_t bits;
@@ -377,7 +416,7 @@ int OrderHash() {
     mix(r->second_level_begin);
     std::printf("%-32s removed %6zu kept %6zu alpha %.6f sigma %.9g hash %016llx\n", c.name,
                 r->removal_order.size(), r->kept.size(), r->alpha, r->sigma,
-                static_cast<unsigned long long>(h));
+                static_cast<unsigned long long>(fnv.h));
   }
   return 0;
 }
@@ -468,7 +507,8 @@ int RateTable() {
       const double rec = *rec_or;
       // One encode per count: its own cache (Selection::subsample_cache).
       std::vector<double> cpu(static_cast<size_t>(reps));
-      uint64_t removals = 0, hash = 1469598103934665603ull;
+      uint64_t removals = 0;
+      Fnv1a hash;
       std::string kept_sizes;
       for (int r = 0; r < reps; ++r) {
         double total = 0;
@@ -486,12 +526,7 @@ int RateTable() {
           }
           if (r > 0) continue;
           removals += sel->normalized.size() - kept->size();
-          for (uint32_t i : *kept) {
-            for (int b = 0; b < 4; ++b) {
-              hash ^= (i >> (8 * b)) & 0xff;
-              hash *= 1099511628211ull;
-            }
-          }
+          for (uint32_t i : *kept) hash.Add(i, 4);
           // alpha = sigma / sigma_rec, both in the selection's units.
           const double alpha = sel->transform.ApplyLength(rep.sigma_subsample) / rec;
           char buf[48];
@@ -505,7 +540,7 @@ int RateTable() {
       const double median = cpu[cpu.size() / 2];
       std::printf("%-10s %6zu %6u %-26s %9llu %8.4f %10.0f %016llx\n", in.name.c_str(), n, count,
                   kept_sizes.c_str(), static_cast<unsigned long long>(removals), median,
-                  static_cast<double>(removals) / median, static_cast<unsigned long long>(hash));
+                  static_cast<double>(removals) / median, static_cast<unsigned long long>(hash.h));
       std::fflush(stdout);
     }
   }
@@ -558,14 +593,8 @@ int DensityTable() {
       if (decoded.ok()) {
         auto f = decoded->MakeImplicit();
         if (f.ok()) {
-          ExactErrorOptions eo;
+          ExactErrorOptions eo = TableExactOptions();
           eo.peak = peak;
-          // Forward only is reported: a coarser mesh (its only use there is
-          // the global fallback search, each point still ends on f = 0 by
-          // projection), few reverse samples, at most 30,000 points.
-          eo.mesh_resolution = 128;
-          eo.reverse_samples = 1000;
-          eo.max_forward_points = 30000;
           eo.threads = 1;
           auto ex = MeasureExactError(*f, decoded->positions,
                                       {in.positions, in.normals, in.triangles}, eo);
@@ -601,9 +630,7 @@ int DensityTable() {
         EncodeOptions o;
         o.target_points = count;
         o.density_exponent = e;
-        o.exact_error.mesh_resolution = 128;
-        o.exact_error.reverse_samples = 1000;
-        o.exact_error.max_forward_points = 30000;
+        o.exact_error = TableExactOptions();
         // CPU seconds of the encode alone: a run without the exact
         // measurement (the same file).
         o.measure_exact_error = false;
@@ -630,6 +657,60 @@ int DensityTable() {
       const std::vector<uint32_t> random = encode_internal::UniformSubset(n, count);
       row(count, "random", random, base, nullptr, 0);
       row(count, "random smoothed", random, base, &*sel, 0);
+    }
+  }
+  return 0;
+}
+
+// What a change of the encoder's selection does to its files: Encode with
+// the defaults (both candidate density exponents, the higher paper PSNR
+// kept) at the corpus sizes (2k / 5k / 10k points, or 10% / 25% / 50% of a
+// model under 20,000 points) on every shared model, the blob and every
+// generated shape (tools/common/builtin_shapes.h); the exact forward RMS
+// PSNR (at most 30,000 input points, mesh 128 for the fallback search),
+// the paper's PSNR, the chosen exponent, bytes and an FNV-1a of the file
+// (equal: the same file). Env MODELS: comma list of names to restrict to.
+int EncodeTable() {
+  std::vector<Input> inputs = LoadInputs(true);
+  const std::string only = std::getenv("MODELS") ? std::getenv("MODELS") : "";
+  for (const std::string& g : tools::BuiltinShapes()) {
+    if (g == "adaptive") continue;  // LoadInputs' "adaptive"
+    if (!only.empty() && ("," + only + ",").find("," + g + ",") == std::string::npos) continue;
+    auto c = tools::GenerateShape(g);
+    if (c.ok()) {
+      inputs.push_back({g, std::move(c->positions), std::move(c->normals), std::move(c->triangles)});
+    }
+  }
+  std::printf("%-10s %6s %6s %4s %8s %8s %8s %16s\n", "model", "n", "count", "exp", "fwd_rms",
+              "taubin", "bytes", "file_hash");
+  for (const Input& in : inputs) {
+    const size_t n = in.positions.size();
+    std::vector<uint32_t> counts;
+    if (n < 20000) {
+      for (double f : {0.1, 0.25, 0.5}) counts.push_back(static_cast<uint32_t>(std::lround(f * n)));
+    } else {
+      counts = {2000, 5000, 10000};
+    }
+    for (uint32_t count : counts) {
+      EncodeOptions o;
+      o.target_points = count;
+      o.measure_exact_error = true;
+      o.exact_error = TableExactOptions();
+      o.exact_error.threads = 1;
+      o.input_triangles = in.triangles;
+      EncodeReport rep;
+      auto file = Encode(in.positions, in.normals, o, &rep);
+      if (!file.ok()) {
+        std::printf("%-10s %6zu %6u failed: %s\n", in.name.c_str(), n, count,
+                    file.status().ToString().c_str());
+        continue;
+      }
+      Fnv1a hash;
+      for (uint8_t b : *file) hash.Add(b, 1);
+      std::printf("%-10s %6zu %6u %4.1f %8.3f %8.3f %8zu %016llx\n", in.name.c_str(), n, count,
+                  rep.density_exponent, rep.exact_measured ? rep.exact.forward.rms_psnr_db : NAN,
+                  rep.psnr_db, file->size(), static_cast<unsigned long long>(hash.h));
+      std::fflush(stdout);
     }
   }
   return 0;
@@ -701,10 +782,15 @@ BENCHMARK(BM_SubsampleBunnyTenPercentAuto)->Unit(benchmark::kMillisecond);
 // The generated adaptive blob (density 1..100, ~62,000 points), as the two
 // bunny cases above at alpha 1; Arg: SubsampleOptions::crowded_neighbours
 // (0 = the paper's run without decrowding, 128 = the default).
-void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+// Alpha 1 to 10% on m with crowded_neighbours = the case's argument.
+void TimeAlphaOneCrowded(benchmark::State& state, const Model& m) {
   SubsampleOptions o = FixedAlphaTenPercent(1.0);
   o.crowded_neighbours = static_cast<uint32_t>(state.range(0));
-  TimeSubsample(state, Adaptive(), o);
+  TimeSubsample(state, m, o);
+}
+
+void BM_SubsampleAdaptiveTenPercent(benchmark::State& state) {
+  TimeAlphaOneCrowded(state, Adaptive());
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercent)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
 
@@ -714,6 +800,20 @@ void BM_SubsampleAdaptiveTenPercentAuto(benchmark::State& state) {
   TimeSubsample(state, Adaptive(), o);
 }
 BENCHMARK(BM_SubsampleAdaptiveTenPercentAuto)->Arg(0)->Arg(128)->Unit(benchmark::kMillisecond);
+
+// builtin:adaptive (issue 15 item 5's shape), as the bunny cases: alpha 1
+// to 10%, and the encoder's settings. Arg: crowded_neighbours (128 = the
+// default, under which its lists at alpha 1, visit-weighted 49, are not
+// decrowded; 32 decrowds them, changing the kept set).
+void BM_SubsamplePeanutTenPercent(benchmark::State& state) {
+  TimeAlphaOneCrowded(state, Peanut());
+}
+BENCHMARK(BM_SubsamplePeanutTenPercent)->Arg(128)->Arg(32)->Unit(benchmark::kMillisecond);
+
+void BM_SubsamplePeanutTenPercentAuto(benchmark::State& state) {
+  TimeSubsample(state, Peanut(), EncoderTenPercent());
+}
+BENCHMARK(BM_SubsamplePeanutTenPercentAuto)->Unit(benchmark::kMillisecond);
 
 // Curvature + subsampling + fit to 5,000 points (the "under 1 s" target).
 void BM_PipelineBunny5000(benchmark::State& state) {
@@ -757,6 +857,7 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "--order-hash") == 0) return csrbf::OrderHash();
   if (argc >= 2 && std::strcmp(argv[1], "--rate-table") == 0) return csrbf::RateTable();
   if (argc >= 2 && std::strcmp(argv[1], "--density-table") == 0) return csrbf::DensityTable();
+  if (argc >= 2 && std::strcmp(argv[1], "--encode-table") == 0) return csrbf::EncodeTable();
   if (argc >= 2 && std::strcmp(argv[1], "--curvature-stats") == 0) {
     return csrbf::CurvatureStats();
   }
