@@ -148,6 +148,37 @@ class CellGrid {
     }
     return gap;
   }
+  // The nearest point to q: searches rings of cells outwards from q's cell
+  // until every unvisited point lies farther than the best found, so it
+  // visits each cell and point at most once. dist2(rank) gives the squared
+  // distance from q to the point at that rank (callers keep the points in
+  // their own layout). Returns the best squared distance (+inf when the grid
+  // is empty) and writes its rank to *rank (the first in visiting order on a
+  // tie; untouched when empty); adds the cells and points visited to *work
+  // when that is not null. Precondition: q finite.
+  template <typename Dist2>
+  double NearestSquared(const Vec3& q, Dist2&& dist2, uint32_t* rank, uint64_t* work) const {
+    double best2 = std::numeric_limits<double>::infinity();
+    if (order_.empty()) return best2;
+    int64_t base[3];
+    for (int a = 0; a < 3; ++a) base[a] = Coord(q[a], a);
+    const int64_t max_ring = std::max({dims_[0], dims_[1], dims_[2]});
+    uint64_t visited = 0;
+    for (int64_t ring = 0; ring <= max_ring; ++ring) {
+      ForEachRingRow(base, ring, [&](uint32_t begin, uint32_t end, uint64_t cells) {
+        visited += cells + (end - begin);
+        for (uint32_t r = begin; r < end; ++r) {
+          const double d2 = dist2(r);
+          if (d2 < best2) best2 = d2, *rank = r;
+        }
+      });
+      // Every unvisited point lies beyond one face of the visited box.
+      const double bound = std::max(0.0, RingGap(q, base, ring));
+      if (best2 <= bound * bound) break;
+    }
+    if (work) *work += visited;
+    return best2;
+  }
   // The point index at each rank (the visiting order).
   std::span<const uint32_t> order() const { return order_; }
   // Ranks [*first, *last) of the points in cells (x0 .. x1, y, z); empty when

@@ -248,27 +248,16 @@ size_t Implicit::CountCentersInSupport(const Vec3& x, uint64_t* center_tests) co
 
 double Implicit::NearestCenterDistance(const Vec3& x, uint64_t* work) const {
   if (!Finite(x)) return std::numeric_limits<double>::quiet_NaN();
-  if (packed_.empty()) return std::numeric_limits<double>::infinity();
-  const CellGrid& grid = *grid_;
-  int64_t base[3];
-  for (int a = 0; a < 3; ++a) base[a] = grid.Coord(x[a], a);
-  const int64_t max_ring = std::max({grid.dims(0), grid.dims(1), grid.dims(2)});
-  double best2 = std::numeric_limits<double>::infinity();
-  uint64_t visited = 0;
-  for (int64_t ring = 0; ring <= max_ring; ++ring) {
-    grid.ForEachRingRow(base, ring, [&](uint32_t begin, uint32_t end, uint64_t cells) {
-      visited += cells + (end - begin);
-      for (uint32_t q = begin; q < end; ++q) {
-        const Packed& p = packed_[q];
-        const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
-        best2 = std::min(best2, Dot(d, d));
-      }
-    });
-    // Every unvisited center lies beyond one face of the visited box.
-    const double bound = std::max(0.0, grid.RingGap(x, base, ring));
-    if (best2 <= bound * bound) break;
-  }
-  if (work) *work += visited;
+  uint32_t rank = 0;
+  const double best2 = grid_ ? grid_->NearestSquared(
+                                   x,
+                                   [&](uint32_t q) {
+                                     const Packed& p = packed_[q];
+                                     const Vec3 d{x.x - p.x, x.y - p.y, x.z - p.z};
+                                     return Dot(d, d);
+                                   },
+                                   &rank, work)
+                             : std::numeric_limits<double>::infinity();
   return std::sqrt(best2);
 }
 
