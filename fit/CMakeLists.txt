@@ -35,7 +35,7 @@ csrbf_add_module(csrbf_fit_solve DIR fit/solve HEADERS ${h}/csrbf_fit.h ${h}/lea
   PUBLIC csrbf_format Eigen3::Eigen PRIVATE csrbf_implicit csrbf_neighbours)
 # Mesh extraction of the decoded zero set (decoder side).
 csrbf_add_module(csrbf_mesh DIR fit/mesh DECODER HEADERS ${ih}/mesh.h
-  PUBLIC csrbf_format csrbf_implicit)
+  PUBLIC csrbf_format csrbf_implicit PRIVATE csrbf_geom)
 # Exact distances between a decoded surface and its input (decoder side).
 csrbf_add_module(csrbf_metric DIR fit/metric DECODER HEADERS ${ih}/exact_error.h
   PUBLIC csrbf_format csrbf_implicit csrbf_mesh)

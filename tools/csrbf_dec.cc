@@ -76,6 +76,16 @@ Outputs (at least one):
                       phi(0): about 1 per center close by) at which a grid
                       point is meshed (default 1; 0 meshes every point
                       that any center reaches)
+  --coverage-radius C for --mesh and --render: keep only the triangles
+                      within C local spacings of the nearest decoded point
+                      (its spacing: the distance to its 4th nearest other
+                      decoded point), so that surface f invents away from
+                      the data (sheets, skirts past an open scan's edge) is
+                      cut, leaving the mesh open there; f itself is not
+                      changed (default 0: off; at 1.5 no cut on the test
+                      models lies on the data's surface, at 1 it trims
+                      more but opens holes where the data is sparse; see
+                      BENCHMARKS.md, "Coverage gate")
   --render OUT.png    a shaded 800x800 PNG picture of the surface (of the
                       --mesh mesh, else of one extracted at --resolution);
                       a name with another extension (.jpg) is refused
@@ -142,6 +152,7 @@ int Run(int argc, char** argv) {
   std::string input, output, centers_out, eval_in, dump_out, mesh_out, render_out;
   int resolution = 128;
   double min_support_weight = MeshOptions{}.min_support_weight;
+  double coverage_radius = MeshOptions{}.coverage_radius;
   uint64_t work_limit = 1;
   bool force = false, quiet = false, verbose = false, json = false, ascii = false;
   while (!args.Done()) {
@@ -160,6 +171,8 @@ int Run(int argc, char** argv) {
       resolution = int(args.Integer(kMinMeshResolution, kMaxMeshResolution));
     } else if (a == "--min-support-weight") {
       min_support_weight = args.Number(0, 1e6);
+    } else if (a == "--coverage-radius") {
+      coverage_radius = args.Number(0, 1e6);
     } else if (a == "--work-limit") {
       work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
     } else if (a == "--render") {
@@ -290,6 +303,7 @@ int Run(int argc, char** argv) {
     if (!fx.ok()) return Fail("csrbf-dec", fx.status());
     MeshOptions mo = ScaledMeshOptions(resolution, work_limit);
     mo.min_support_weight = min_support_weight;
+    mo.coverage_radius = coverage_radius;
     MeshWork work;
     auto mesh = ExtractMesh(*fx, f.positions, mo, &work);
     if (!mesh.ok())

@@ -69,6 +69,8 @@ Options:
                        distances measure (default 1, as csrbf-dec --mesh;
                        0 meshes every point a center reaches, sheets where
                        the support fades included)
+  --coverage-radius C  the coverage gate of that mesh, as csrbf-dec
+                       --coverage-radius (default 0: off)
   --work-limit F       multiply the work limits of --psnr by F (1..1048576,
                        default 1): the file chooses sigma, and each
                        evaluation of f tests the centers near it, a few
@@ -119,6 +121,7 @@ int Run(int argc, char** argv) {
   bool json = false;
   uint64_t work_limit = 1;
   double min_support_weight = MeshOptions{}.min_support_weight;
+  double coverage_radius = MeshOptions{}.coverage_radius;
   while (!args.Done()) {
     std::string a = args.Next();
     if (PrintedHelpOrVersion(a, "csrbf-info", kHelp)) {
@@ -131,6 +134,8 @@ int Run(int argc, char** argv) {
       work_limit = uint64_t(args.Integer(1, kMaxWorkFactor));
     } else if (a == "--min-support-weight") {
       min_support_weight = args.Number(0, 1e6);
+    } else if (a == "--coverage-radius") {
+      coverage_radius = args.Number(0, 1e6);
     } else {
       args.Operand(a, &input, "more than one input file");
     }
@@ -185,6 +190,7 @@ int Run(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     ExactErrorOptions eo = ScaledExactErrorOptions(cloud->positions.size(), work_limit);
     eo.min_support_weight = min_support_weight;
+    eo.coverage_radius = coverage_radius;
     exact = MeasureExactError(*fx, f.positions,
                               {cloud->positions, cloud->normals, cloud->triangles}, eo);
     // Past its work limit the measurement stops the tool like the others;

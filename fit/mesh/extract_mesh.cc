@@ -12,10 +12,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "csrbf/mesh.h"
 #include "fit/mesh/flat_hash.h"
+#include "fit/mesh/surface_coverage.h"
 #include "format/api_guard.h"
 #include "fit/mesh/tet_table.h"
 
@@ -50,11 +52,13 @@ class Mesher {
 
   Result<TriangleMesh> Run(std::span<const Vec3> points) {
     CSRBF_RETURN_IF_ERROR(SetUpGrid(points));
+    if (options_.coverage_radius > 0) coverage_.emplace(points, options_.coverage_neighbour, h_);
     CSRBF_RETURN_IF_ERROR(Seed(points));
     for (size_t q = 0; q < queue_.size(); ++q) {
       CSRBF_RETURN_IF_ERROR(ProcessCell(queue_[q]));
       CSRBF_RETURN_IF_ERROR(CheckTests());
     }
+    DropUncoveredVertices();
     CSRBF_RETURN_IF_ERROR(FinishVertices());
     return std::move(mesh_);
   }
@@ -235,6 +239,7 @@ class Mesher {
         std::array<uint32_t, 3> v;
         for (int e = 0; e < 3; ++e)
           v[e] = EdgeVertex(cell, tc.edges[tri][e].lo, tc.edges[tri][e].hi, value);
+        if (coverage_ && !Covered(v)) continue;
         mesh_.triangles.push_back(v);
       }
     }
@@ -260,6 +265,32 @@ class Mesher {
       }
     }
     return Status::Ok();
+  }
+
+  // The coverage gate (mesh.h): the triangle's centroid within
+  // coverage_radius local spacings of its nearest surface point.
+  bool Covered(const std::array<uint32_t, 3>& t) {
+    const Vec3 centroid =
+        (1.0 / 3) * (mesh_.vertices[t[0]] + mesh_.vertices[t[1]] + mesh_.vertices[t[2]]);
+    return coverage_->Ratio(centroid, &work_->center_tests) <= options_.coverage_radius;
+  }
+
+  // The vertices of dropped triangles only: removed, the rest renumbered in
+  // order.
+  void DropUncoveredVertices() {
+    if (!coverage_) return;
+    std::vector<uint32_t> index(mesh_.vertices.size(), 0);
+    for (const auto& t : mesh_.triangles)
+      for (uint32_t v : t) index[v] = 1;
+    uint32_t kept = 0;
+    for (size_t i = 0; i < index.size(); ++i) {
+      if (!index[i]) continue;
+      mesh_.vertices[kept] = mesh_.vertices[i];
+      index[i] = kept++;
+    }
+    mesh_.vertices.resize(kept);
+    for (auto& t : mesh_.triangles)
+      for (uint32_t& v : t) v = index[v];
   }
 
   Status FinishVertices() {
@@ -302,6 +333,7 @@ class Mesher {
   FlatHash visited_{4096}, point_index_{4096}, edge_index_{4096};
   std::vector<std::array<int, 3>> queue_;
   std::vector<double> values_;
+  std::optional<mesh_internal::SurfaceCoverage> coverage_;
   TriangleMesh mesh_;
 };
 
@@ -330,6 +362,10 @@ Result<TriangleMesh> ExtractMesh(const Implicit& f, std::span<const Vec3> surfac
   if (!(options.min_support_weight >= 0) || !std::isfinite(options.min_support_weight))
     return Status(ErrorCode::kInvalidArgument,
                   "mesh: min_support_weight must be finite and >= 0");
+  if (!(options.coverage_radius >= 0) || !std::isfinite(options.coverage_radius))
+    return Status(ErrorCode::kInvalidArgument, "mesh: coverage_radius must be finite and >= 0");
+  if (options.coverage_neighbour < 1 || options.coverage_neighbour > 32)
+    return Status(ErrorCode::kInvalidArgument, "mesh: coverage_neighbour must be in [1, 32]");
   if (surface_points.empty()) surface_points = f.centers();
   if (surface_points.empty()) return TriangleMesh{};
   for (const Vec3& p : surface_points)

@@ -367,6 +367,8 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
   MeshOptions mo;
   mo.resolution = o.mesh_resolution;
   mo.min_support_weight = o.min_support_weight;
+  mo.coverage_radius = o.coverage_radius;
+  mo.coverage_neighbour = o.coverage_neighbour;
   // Every use of the mesh ends with a projection onto f = 0, so its vertices
   // need not be root-found (which costs 4x the extraction).
   mo.refine_vertices = false;
@@ -402,6 +404,7 @@ Result<ExactErrorReport> MeasureExactError(const Implicit& f, std::span<const Ve
                       " centers (raise ExactErrorOptions::max_center_tests)");
   r.mesh_resolution = o.mesh_resolution;
   r.mesh_min_support_weight = o.min_support_weight;
+  r.mesh_coverage_radius = o.coverage_radius;
   r.center_tests = used.load();
   r.max_center_tests = limit;
   return r;

@@ -187,6 +187,94 @@ TEST(ExtractMesh, WellSupportedSurfacesAreUntouchedByTheSupportWeight) {
   }
 }
 
+// The distance from x to the nearest of `points`, and that point's distance
+// to its k-th nearest other point (brute force, the gate's spacing).
+struct NearestAndSpacing {
+  double distance, spacing;
+};
+NearestAndSpacing Nearest(const std::vector<Vec3>& points, const Vec3& x, int k) {
+  size_t best = 0;
+  for (size_t i = 1; i < points.size(); ++i)
+    if (Norm(points[i] - x) < Norm(points[best] - x)) best = i;
+  std::vector<double> d;
+  for (size_t j = 0; j < points.size(); ++j)
+    if (j != best) d.push_back(Norm(points[j] - points[best]));
+  std::nth_element(d.begin(), d.begin() + (k - 1), d.end());
+  return {Norm(points[best] - x), d[size_t(k - 1)]};
+}
+
+TEST(ExtractMesh, CoverageGateCutsAnOpenPatchsInventedBackAndRim) {
+  // A flat square patch, points 0.1 apart on [-1, 1]^2, normals +z. Its
+  // zero set is a closed pillow: the patch, a rim a little past its edges
+  // and a back sheet about 0.12 below it, where there is no data. A gate of
+  // half a spacing (the 4th neighbour, 0.141 here) keeps only surface near
+  // the points: the back and the rim go, every data point keeps its
+  // surface, and every kept triangle's centroid is within the gate.
+  std::vector<Vec3> p, n;
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j) p.push_back({0.1 * i, 0.1 * j, 0}), n.push_back({0, 0, 1});
+  const testing_mesh::FittedShape patch = testing_mesh::Fit(p, n, 0.5, 0.05);
+  MeshOptions ungated, gated;
+  ungated.resolution = gated.resolution = 48;
+  ungated.refine_vertices = gated.refine_vertices = false;
+  gated.coverage_radius = 0.5;
+  auto a = ExtractMesh(patch.f, patch.points, ungated);
+  auto b = ExtractMesh(patch.f, patch.points, gated);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto lowest = [](const TriangleMesh& m) {
+    double z = 0;
+    for (const Vec3& v : m.vertices) z = std::min(z, v.z);
+    return z;
+  };
+  auto reach = [](const TriangleMesh& m) {
+    double r = 0;
+    for (const Vec3& v : m.vertices) r = std::max({r, std::fabs(v.x), std::fabs(v.y)});
+    return r;
+  };
+  // The largest spacing is a corner's (its 4th neighbour is 0.2 away); a
+  // triangle spans at most a cell.
+  const double cell = 2.0 / 48, bound = gated.coverage_radius * 0.2 + cell;
+  EXPECT_LT(lowest(*a), -0.1);
+  EXPECT_GT(reach(*a), 1.1);
+  EXPECT_GT(lowest(*b), -bound);
+  EXPECT_LT(reach(*b), 1 + bound);
+  for (const auto& t : b->triangles) {
+    const Vec3 c = (1.0 / 3) * (b->vertices[t[0]] + b->vertices[t[1]] + b->vertices[t[2]]);
+    const NearestAndSpacing ns = Nearest(patch.points, c, gated.coverage_neighbour);
+    EXPECT_LE(ns.distance, gated.coverage_radius * ns.spacing + 1e-12);
+  }
+  for (const Vec3& q : patch.points) {
+    double nearest = HUGE_VAL;
+    for (const Vec3& v : b->vertices) nearest = std::min(nearest, Norm(v - q));
+    EXPECT_LT(nearest, cell);
+  }
+  auto topology = AnalyzeMesh(*b);
+  ASSERT_TRUE(topology.ok());
+  EXPECT_GT(topology->boundary_edges, 0u);  // open where it was cut
+  EXPECT_EQ(topology->nonmanifold_edges, 0u);
+  EXPECT_EQ(topology->unreferenced_vertices, 0u);
+}
+
+TEST(ExtractMesh, CoverageGateKeepsAClosedSurfaceClosed) {
+  // On a well-sampled closed surface every triangle lies within a spacing
+  // of a data point: the gated mesh is the ungated one (a larger radius
+  // keeps at least as much).
+  for (double radius : {1.0}) {
+    MeshOptions ungated, gated;
+    ungated.resolution = gated.resolution = 40;
+    ungated.refine_vertices = gated.refine_vertices = false;
+    gated.coverage_radius = radius;
+    auto a = ExtractMesh(Sphere().f, Sphere().points, ungated);
+    auto b = ExtractMesh(Sphere().f, Sphere().points, gated);
+    ASSERT_TRUE(a.ok() && b.ok());
+    auto topology = AnalyzeMesh(*b);
+    ASSERT_TRUE(topology.ok());
+    EXPECT_TRUE(topology->closed_manifold()) << radius;
+    EXPECT_EQ(topology->components, 1u);
+    EXPECT_EQ(a->triangles, b->triangles) << radius;
+  }
+}
+
 TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   const auto& s = Sphere();
   MeshOptions o;
@@ -206,6 +294,17 @@ TEST(ExtractMesh, RejectsBadOptionsAndBoundsWork) {
   for (double w : {-1.0, std::nan(""), HUGE_VAL}) {
     o.min_support_weight = w;
     EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument) << w;
+  }
+  o = MeshOptions{};
+  for (double c : {-1.0, std::nan(""), HUGE_VAL}) {
+    o.coverage_radius = c;
+    EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument) << c;
+  }
+  o = MeshOptions{};
+  o.coverage_radius = 1;
+  for (int k : {0, 33}) {
+    o.coverage_neighbour = k;
+    EXPECT_EQ(ExtractMesh(s.f, s.points, o).status().code(), ErrorCode::kInvalidArgument) << k;
   }
   std::vector<Vec3> bad = {{0, 0, std::nan("")}};
   EXPECT_EQ(ExtractMesh(s.f, bad, {}).status().code(), ErrorCode::kInvalidArgument);

@@ -141,6 +141,13 @@ TEST_F(CliOptions, MinSupportWeightMustBeANonNegativeNumber) {
   }
 }
 
+TEST_F(CliOptions, CoverageRadiusMustBeANonNegativeNumber) {
+  for (const char* v : {"-1", "abc", "nan", "1e7"}) {
+    const std::string cmd = Dec() + " x.csrbf --mesh " + P("m.obj") + " --coverage-radius " + v;
+    ExpectUsage(Sh(cmd), cmd, {"--coverage-radius", v});
+  }
+}
+
 TEST_F(CliOptions, RenderRefusesNamesOfOtherImageFormats) {
   for (const char* name : {"r.jpg", "r.JPEG", "r.png.gif", "dir.png/r.webp"}) {
     const std::string cmd = Dec() + " x.csrbf --render " + P(name);

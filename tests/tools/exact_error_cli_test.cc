@@ -22,7 +22,7 @@ const char* const kKeys[] = {
     "exact_unreachable_points", "exact_reverse_psnr_db", "exact_reverse_rms_psnr_db",
     "exact_reverse_rms", "exact_reverse_mean", "exact_reverse_p99", "exact_reverse_max",
     "exact_reverse_samples", "exact_symmetric_psnr_db", "exact_symmetric_rms", "hausdorff",
-    "exact_mesh_resolution", "exact_mesh_min_support_weight"};
+    "exact_mesh_resolution", "exact_mesh_min_support_weight", "exact_mesh_coverage_radius"};
 
 TEST_F(Cli, ExactErrorInBothToolsAgrees) {
   CmdResult e = Sh(Enc() + " builtin:torus -o " + P("t.csrbf") + " --points 1500 --json");
@@ -86,6 +86,18 @@ TEST_F(Cli, InfoMeasuresTheMeshOfTheSupportWeightFloorItIsGiven) {
               JsonNumber(none.out, "exact_forward_rms_psnr_db"), 0.05);
   CmdResult bad = Sh(Info() + " " + P("c.csrbf") + " --psnr " + cow + " --min-support-weight -2");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  // The coverage gate at one spacing trims part of the sheets the floor
+  // leaves (BENCHMARKS.md, "Coverage gate": 43.3 to 49.5 dB); f, and so the
+  // forward figure, is the same.
+  CmdResult gated =
+      Sh(Info() + " " + P("c.csrbf") + " --json --psnr " + cow + " --coverage-radius 1");
+  ASSERT_EQ(gated.exit_code, 0) << gated.err;
+  EXPECT_EQ(JsonNumber(floor.out, "exact_mesh_coverage_radius"), 0);
+  EXPECT_EQ(JsonNumber(gated.out, "exact_mesh_coverage_radius"), 1);
+  EXPECT_GT(JsonNumber(gated.out, "exact_reverse_rms_psnr_db"),
+            JsonNumber(floor.out, "exact_reverse_rms_psnr_db") + 3);
+  EXPECT_NEAR(JsonNumber(gated.out, "exact_forward_rms_psnr_db"),
+              JsonNumber(floor.out, "exact_forward_rms_psnr_db"), 0.05);
 }
 
 }  // namespace

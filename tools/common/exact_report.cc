@@ -42,6 +42,7 @@ void WriteExactErrorJson(JsonWriter& j, const ExactErrorReport& r) {
   j.Field("exact_mesh_resolution", r.mesh_resolution);
   j.Field("exact_mesh_triangles", r.mesh_triangles);
   j.Field("exact_mesh_min_support_weight", r.mesh_min_support_weight);
+  j.Field("exact_mesh_coverage_radius", r.mesh_coverage_radius);
   j.Field("exact_center_tests", r.center_tests);
   j.Field("exact_center_test_limit", r.max_center_tests);
 }

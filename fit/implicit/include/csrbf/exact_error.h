@@ -57,9 +57,10 @@
 // (larger) of the two RMS; the Hausdorff distance is the larger of the two
 // maxima. Units: the field's (model units for a decoded file); dB for PSNR.
 //
-// The mesh (Implicit overload) is ExtractMesh at `mesh_resolution` and
-// `min_support_weight` with linearly interpolated vertices (no root finding:
-// every use of it ends with a projection onto f = 0), so `forward_mesh`
+// The mesh (Implicit overload) is ExtractMesh at `mesh_resolution`,
+// `min_support_weight` and the coverage gate's settings, with linearly
+// interpolated vertices (no root finding: every use of it ends with a
+// projection onto f = 0), so `forward_mesh`
 // measures that mesh, and the reverse direction the surface a user meshes.
 //
 // Cost: the mesh, plus per forward point about 5 field evaluations on a
@@ -113,6 +114,10 @@ struct ExactErrorOptions {
   int mesh_resolution = 256;
   // MeshOptions::min_support_weight of that mesh (Implicit overload only).
   double min_support_weight = MeshOptions{}.min_support_weight;
+  // MeshOptions::coverage_radius and coverage_neighbour of that mesh
+  // (Implicit overload only; the gate is off by default).
+  double coverage_radius = MeshOptions{}.coverage_radius;
+  int coverage_neighbour = MeshOptions{}.coverage_neighbour;
   // Area-uniform samples of the decoded surface for the reverse direction.
   uint64_t reverse_samples = 100000;
   uint64_t seed = 1;
@@ -152,6 +157,7 @@ struct ExactErrorReport {
   double peak = 0;
   int mesh_resolution = 0;         // of the extracted mesh; 0 when the caller gave it
   double mesh_min_support_weight = 0;  // its support-weight floor; 0 when the caller gave it
+  double mesh_coverage_radius = 0;     // its coverage gate (0: off, or the caller gave it)
   uint64_t mesh_triangles = 0;
   double mesh_mean_edge = 0;       // mean edge length of the decoded mesh
 

@@ -24,6 +24,8 @@
 // more), and open at holes and boundaries of the data instead of wrapping
 // around the support. Grid points on the grid's outer layer are forced
 // outside, so the mesh is closed even where the surface leaves the grid.
+// MeshOptions::coverage_radius (off by default) also drops the triangles
+// farther from the surface points than their local spacing allows.
 //
 // Tessellation: every cube is split into the six Kuhn tetrahedra around its
 // (0,0,0)-(1,1,1) diagonal (the split is translation invariant, so
@@ -93,6 +95,24 @@ struct MeshOptions {
   // it. 0 keeps every point with a center within sigma. Must be finite and
   // >= 0.
   double min_support_weight = 1.0;
+  // Coverage gate, off by default (0). When > 0, a triangle is kept only
+  // where its centroid lies within coverage_radius * s of the surface point
+  // nearest to it, s being that point's local spacing: the distance to its
+  // coverage_neighbour-th nearest other surface point (at least one grid
+  // cell). The surface points sample the true surface at about that
+  // spacing, so invented surface farther from them (sheets where f changes
+  // sign away from the data, skirts past an open scan's boundary) is cut;
+  // where it is cut the mesh is open. It trims only the mesh: f, and so
+  // the sheets, stay as the file defines them. Measured on the shared
+  // models and generated shapes (BENCHMARKS.md, "Coverage gate"): at 1.5
+  // no cut lies on the data's own surface, with up to 1.8 dB less reverse
+  // error (cow, teapot), but a closed mesh can open where a bulge is
+  // trimmed (spot: 87 boundary edges); at 1 the reverse error falls by up
+  // to 6 dB but holes open where the data is sparse (igea, spot, thin,
+  // cow). Hence not a default. Must be finite and >= 0; coverage_neighbour
+  // in [1, 32].
+  double coverage_radius = 0;
+  int coverage_neighbour = 4;
   // Root-find f = 0 along each edge rather than interpolate linearly.
   bool refine_vertices = true;
   // Fill TriangleMesh::normals from grad f.
