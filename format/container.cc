@@ -7,6 +7,7 @@
 #include "csrbf/crc32c.h"
 #include "format/api_guard.h"
 #include "format/chunk_crc.h"
+#include "format/iterator_at.h"
 
 namespace csrbf {
 
@@ -43,7 +44,7 @@ void ContainerReader::Push(ByteView data) {
   Status s = GuardApi("ContainerReader::Push", [&] {
     // Drop parsed bytes first so the buffer holds at most one chunk plus input.
     if (consumed_ > 0) {
-      buffer_.erase(buffer_.begin(), buffer_.begin() + consumed_);
+      buffer_.erase(buffer_.begin(), IteratorAt(buffer_, consumed_));
       base_ += consumed_;
       consumed_ = 0;
     }

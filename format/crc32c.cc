@@ -15,7 +15,7 @@ constexpr std::array<std::array<uint32_t, 256>, 8> MakeTables() {
     for (int i = 0; i < 8; ++i) c = (c >> 1) ^ ((c & 1) ? kPolyReflected : 0);
     t[0][b] = c;
   }
-  for (int k = 1; k < 8; ++k)
+  for (size_t k = 1; k < t.size(); ++k)
     for (uint32_t b = 0; b < 256; ++b) t[k][b] = (t[k - 1][b] >> 8) ^ t[0][t[k - 1][b] & 0xFF];
   return t;
 }

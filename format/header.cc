@@ -138,17 +138,20 @@ Status ValidateHeader(const Header& h, const Limits& limits, uint64_t base) {
     return Bad(ErrorCode::kCorrupt, base, kOffDelta,
                "delta " + Str(h.delta) + " is not finite with 0 < delta < sigma");
   for (int a = 0; a < 3; ++a) {
+    // Axis a's double sits 8 a bytes into each box field (a is 0..2).
+    const uint64_t min_at = kOffBboxMin + 8 * static_cast<uint64_t>(a);
+    const uint64_t extent_at = kOffBboxExtent + 8 * static_cast<uint64_t>(a);
     if (!std::isfinite(h.bbox_min[a]))
-      return Bad(ErrorCode::kCorrupt, base, kOffBboxMin + 8 * a, "bbox_min is not finite");
+      return Bad(ErrorCode::kCorrupt, base, min_at, "bbox_min is not finite");
     if (!std::isfinite(h.bbox_extent[a]) || !(h.bbox_extent[a] >= 0))
-      return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_extent is not finite and >= 0");
+      return Bad(ErrorCode::kCorrupt, base, extent_at, "bbox_extent is not finite and >= 0");
     if (!std::isfinite(h.bbox_min[a] + h.bbox_extent[a]))
-      return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a, "bbox_min + bbox_extent overflows");
+      return Bad(ErrorCode::kCorrupt, base, extent_at, "bbox_min + bbox_extent overflows");
     if (!(std::fabs(h.bbox_min[a]) <= kSpecMaxMagnitude))
-      return Bad(ErrorCode::kCorrupt, base, kOffBboxMin + 8 * a,
+      return Bad(ErrorCode::kCorrupt, base, min_at,
                  "bbox_min " + Str(h.bbox_min[a]) + " exceeds 2^64 in magnitude");
     if (!(std::fabs(h.bbox_min[a] + h.bbox_extent[a]) <= kSpecMaxMagnitude))
-      return Bad(ErrorCode::kCorrupt, base, kOffBboxExtent + 8 * a,
+      return Bad(ErrorCode::kCorrupt, base, extent_at,
                  "bbox_min + bbox_extent " + Str(h.bbox_min[a] + h.bbox_extent[a]) +
                      " exceeds 2^64 in magnitude");
   }
