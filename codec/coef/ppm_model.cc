@@ -31,7 +31,7 @@ uint32_t PpmModel::Decode(RangeDecoder& dec, int cls) {
   uint32_t symbol = 0;
   for (int j = order_; j >= 0; --j) {
     const uint32_t ci = Find(MakeKey(cls, j));
-    visited_[j] = ci;
+    Visited(j) = ci;
     if (ci == kNil) continue;
     bool any = false;
     const uint32_t sym_total = VisibleTotal(ci, &any);

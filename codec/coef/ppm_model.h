@@ -87,6 +87,10 @@ class PpmModel {
   void Update(uint32_t symbol, int found_order, int cls, uint32_t found_entry);
   void PushHistory(uint32_t symbol);
   bool Excluded(uint32_t s) const { return stamp_[s] == generation_; }
+  // The context visited at `order` while coding the current symbol.
+  uint32_t& Visited(int order) {
+    return visited_[static_cast<size_t>(order)];  // 0 <= order <= order_: not negative
+  }
 
   uint32_t alphabet_;
   int order_;
@@ -111,8 +115,9 @@ class PpmModel {
 inline PpmModel::Key PpmModel::MakeKey(int cls, int order) const {
   Key k;
   k.a = uint64_t(cls) | uint64_t(order) << 1;
-  for (int i = 0; i < order && i < 4; ++i) k.a |= uint64_t(history_[i]) << (5 + 12 * i);
-  for (int i = 4; i < order; ++i) k.b |= uint64_t(history_[i]) << (12 * (i - 4));
+  const auto n = static_cast<size_t>(order);  // 0 <= order <= order_: not negative
+  for (size_t i = 0; i < n && i < 4; ++i) k.a |= uint64_t(history_[i]) << (5 + 12 * i);
+  for (size_t i = 4; i < n; ++i) k.b |= uint64_t(history_[i]) << (12 * (i - 4));
   return k;
 }
 
@@ -184,10 +189,10 @@ inline void PpmModel::Update(uint32_t symbol, int found_order, int cls, uint32_t
   };
   if (found_order >= 0) {
     ++entries_[found_entry].count;
-    bump_total(visited_[found_order]);
+    bump_total(Visited(found_order));
   }
   for (int j = found_order + 1; j <= order_; ++j) {
-    const uint32_t ci = visited_[j] != kNil ? visited_[j] : FindOrCreate(MakeKey(cls, j));
+    const uint32_t ci = Visited(j) != kNil ? Visited(j) : FindOrCreate(MakeKey(cls, j));
     entries_.push_back(Entry{uint16_t(symbol), 1, kNil});
     const uint32_t ei = uint32_t(entries_.size() - 1);
     Context& c = contexts_[ci];
@@ -203,7 +208,7 @@ inline void PpmModel::Update(uint32_t symbol, int found_order, int cls, uint32_t
 }
 
 inline void PpmModel::PushHistory(uint32_t symbol) {
-  for (int i = kPpmMaxOrder - 1; i > 0; --i) history_[i] = history_[i - 1];
+  for (size_t i = history_.size() - 1; i > 0; --i) history_[i] = history_[i - 1];
   history_[0] = uint16_t(symbol);
 }
 

@@ -58,7 +58,7 @@ Result<std::vector<float>> DecodeShuffleZstd(ByteView payload, uint64_t offset, 
   std::vector<float> out(count);
   for (size_t i = 0; i < count; ++i) {
     uint32_t u = 0;
-    for (int b = 0; b < 4; ++b) u |= uint32_t{planes[b * count + i]} << (8 * b);
+    for (size_t b = 0; b < 4; ++b) u |= uint32_t{planes[b * count + i]} << (8 * b);
     if ((u & 0x7F800000u) == 0x7F800000u) {
       return Status(ErrorCode::kCorrupt,
                     "COEF payload: coefficient " + std::to_string(i) + " is Inf or NaN",

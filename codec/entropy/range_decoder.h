@@ -31,6 +31,11 @@ class RangeDecoder {
     model.Update(bit);
     return bit;
   }
+  // (prefix << 1) | DecodeBit(model): the next bit of a value decoded most
+  // significant bit first.
+  uint32_t DecodeNextBit(uint32_t prefix, BinaryModel& model) {
+    return (prefix << 1) | static_cast<uint32_t>(DecodeBit(model));  // a bit: 0 or 1
+  }
   // Inverse of RangeEncoder::EncodeBitP0 (inline: the hot path of every
   // geometry stream).
   int DecodeBitP0(uint32_t p0) {

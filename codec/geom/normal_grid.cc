@@ -150,7 +150,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       const double guess = kGuessWiden * last_worst;
       for (size_t s = 0; s < m; ++s) {
         bi[kept] = static_cast<uint32_t>(s);
-        kept += int(bd[s] <= guess) & int(bj[s] != q.j);
+        kept += size_t{bd[s] <= guess} & size_t{bj[s] != q.j};
       }
       if (kept < static_cast<size_t>(k)) {
         kept = 0;
@@ -185,7 +185,7 @@ bool GridNeighbours(std::span<const Vec3> positions, int k, uint32_t* out,
       }
       if (std::isfinite(best.Worst())) last_worst = best.Worst();
       if (resolved) {
-        best.Write(out + size_t{q.j} * k);
+        best.Write(RowOf(out, q.j, k));
       } else {
         unresolved->push_back(q.j);
       }

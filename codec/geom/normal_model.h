@@ -157,7 +157,7 @@ class ResidualModel {
     int e = 0;
     while (e < kMaxExp && dec.DecodeBit(exp_[ctx][e])) ++e;
     uint32_t m = 1;
-    for (int i = e - 1; i >= 0; --i) m = (m << 1) | dec.DecodeBit(mant_[e][std::min(i, 3)]);
+    for (int i = e - 1; i >= 0; --i) m = dec.DecodeNextBit(m, mant_[e][std::min(i, 3)]);
     return neg ? -static_cast<int32_t>(m) : static_cast<int32_t>(m);
   }
 

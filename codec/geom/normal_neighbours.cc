@@ -47,6 +47,7 @@
 #include "codec/geom/knn_best.h"
 #include "codec/geom/normal_neighbours.h"
 #include "format/cell_grid.h"
+#include "format/iterator_at.h"
 #include "format/position_order.h"
 
 namespace csrbf::geom {
@@ -143,7 +144,7 @@ class NestedGrids {
       const KnnBest best = Best(s.p, k);
       Count(uint64_t{s.count} * uint64_t(k + 1));
       for (uint32_t m = s.first; m < s.first + s.count; ++m)
-        WriteRow(best, members_[m], k, out + size_t{members_[m]} * k);
+        WriteRow(best, members_[m], k, RowOf(out, members_[m], k));
     }
   }
 
@@ -170,8 +171,8 @@ class NestedGrids {
     for (int a = 0; a < 3; ++a) tied = tied && b.hi[a] - b.lo[a] < kTiedExtent;
     if (tied) {
       for (const uint32_t s : ids) {
-        b.tied.insert(b.tied.end(), members_.begin() + sites_[s].first,
-                      members_.begin() + sites_[s].first + sites_[s].count);
+        b.tied.insert(b.tied.end(), IteratorAt(members_, sites_[s].first),
+                      IteratorAt(members_, sites_[s].first + sites_[s].count));
       }
       std::sort(b.tied.begin(), b.tied.end());
     }
@@ -227,12 +228,12 @@ class NestedGrids {
       x.child.assign(m, -1);
       x.cell_end.resize(m);
       g.ForEachCell([&](const int64_t*, uint32_t first, uint32_t last) {
-        std::fill(x.cell_end.begin() + first, x.cell_end.begin() + last, last);
+        std::fill(IteratorAt(x.cell_end, first), IteratorAt(x.cell_end, last), last);
         if (last - first <= kMaxGridCellPoints) return;
         // Ranks within a cell ascend by site, so the nested ids ascend too.
-        nested.push_back(MakeBox({x.site.begin() + first, x.site.begin() + last}));
+        nested.push_back(MakeBox({IteratorAt(x.site, first), IteratorAt(x.site, last)}));
         nested.back().end = last;
-        std::fill(x.child.begin() + first, x.child.begin() + last,
+        std::fill(IteratorAt(x.child, first), IteratorAt(x.child, last),
                   int32_t(boxes_.size() + nested.size() - 1));
       });
       Count(m);
@@ -403,7 +404,7 @@ std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k, 
   }
   if (!unresolved.empty()) {
     NestedGrids grids(positions, std::move(order), false, work);
-    for (const uint32_t i : unresolved) grids.Row(i, k, out.data() + size_t{i} * k);
+    for (const uint32_t i : unresolved) grids.Row(i, k, RowOf(out.data(), i, k));
   }
   return out;
 }

@@ -55,6 +55,11 @@ inline constexpr uint32_t kMaxGridCellPoints = 64;
 std::vector<uint32_t> NearestNeighbours(std::span<const Vec3> positions, int k,
                                         uint64_t* work = nullptr);
 
+// Row i of such a table.
+inline uint32_t* RowOf(uint32_t* rows, uint32_t i, int k) {
+  return rows + size_t{i} * static_cast<size_t>(k);  // 1 <= k <= 32
+}
+
 // The same rows by the nested grids alone (for tests and benchmarks).
 std::vector<uint32_t> NearestNeighboursNested(std::span<const Vec3> positions, int k,
                                               uint64_t* work = nullptr);

@@ -10,7 +10,7 @@ namespace {
 // popcount of a byte (the build targets CPUs without a popcount instruction).
 constexpr std::array<uint8_t, 256> kBitsSet = [] {
   std::array<uint8_t, 256> t{};
-  for (int i = 0; i < 256; ++i) t[i] = static_cast<uint8_t>(std::popcount(static_cast<unsigned>(i)));
+  for (unsigned i = 0; i < 256; ++i) t[i] = static_cast<uint8_t>(std::popcount(i));
   return t;
 }();
 
@@ -72,7 +72,7 @@ void LinkChildren(const OctreeLevel& level, OctreeLevel* next) {
     for (int j = 0; j < 8; ++j) {
       if (!((occ >> j) & 1)) continue;
       std::array<uint32_t, 6>& out = next->neighbours[child(p, j)];
-      for (int a = 0; a < 3; ++a) {
+      for (size_t a = 0; a < 3; ++a) {
         const int bit = 1 << (2 - a);  // child index bit of axis a
         const int other = j ^ bit;     // the octant across the mid-plane of axis a
         if (j & bit) {  // upper half: -1 is a sibling, +1 is in the upper neighbour

@@ -49,7 +49,7 @@ class CountingBitModel {
  private:
   static constexpr std::array<uint16_t, kMaxCount + 1> kRate = [] {
     std::array<uint16_t, kMaxCount + 1> r{};
-    for (int n = 0; n <= kMaxCount; ++n) r[n] = static_cast<uint16_t>(65536 / (n + 2));
+    for (size_t n = 0; n < r.size(); ++n) r[n] = static_cast<uint16_t>(65536 / (n + 2));
     return r;
   }();
   uint16_t p_ = 32768;
@@ -119,7 +119,7 @@ struct Neighbourhood {
 inline Neighbourhood GetNeighbourhood(const OctreeLevel& level, size_t node) {
   Neighbourhood nb;
   const std::array<uint32_t, 6>& n = level.neighbours[node];
-  for (int a = 0; a < 3; ++a) {
+  for (size_t a = 0; a < 3; ++a) {
     if (n[2 * a] != kNoNode) {
       nb.mask |= 1u << (2 * a);
       nb.lower_occupancy[a] = level.occupancy[n[2 * a]];
@@ -154,7 +154,9 @@ class OctreeContexts {
   CountingBitModel& Occupancy(const Neighbourhood& nb, uint32_t own, int j, int so_far);
   // The "single point, coded directly" flag of an isolated node with
   // `remaining` bits per axis below it (2..24).
-  CountingBitModel& Direct(int remaining) { return direct_[remaining]; }
+  CountingBitModel& Direct(int remaining) {
+    return direct_[static_cast<size_t>(remaining)];  // remaining is 2..24: not negative
+  }
 
  private:
   std::vector<CountingBitModel> occupancy_;
@@ -166,8 +168,8 @@ inline CountingBitModel& OctreeContexts::Occupancy(const Neighbourhood& nb, uint
                                             int so_far) {
   // spec §8.3.3.
   uint32_t s[3];
-  for (int a = 0; a < 3; ++a) {
-    const int bit = 2 - a;  // child index bit of axis a
+  for (uint32_t a = 0; a < 3; ++a) {
+    const uint32_t bit = 2 - a;  // child index bit of axis a
     const uint32_t ja = (static_cast<uint32_t>(j) >> bit) & 1u;
     const uint32_t toward = (nb.mask >> (2 * a + ja)) & 1u;
     const uint32_t away = (nb.mask >> (2 * a + 1 - ja)) & 1u;

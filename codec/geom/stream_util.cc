@@ -20,13 +20,13 @@ UIntModel::UIntModel(int nbits)
     : nbits_(nbits),
       tree_bits_(nbits < 8 ? nbits : 8),
       tree_(size_t{1} << tree_bits_),
-      low_(nbits - tree_bits_) {}
+      low_(static_cast<size_t>(nbits - tree_bits_)) {}  // tree_bits_ <= nbits: not negative
 
 uint32_t UIntModel::Decode(RangeDecoder& dec) {
   uint32_t node = 1;
-  for (int i = 0; i < tree_bits_; ++i) node = (node << 1) | dec.DecodeBit(tree_[node]);
+  for (int i = 0; i < tree_bits_; ++i) node = dec.DecodeNextBit(node, tree_[node]);
   uint32_t v = node - (1u << tree_bits_);
-  for (int i = nbits_ - tree_bits_ - 1; i >= 0; --i) v = (v << 1) | dec.DecodeBit(low_[i]);
+  for (size_t i = low_.size(); i-- > 0;) v = dec.DecodeNextBit(v, low_[i]);
   return v;
 }
 

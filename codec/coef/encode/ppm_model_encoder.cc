@@ -14,7 +14,7 @@ void PpmModel::Encode(RangeEncoder& enc, int cls, uint32_t symbol) {
   uint32_t found_entry = kNil;
   for (int j = order_; j >= 0; --j) {
     const uint32_t ci = Find(MakeKey(cls, j));
-    visited_[j] = ci;
+    Visited(j) = ci;
     if (ci == kNil) continue;
     uint32_t cum = 0, start = 0, freq = 0;
     bool any = false;
