@@ -219,17 +219,18 @@ double Implicit::ValueGradientHessian(const Vec3& x, Vec3* grad, Mat3* hessian) 
     double uu_w = 0.0;
     if (dist > 0.0) uu_w = p.lambda * radial / d2;
     // Upper triangle only; mirrored below so H is exactly symmetric.
-    for (int a = 0; a < 3; ++a) {
+    const std::array<double, 3> u{d.x, d.y, d.z};  // indexed like h
+    for (size_t a = 0; a < 3; ++a) {
       h[a][a] += diag;
-      for (int b = a; b < 3; ++b) h[a][b] += uu_w * d[a] * d[b];
+      for (size_t b = a; b < 3; ++b) h[a][b] += uu_w * u[a] * u[b];
     }
   });
   const double inv_s2 = 1.0 / (sigma_ * sigma_);
   // A sigma whose square underflows has no center in reach: keep grad and
   // Hessian 0 instead of 0 * inf.
   *grad = (g.x == 0 && g.y == 0 && g.z == 0) ? g : inv_s2 * g;
-  for (int a = 0; a < 3; ++a) {
-    for (int b = a; b < 3; ++b) {
+  for (size_t a = 0; a < 3; ++a) {
+    for (size_t b = a; b < 3; ++b) {
       if (h[a][b] != 0) h[a][b] *= inv_s2;
       h[b][a] = h[a][b];
     }

@@ -42,8 +42,8 @@ Result<PrincipalCurvatures> SurfaceCurvatures(const Implicit& f, const Vec3& x) 
   Mat3 h;
   f.ValueGradientHessian(x, &g, &h);
   std::array<double, 9> flat;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) flat[3 * r + c] = h[r][c];
+  for (size_t r = 0; r < 3; ++r)
+    for (size_t c = 0; c < 3; ++c) flat[3 * r + c] = h[r][c];
   return CurvaturesFromJet(g, flat);
 }
 

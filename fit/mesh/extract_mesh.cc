@@ -220,10 +220,11 @@ class Mesher {
     }
     if (inside == 0 || inside == 0xff) return Status::Ok();
     const auto& table = GetTetTable();
-    for (int t = 0; t < 6; ++t) {
-      int mask = 0, lacking = 0;
+    for (size_t t = 0; t < 6; ++t) {
+      unsigned mask = 0;
+      int lacking = 0;
       for (int k = 0; k < 4; ++k) {
-        if (inside >> kKuhnTets[t][k] & 1) mask |= 1 << k;
+        if (inside >> kKuhnTets[t][k] & 1) mask |= 1u << k;
         if (unsupported >> kKuhnTets[t][k] & 1) lacking = 1;
       }
       // An inside corner next to an unsupported one is where the data's
@@ -233,7 +234,7 @@ class Mesher {
       const TetCase& tc = table[t][mask];
       for (int tri = 0; tri < tc.triangle_count; ++tri) {
         std::array<uint32_t, 3> v;
-        for (int e = 0; e < 3; ++e)
+        for (size_t e = 0; e < 3; ++e)
           v[e] = EdgeVertex(cell, tc.edges[tri][e].lo, tc.edges[tri][e].hi, value);
         mesh_.triangles.push_back(v);
       }

@@ -43,7 +43,7 @@ Result<MeshTopology> AnalyzeMeshUnguarded(const TriangleMesh& mesh) {
       ++t.degenerate_triangles;
       continue;
     }
-    for (int e = 0; e < 3; ++e) {
+    for (size_t e = 0; e < 3; ++e) {
       uint32_t a = tri[e], b = tri[(e + 1) % 3];
       used[a] = 1;
       half.push_back({std::min(a, b), std::max(a, b), a < b, uint32_t(i)});

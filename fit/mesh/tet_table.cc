@@ -1,5 +1,6 @@
 #include "fit/mesh/tet_table.h"
 
+#include <cstddef>
 #include <utility>
 
 namespace csrbf::mesh_internal {
@@ -27,7 +28,7 @@ TetEdge Edge(int a, int b) {
 // For a triangle on the edges (o,a), (o,b), (o,c) with any positions strictly
 // inside those edges, the normal's component along (vertex - o) has the sign
 // of Orient(o, a, b, c). So the normal points away from o iff Orient > 0.
-TetCase Build(const uint8_t tet[4], int mask) {
+TetCase Build(const uint8_t tet[4], unsigned mask) {
   TetCase out;
   int in[4], n_in = 0, ex[4], n_out = 0;
   for (int k = 0; k < 4; ++k) {
@@ -68,8 +69,8 @@ TetCase Build(const uint8_t tet[4], int mask) {
 
 TetTable MakeTable() {
   TetTable t;
-  for (int k = 0; k < 6; ++k)
-    for (int mask = 0; mask < 16; ++mask) t[k][mask] = Build(kKuhnTets[k], mask);
+  for (size_t k = 0; k < 6; ++k)
+    for (unsigned mask = 0; mask < 16; ++mask) t[k][mask] = Build(kKuhnTets[k], mask);
   return t;
 }
 

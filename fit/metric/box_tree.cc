@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 
+#include "format/iterator_at.h"
+
 namespace csrbf::metric_internal {
 namespace {
 
@@ -43,21 +45,21 @@ BoxTree::BoxTree(std::span<const Box> boxes) {
       return;
     }
     double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = items[first].c[a];
+    for (size_t a = 0; a < 3; ++a) lo[a] = hi[a] = items[first].c[a];
     for (uint32_t k = first + 1; k < first + count; ++k) {
       const auto& c = items[k].c;
-      for (int a = 0; a < 3; ++a) {
+      for (size_t a = 0; a < 3; ++a) {
         lo[a] = std::min(lo[a], c[a]);
         hi[a] = std::max(hi[a], c[a]);
       }
     }
-    int axis = 0;
-    for (int a = 1; a < 3; ++a) {
+    size_t axis = 0;
+    for (size_t a = 1; a < 3; ++a) {
       if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
     }
     const uint32_t half = count / 2;
-    auto begin = items.begin() + first;
-    std::nth_element(begin, begin + half, begin + count, [axis](const Item& x, const Item& y) {
+    std::nth_element(IteratorAt(items, first), IteratorAt(items, first + half),
+                     IteratorAt(items, first + count), [axis](const Item& x, const Item& y) {
       return x.c[axis] < y.c[axis] || (x.c[axis] == y.c[axis] && x.id < y.id);
     });
     self(self, first, half);

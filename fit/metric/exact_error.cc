@@ -19,6 +19,7 @@
 #include "fit/metric/surface_sampling.h"
 #include "fit/metric/triangle_distance.h"
 #include "fit/metric/zero_set_projection.h"
+#include "format/iterator_at.h"
 #include "format/parallel_blocks.h"  // header-only: ParallelBlocks, no encoder symbols
 
 namespace csrbf {
@@ -71,7 +72,7 @@ DistanceStats Summarize(std::vector<double> d, double peak) {
   s.rms = std::sqrt(sum2 / n);
   // Nearest rank: the smallest value with at least 99% of the values <= it.
   const size_t rank = size_t(std::ceil(0.99 * n)) - 1;
-  std::nth_element(d.begin(), d.begin() + rank, d.end());
+  std::nth_element(d.begin(), IteratorAt(d, rank), d.end());
   s.p99 = d[rank];
   s.psnr_db = PsnrFromDistance(peak, s.mean);
   s.rms_psnr_db = PsnrFromDistance(peak, s.rms);
@@ -124,7 +125,7 @@ class NearestTriangle {
   }
 
  private:
-  const Vec3& At(size_t k, int corner) const { return vertices_[triangles_[k][corner]]; }
+  const Vec3& At(size_t k, size_t corner) const { return vertices_[triangles_[k][corner]]; }
   std::span<const Vec3> vertices_;
   Triangles triangles_;
   BoxTree tree_;
@@ -157,7 +158,7 @@ class NearestPoint {
 double MeanEdgeLength(const TriangleMesh& mesh) {
   double sum = 0;
   for (const auto& t : mesh.triangles) {
-    for (int e = 0; e < 3; ++e)
+    for (size_t e = 0; e < 3; ++e)
       sum += Norm(mesh.vertices[t[(e + 1) % 3]] - mesh.vertices[t[e]]);
   }
   return mesh.triangles.empty() ? 0.0 : sum / (3.0 * double(mesh.triangles.size()));

@@ -228,15 +228,18 @@ class AsciiSource final : public Source {
   size_t values_ = 0;
 };
 
+// The property index of each coordinate, kNoProperty when the element has none.
+constexpr size_t kNoProperty = std::numeric_limits<size_t>::max();
 struct VertexLayout {
-  int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1;
+  size_t x = kNoProperty, y = kNoProperty, z = kNoProperty;
+  size_t nx = kNoProperty, ny = kNoProperty, nz = kNoProperty;
 };
 
-int Find(const PlyElementDecl& e, std::string_view name) {
+size_t Find(const PlyElementDecl& e, std::string_view name) {
   for (size_t i = 0; i < e.properties.size(); ++i) {
-    if (!e.properties[i].is_list && e.properties[i].name == name) return static_cast<int>(i);
+    if (!e.properties[i].is_list && e.properties[i].name == name) return i;
   }
-  return -1;
+  return kNoProperty;
 }
 
 bool IsIndexList(const PlyPropertyDecl& p) {
@@ -261,11 +264,11 @@ Result<PointCloud> ReadUnguarded(ByteView data, const PlyReadOptions& options,
   lay.nx = Find(*vertex, "nx");
   lay.ny = Find(*vertex, "ny");
   lay.nz = Find(*vertex, "nz");
-  if (lay.x < 0 || lay.y < 0 || lay.z < 0) {
+  if (lay.x == kNoProperty || lay.y == kNoProperty || lay.z == kNoProperty) {
     return Status(ErrorCode::kCorrupt, "PLY header line " + std::to_string(vertex->line) +
                                            ": vertex element lacks scalar x, y or z");
   }
-  const bool file_normals = lay.nx >= 0 && lay.ny >= 0 && lay.nz >= 0;
+  const bool file_normals = lay.nx != kNoProperty && lay.ny != kNoProperty && lay.nz != kNoProperty;
   if (vertex->count > options.max_vertices || vertex->count > 0xffffffffu) {
     return Status(ErrorCode::kLimitExceeded, "PLY header line " + std::to_string(vertex->line) +
                                                  ": " + std::to_string(vertex->count) +
@@ -315,9 +318,8 @@ Result<PointCloud> ReadUnguarded(ByteView data, const PlyReadOptions& options,
       if (file_normals) cloud.normals.resize(instances);
       if (options.keep_extra_properties) {
         for (size_t p = 0; p < e.properties.size(); ++p) {
-          const int ip = static_cast<int>(p);
-          if (e.properties[p].is_list || ip == lay.x || ip == lay.y || ip == lay.z ||
-              (file_normals && (ip == lay.nx || ip == lay.ny || ip == lay.nz))) {
+          if (e.properties[p].is_list || p == lay.x || p == lay.y || p == lay.z ||
+              (file_normals && (p == lay.nx || p == lay.ny || p == lay.nz))) {
             continue;
           }
           cloud.extra.push_back({e.properties[p].name, e.properties[p].type, {}});
