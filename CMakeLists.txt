@@ -29,10 +29,10 @@ if(CSRBF_WERROR)
   add_compile_options(-Werror)
 endif()
 # The decoder modules (csrbf_add_module ... DECODER) read hostile bytes: every
-# narrowing of a count or a length must be bounded or explicit, and no name may
-# hide another. Not yet -Wsign-conversion (which Clang's -Wconversion implies):
-# about 70 places, nearly all int loop indices into std::array.
-set(CSRBF_DECODER_WARNINGS -Wshadow -Wconversion -Wno-sign-conversion)
+# narrowing or change of sign of a count or a length must be bounded or
+# explicit, and no name may hide another. In C++, gcc's -Wconversion leaves
+# signedness to -Wsign-conversion (Clang's implies it).
+set(CSRBF_DECODER_WARNINGS -Wshadow -Wconversion -Wsign-conversion)
 if(CSRBF_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "CSRBF_BUILD_FUZZERS needs clang (CXX=clang++-14)")
