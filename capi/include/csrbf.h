@@ -368,9 +368,10 @@ CSRBF_API void csrbf_mesh_free(csrbf_mesh* mesh);
 
 typedef struct csrbf_encode_options csrbf_encode_options;
 
-/* Defaults: every input point kept, kernel C2, 12 position bits, 8 normal
- * bits, CSRBF_COEF_LOSSY_ADAPTIVE with 16 bits, CSRBF_FIT_INTERPOLATE, PSNR
- * measured. */
+/* Defaults: every input point kept, kernel C2, 12 position bits, 4 normal
+ * bits, CSRBF_COEF_LOSSY_ADAPTIVE with 14 bits, CSRBF_FIT_AUTOMATIC, PSNR
+ * measured (BENCHMARKS.md, "Defaults: least squares, 14-bit coefficients,
+ * 4-bit normals"). */
 CSRBF_API csrbf_status csrbf_encode_options_create(csrbf_encode_options** out);
 
 /* How many points to keep. These four goals exclude each other: setting one
@@ -409,14 +410,14 @@ CSRBF_API csrbf_status csrbf_encode_options_set_coefficients(csrbf_encode_option
                                                              csrbf_coefficient_mode mode, int bits);
 /* How the coefficients are fitted to the kept points' centers. */
 typedef enum csrbf_fit {
-  CSRBF_FIT_INTERPOLATE = 0,   /* f = 0 at every kept point (the paper's fit; default) */
+  CSRBF_FIT_INTERPOLATE = 0,   /* f = 0 at every kept point (the paper's fit) */
   CSRBF_FIT_LEAST_SQUARES = 1, /* and f = 0 at every input point in the least-squares
                                   sense: a smaller error for a slower fit (BENCHMARKS.md,
                                   "Least-squares coefficients") */
   CSRBF_FIT_AUTOMATIC = 2      /* least squares, except interpolation with the predicted
                                   coefficient mode (whose decoder computes the
                                   interpolating coefficients) or when every input point
-                                  is kept */
+                                  is kept (default) */
 } csrbf_fit;
 CSRBF_API csrbf_status csrbf_encode_options_set_fit(csrbf_encode_options* options, csrbf_fit fit);
 /* The least-squares fit's center weight: how much the interpolation rows (f

@@ -88,7 +88,7 @@ namespace encode_internal {
 Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3> normals,
                            const EncodeOptions& opt) {
   CSRBF_RETURN_IF_ERROR(ValidateInput(positions, normals));
-  CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(opt.coefficients));
+  CSRBF_RETURN_IF_ERROR(ValidateCoefficientCoding(CodingFor(opt, FitMethod::kLeastSquares)));
   if (opt.position_bits < kSpecMinPositionBits || opt.position_bits > kSpecMaxPositionBits)
     return Status(ErrorCode::kInvalidArgument, "encoder: position bits must be 1..24");
   if (opt.normal_bits < kSpecMinNormalBits || opt.normal_bits > kSpecMaxNormalBits)
@@ -108,6 +108,13 @@ Status ValidateEncodeInput(std::span<const Vec3> positions, std::span<const Vec3
   if (opt.fit != FitMethod::kInterpolate && opt.least_squares_max_points == 0)
     return Status(ErrorCode::kInvalidArgument, "encoder: least_squares_max_points must be > 0");
   return Status::Ok();
+}
+
+CoefficientCoding CodingFor(const EncodeOptions& opt, FitMethod resolved_fit) {
+  CoefficientCoding c = opt.coefficients;
+  if (c.mode == CoefficientMode::kLossyAdaptive && c.bits == kCoefficientBitsByFit)
+    c.bits = DefaultCoefficientCoding(resolved_fit == FitMethod::kLeastSquares).bits;
+  return c;
 }
 
 FitMethod ResolvedFit(const EncodeOptions& opt, size_t kept, size_t input_points) {
@@ -244,7 +251,7 @@ Result<Bytes> EncodeKept(std::span<const Vec3> positions, std::span<const Vec3> 
   }
   std::vector<float> decoded_lambda;
   const CoefficientGeometry coef_geometry(centers, targets, opt.kernel, h.sigma);
-  rep.coefficients = opt.coefficients;
+  rep.coefficients = CodingFor(opt, rep.fit);
   Result<Bytes> coef = EncodeCoefficients(rep.coefficients, lambda32, coef_geometry,
                                           &decoded_lambda, &rep.prediction_pairs);
   if (!coef.ok() && coef.status().code() == ErrorCode::kLimitExceeded &&

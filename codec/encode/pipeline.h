@@ -134,6 +134,9 @@ KeptGeometry SmoothKept(const MpuImplicit& surface, const NormalizeTransform& tr
 // (least squares unless the coefficients are predicted or every input
 // point is kept), the others as given.
 FitMethod ResolvedFit(const EncodeOptions& opt, size_t kept, size_t input_points);
+// EncodeOptions::coefficients for the fit made (kCoefficientBitsByFit
+// resolved, the others as given).
+CoefficientCoding CodingFor(const EncodeOptions& opt, FitMethod resolved_fit);
 
 // Encodes the input points listed in `kept` (indices into positions). With
 // `selection` (its surface set), opt.smooth_centers / smooth_normals and at

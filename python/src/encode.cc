@@ -131,10 +131,8 @@ py::object Encode(py::handle points, py::handle normals, std::optional<int64_t> 
   }
   if (coefficients) {
     opt.coefficients = {CoefficientModeFromName(*coefficients), 0, 0};
-    // lossy-adaptive keeps its default bits (csrbf-enc's 16); the paper's
-    // uniform mode needs them.
-    if (opt.coefficients.mode == CoefficientMode::kLossyAdaptive)
-      opt.coefficients.bits = kPredictedModeFallback.bits;
+    // lossy-adaptive keeps the default's bits, chosen by the fit
+    // (kCoefficientBitsByFit); the paper's uniform mode needs them.
   } else if (ppm_order) {
     opt.coefficients = {CoefficientMode::kLosslessPpm, 0, 0};  // as csrbf-enc --ppm-order alone
   }
@@ -319,21 +317,22 @@ The options are csrbf-enc's, with its defaults when left at None:
   beta        reconstruction support factor (1.5)
   smooth      move kept points onto the MPU surface (True; --no-smooth)
   kernel      'c0' | 'c2' | 'c4' | 'c6' (c2)
-  fit         'interpolate' (default: f = 0 at the kept points, the
-              paper's fit) | 'least-squares' (then f = 0 at every input
-              point in the least-squares sense; not with
-              coefficients='predicted') | 'auto' ('least-squares', but
-              'interpolate' with coefficients='predicted' or when every
-              point is kept); csrbf-enc --fit
+  fit         'auto' (default: 'least-squares', but 'interpolate' with
+              coefficients='predicted' or when every point is kept) |
+              'interpolate' (f = 0 at the kept points, the paper's fit) |
+              'least-squares' (then f = 0 at every input point in the
+              least-squares sense; not with coefficients='predicted');
+              csrbf-enc --fit
   least_squares_weight  the least-squares fit's center weight (4: the
               surface follows the input without inventing surface away from
               it; 1 fits closer but can grow sheets); only with fit
               'least-squares' or 'auto'; csrbf-enc --least-squares-weight
   position_bits, normal_bits
-              bits per axis (12) and per octahedral coordinate (8); giving
+              bits per axis (12) and per octahedral coordinate (4); giving
               either turns off the bit-depth search of the targets
   scheme      'default' | 'paper'
-  coefficients 'predicted' | 'lossy-adaptive' (16 bits) | 'lossy-uniform' |
+  coefficients 'predicted' | 'lossy-adaptive' (14 bits with the least-squares
+              fit, 16 with the interpolating one) | 'lossy-uniform' |
               'lossless-ppm' | 'lossless-zstd' (csrbf-enc --coef; the
               default is csrbf-enc's); coefficient_bits for the lossy modes,
               ppm_order (0..8) for lossless-ppm, prediction_iterations

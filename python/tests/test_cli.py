@@ -34,6 +34,10 @@ OPTION_SETS = [
     (["--points", "600", "--density-exponent", "0.5"], dict(points_kept=600, density_exponent=0.5)),
     (["--points", "300", "--fit", "least-squares", "--coef", "lossy-adaptive:12"],
      dict(points_kept=300, fit="least-squares", coefficients="lossy-adaptive", coefficient_bits=12)),
+    # The defaults before issue 17's least squares and 4-bit normals.
+    (["--points", "300", "--fit", "interpolate", "--normal-bits", "8", "--coef", "lossy-adaptive:16"],
+     dict(points_kept=300, fit="interpolate", normal_bits=8, coefficients="lossy-adaptive",
+          coefficient_bits=16)),
     ([], dict()),
 ]
 

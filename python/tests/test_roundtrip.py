@@ -40,14 +40,16 @@ def test_all_points_kept_decode_to_their_quantization_cells():
 
 def test_sphere_surface_is_the_sphere():
     p, n = sphere(3000, radius=2.0)
-    d = csrbf.decode(csrbf.encode(p, n, points_kept=600))
+    # The interpolating fit, whose f is 0 at the decoded points (the default
+    # least-squares fit is only near 0 there).
+    d = csrbf.decode(csrbf.encode(p, n, points_kept=600, fit="interpolate"))
     assert d.points.shape == (600, 3) and d.centers.shape == (1200, 3)
     assert d.coefficients.shape == (1200,) and d.coefficients.dtype == np.float32
     np.testing.assert_allclose(np.linalg.norm(d.normals, axis=1), 1, atol=1e-12)
     vertices, faces = d.mesh(48)
     r = np.linalg.norm(vertices, axis=1)
     assert np.abs(r - 2).max() < 0.01 * 2
-    # f = 0 on the decoded points (the fit interpolates them), grad f along
+    # f = 0 on the decoded points, grad f along
     # the outward normal.
     values, gradients = d.evaluate(d.points)
     assert np.abs(values).max() < 1e-3 * d.delta
@@ -129,8 +131,8 @@ def test_least_squares_weight_reaches_the_fit():
             csrbf.encode(p, n, least_squares_weight=bad, **fit)
     with pytest.raises(ValueError, match="least_squares_weight applies"):
         csrbf.encode(p, n, points_kept=200, fit="interpolate", least_squares_weight=4.0)
-    with pytest.raises(ValueError, match="least_squares_weight applies"):
-        csrbf.encode(p, n, points_kept=200, least_squares_weight=4.0)
+    # The default fit is 'auto': least squares here (200 of 1500 kept).
+    assert csrbf.encode(p, n, points_kept=200, least_squares_weight=4.0) == default
 
 
 def test_lossless_coefficients_and_targets():

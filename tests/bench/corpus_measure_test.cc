@@ -70,7 +70,10 @@ TEST(CorpusMeasure, OursIsTheEncodersFileForACount) {
 // relative to it (before SubsampleOptions::flat_curvature) emptied the faces
 // beside the edges: the encoder's file at 1,000 points scored 54.98 dB on
 // the paper's figure against the random subset's 55.48. With the floor:
-// 56.85 dB, and 52.8 against 50.2 dB exact forward.
+// 56.85 dB, and 52.8 against 50.2 dB exact forward. Both with the
+// interpolating fit, as measured then: the test is of the selection (with
+// the default least squares the random subset gains more, BENCHMARKS.md
+// "Defaults: least squares, 14-bit coefficients, 4-bit normals").
 TEST(CorpusMeasure, OursIsNotBehindARandomSubsetOnTheCadShape) {
   CorpusModel model;
   ASSERT_NO_FATAL_FAILURE(GeneratedModel("cad", &model, 20000));
@@ -79,8 +82,11 @@ TEST(CorpusMeasure, OursIsNotBehindARandomSubsetOnTheCadShape) {
   config.threads = 2;
   ModelRun run(model, config, ::testing::TempDir());
   const CorpusSize size{1000, "5%"};
-  const MeasuredSurface& ours = run.Ours(size);
-  const MeasuredSurface& random = run.Random(size);
+  CodingSetting interpolating;
+  interpolating.name = "interpolate";
+  interpolating.fit = FitMethod::kInterpolate;
+  const MeasuredSurface& ours = run.Ours(size, interpolating);
+  const MeasuredSurface& random = run.Random(size, 1, interpolating);
   ASSERT_TRUE(ours.ok) << ours.error;
   ASSERT_TRUE(random.ok) << random.error;
   EXPECT_GE(ours.quality.paper_psnr_db, random.quality.paper_psnr_db);

@@ -60,7 +60,11 @@ TEST(Helpers, EncodeSubsetMeasuresAgainstAllPoints) {
   ASSERT_TRUE(m.ok());
   auto l = MakeLadder(*m, 1.0, 500);
   ASSERT_TRUE(l.ok());
-  EncodeRow row = EncodeSubset(*m, KeptAt(*l, 500), EncodeOptions());
+  // The interpolating fit for both: least squares (the default for a
+  // subset) would fit the subset and the foreign points differently.
+  EncodeOptions interpolating;
+  interpolating.fit = FitMethod::kInterpolate;
+  EncodeRow row = EncodeSubset(*m, KeptAt(*l, 500), interpolating);
   ASSERT_TRUE(row.ok) << row.error;
   EXPECT_EQ(row.report.points, 500u);
   EXPECT_GT(row.report.psnr_db, 40);
@@ -75,7 +79,7 @@ TEST(Helpers, EncodeSubsetMeasuresAgainstAllPoints) {
     sp.push_back(p[i]);
     sn.push_back(n[i]);
   }
-  EncodeRow foreign = EncodeForeign(*m, sp, sn, EncodeOptions());
+  EncodeRow foreign = EncodeForeign(*m, sp, sn, interpolating);
   ASSERT_TRUE(foreign.ok) << foreign.error;
   EXPECT_NEAR(foreign.report.psnr_db, row.report.psnr_db, 1e-9);
 }

@@ -112,7 +112,9 @@ static void TestDefaults(const double* p, const double* n) {
   CHECK(r.seconds > 0, "time");
   h.struct_size = sizeof h;
   CHECK_STATUS(csrbf_decoded_get_header(d, &h), CSRBF_OK, "header");
-  CHECK(h.kernel == CSRBF_KERNEL_C2 && h.position_bits == 12 && h.normal_bits == 8, "defaults");
+  CHECK(h.kernel == CSRBF_KERNEL_C2 && h.position_bits == 12 && h.normal_bits == 4, "defaults");
+  /* Every point kept: the interpolating fit, whose default B is 16 (14 with
+   * least squares). */
   CHECK(h.coefficient_mode == CSRBF_COEF_LOSSY_ADAPTIVE && h.coefficient_bits == 16, "defaults");
   CheckDecodedSphere(d, p, "defaults");
   /* The decoded function meshes into the unit sphere. */
@@ -198,7 +200,8 @@ static void TestLeastSquaresWeight(csrbf_encode_options* o, const double* p, con
  * them must measure better than interpolating the 200. */
 static void TestLeastSquaresFit(const double* p, const double* n) {
   csrbf_encode_options* o = NULL;
-  csrbf_encode_report interpolated, fitted, automatic;
+  csrbf_encode_options* defaults = NULL;
+  csrbf_encode_report interpolated, fitted, automatic, by_default;
   csrbf_decoded* d;
   CHECK_STATUS(csrbf_encode_options_create(&o), CSRBF_OK, "options");
   CHECK_STATUS(csrbf_encode_options_set_point_count(o, 200), CSRBF_OK, "200 points");
@@ -216,6 +219,14 @@ static void TestLeastSquaresFit(const double* p, const double* n) {
   csrbf_decoded_free(d);
   CHECK(automatic.psnr_db == fitted.psnr_db && automatic.file_bytes == fitted.file_bytes,
         "automatic fits least squares");
+  /* Automatic is the default. */
+  CHECK_STATUS(csrbf_encode_options_create(&defaults), CSRBF_OK, "default options");
+  CHECK_STATUS(csrbf_encode_options_set_point_count(defaults, 200), CSRBF_OK, "200 points");
+  d = RoundTrip(p, n, defaults, &by_default, "default fit");
+  csrbf_decoded_free(d);
+  csrbf_encode_options_free(defaults);
+  CHECK(by_default.psnr_db == automatic.psnr_db && by_default.file_bytes == automatic.file_bytes,
+        "the default fit is automatic");
   TestLeastSquaresWeight(o, p, n, &interpolated, &fitted);
   CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)3), CSRBF_INVALID_ARGUMENT, "fit 3");
   CHECK_STATUS(csrbf_encode_options_set_fit(o, (csrbf_fit)-1), CSRBF_INVALID_ARGUMENT, "fit -1");

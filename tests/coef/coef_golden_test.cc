@@ -208,7 +208,8 @@ TEST(CoefGolden, FittedRoundTrips) {
         CoefficientCoding{CoefficientMode::kLosslessPpm, 0, 8},
         CoefficientCoding{CoefficientMode::kLosslessZstd, 0, 0},
         CoefficientCoding{CoefficientMode::kLossyUniform, 12, 0},
-        CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0}, DefaultCoefficientCoding()}) {
+        CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0}, DefaultCoefficientCoding(true),
+        DefaultCoefficientCoding(false)}) {
     SCOPED_TRACE(int(c.mode));
     std::vector<float> predicted;
     auto enc = EncodeCoefficients(c, lambda, {}, &predicted);

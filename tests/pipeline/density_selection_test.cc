@@ -44,7 +44,11 @@ TEST(DensitySelection, AdaptiveBlobBeatsPaperCostAndRandomSubset) {
   const double peak = BoundingBoxDiagonal(blob.positions);
   constexpr uint32_t kCount = 2000;
 
-  EncodeOptions automatic;
+  // The interpolating fit: the test is of the selection, and least squares
+  // over every input point narrows every subset's gap (and doubles the time).
+  EncodeOptions interpolating;
+  interpolating.fit = FitMethod::kInterpolate;
+  EncodeOptions automatic = interpolating;
   automatic.target_points = kCount;
   automatic.measure_exact_error = true;
   automatic.exact_error = CheapExact();
@@ -66,7 +70,7 @@ TEST(DensitySelection, AdaptiveBlobBeatsPaperCostAndRandomSubset) {
   // A uniform random subset of the same size, fitted the same way.
   const std::vector<uint32_t> random = encode_internal::UniformSubset(blob.positions.size(), kCount);
   EncodeReport rand_rep;
-  auto rand_file = encode_internal::EncodeKept(blob.positions, blob.normals, random, EncodeOptions(),
+  auto rand_file = encode_internal::EncodeKept(blob.positions, blob.normals, random, interpolating,
                                                &rand_rep, nullptr, peak);
   ASSERT_TRUE(rand_file.ok());
   const double rand_exact = ExactForwardRmsPsnr(*rand_file, blob, peak);

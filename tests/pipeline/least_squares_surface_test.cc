@@ -87,9 +87,13 @@ class IgeaAtTwoThousandPoints : public ::testing::Test {
   void SetUp() override {
     if (!cloud_) GTEST_SKIP() << "needs ../shared/data/igea.ply";
   }
-  // center_weight 0: the interpolating fit with the default coding.
+  // center_weight 0: the interpolating fit with the former default coding
+  // (8 normal bits, B = 16).
   static Figures Encoded(double center_weight) {
     EncodeOptions eo;
+    eo.fit = FitMethod::kInterpolate;
+    eo.normal_bits = 8;
+    eo.coefficients = {CoefficientMode::kLossyAdaptive, 16, 0};
     eo.target_points = 2000;
     eo.measure_exact_error = true;
     eo.input_triangles = cloud_->triangles;

@@ -82,11 +82,16 @@ TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
   ASSERT_TRUE(Encode(torus.positions, torus.normals, o, &interpolated).ok());
   EXPECT_EQ(interpolated.fit, FitMethod::kInterpolate);
   EXPECT_EQ(interpolated.least_squares_iterations, 0);
+  // The default coefficients' B follows the fit (kCoefficientBitsByFit).
+  EXPECT_EQ(interpolated.coefficients, DefaultCoefficientCoding(false));
+  EXPECT_EQ(interpolated.coefficients.bits, 16);
   o.fit = FitMethod::kLeastSquares;
   auto file = Encode(torus.positions, torus.normals, o, &fitted);
   ASSERT_TRUE(file.ok()) << file.status().ToString();
   EXPECT_EQ(fitted.fit, FitMethod::kLeastSquares);
   EXPECT_EQ(fitted.least_squares_points, torus.positions.size());
+  EXPECT_EQ(fitted.coefficients, DefaultCoefficientCoding(true));
+  EXPECT_EQ(fitted.coefficients.bits, 14);
   EXPECT_GT(fitted.least_squares_iterations, 0);
   EXPECT_GT(fitted.psnr_db, interpolated.psnr_db + 3.0)
       << "interpolate " << interpolated.psnr_db << " dB, least squares " << fitted.psnr_db;
@@ -96,12 +101,20 @@ TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
   ASSERT_TRUE(f.ok());
   QualityReport q = MeasureQuality(*f, torus.positions, BoundingBoxDiagonal(torus.positions), {});
   EXPECT_EQ(q.psnr_db, fitted.psnr_db);
-  // Automatic is least squares here: the same file.
+  // Automatic, the default, is least squares here: the same file.
+  EXPECT_EQ(EncodeOptions().fit, FitMethod::kAutomatic);
   o.fit = FitMethod::kAutomatic;
   auto automatic_file = Encode(torus.positions, torus.normals, o, &automatic);
   ASSERT_TRUE(automatic_file.ok());
   EXPECT_EQ(automatic.fit, FitMethod::kLeastSquares);
   EXPECT_EQ(*automatic_file, *file);
+  // Bits given are kept whatever the fit.
+  EncodeOptions given = SmallOptions(1000);
+  given.fit = FitMethod::kInterpolate;
+  given.coefficients = DefaultCoefficientCoding(true);
+  EncodeReport given_rep;
+  ASSERT_TRUE(Encode(torus.positions, torus.normals, given, &given_rep).ok());
+  EXPECT_EQ(given_rep.coefficients.bits, 14);
   // The predicted mode computes the interpolating coefficients itself:
   // least squares is refused, automatic interpolates.
   o.coefficients = {CoefficientMode::kPredicted, 0, 0, kDefaultPredictedModeIterations};
@@ -118,7 +131,8 @@ TEST(Pipeline, LeastSquaresFileIsTheEncodersFunctionAndFollowsTheInput) {
   ASSERT_TRUE(Encode(torus.positions, torus.normals, all_kept, &all_rep).ok());
   EXPECT_EQ(all_rep.stop_reason, "all-points");
   EXPECT_EQ(all_rep.fit, FitMethod::kInterpolate);
-  o.coefficients = DefaultCoefficientCoding();
+  EXPECT_EQ(all_rep.coefficients.bits, 16);
+  o.coefficients = EncodeOptions().coefficients;
   o.least_squares_max_points = 0;
   EXPECT_EQ(Encode(torus.positions, torus.normals, o, nullptr).status().code(),
             ErrorCode::kInvalidArgument);

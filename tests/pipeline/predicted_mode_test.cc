@@ -24,8 +24,11 @@ tools::InputCloud Builtin(const char* name) {
   return std::move(c).value();
 }
 
+// The interpolating fit, which the predicted mode's decoder reproduces: the
+// stored fit it is compared with is the same fit.
 EncodeOptions Options(uint32_t points, CoefficientCoding coefficients) {
   EncodeOptions o;
+  o.fit = FitMethod::kInterpolate;
   o.target_points = points;
   o.coefficients = coefficients;
   return o;

@@ -95,16 +95,21 @@ TEST_F(CliOptions, LeastSquaresFitIsReportedAndNeedsStoredCoefficients) {
   ASSERT_EQ(ls.exit_code, 0) << ls.err;
   EXPECT_NE(ls.out.find("\"fit\":\"least-squares\""), std::string::npos) << ls.out;
   EXPECT_NE(ls.out.find("\"least_squares_iterations\""), std::string::npos) << ls.out;
-  CmdResult plain = Sh(Enc() + " builtin:sphere -o " + P("in.csrbf") + " --points 300 --json");
-  ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_NE(plain.out.find("\"fit\":\"interpolate\""), std::string::npos) << plain.out;
-  // auto: least squares, but interpolation with the predicted mode.
-  CmdResult automatic = Sh(Enc() + " builtin:sphere -o " + P("auto.csrbf") +
-                           " --points 300 --fit auto --json");
+  CmdResult interpolated = Sh(Enc() + " builtin:sphere -o " + P("in.csrbf") +
+                              " --points 300 --fit interpolate --json");
+  ASSERT_EQ(interpolated.exit_code, 0) << interpolated.err;
+  EXPECT_NE(interpolated.out.find("\"fit\":\"interpolate\""), std::string::npos)
+      << interpolated.out;
+  // auto, the default: least squares, but interpolation with the predicted
+  // mode or when every point is kept.
+  CmdResult automatic = Sh(Enc() + " builtin:sphere -o " + P("auto.csrbf") + " --points 300 --json");
   ASSERT_EQ(automatic.exit_code, 0) << automatic.err;
   EXPECT_NE(automatic.out.find("\"fit\":\"least-squares\""), std::string::npos) << automatic.out;
+  CmdResult all_kept = Sh(Enc() + " builtin:sphere -o " + P("all.csrbf") + " --ratio 1 --fit auto --json");
+  ASSERT_EQ(all_kept.exit_code, 0) << all_kept.err;
+  EXPECT_NE(all_kept.out.find("\"fit\":\"interpolate\""), std::string::npos) << all_kept.out;
   CmdResult auto_predicted = Sh(Enc() + " builtin:sphere -o " + P("auto_q.csrbf") +
-                                " --points 300 --fit auto --coef predicted --json");
+                                " --points 300 --coef predicted --json");
   ASSERT_EQ(auto_predicted.exit_code, 0) << auto_predicted.err;
   EXPECT_NE(auto_predicted.out.find("\"fit\":\"interpolate\""), std::string::npos)
       << auto_predicted.out;
@@ -124,7 +129,7 @@ TEST_F(CliOptions, LeastSquaresWeightReachesTheFitAndNeedsALeastSquaresFit) {
   EXPECT_EQ(ReadAll(P("w4.csrbf")), ReadAll(P("w4b.csrbf")));  // 4 is the default
   EXPECT_NE(ReadAll(P("w4.csrbf")), ReadAll(P("w1.csrbf")));
   const std::string interpolate = Enc() + " builtin:sphere -o " + P("wi.csrbf") +
-                                  " --points 300 --least-squares-weight 2";
+                                  " --points 300 --fit interpolate --least-squares-weight 2";
   ExpectUsage(Sh(interpolate), interpolate, {"--least-squares-weight", "--fit least-squares"});
   for (const char* v : {"0", "-1", "abc", "nan"}) {
     const std::string cmd = ls + P("wv.csrbf") + " --least-squares-weight " + v;

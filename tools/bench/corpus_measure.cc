@@ -40,8 +40,9 @@ EncodeOptions OptionsFor(const CodingSetting& s) {
   EncodeOptions o;
   o.position_bits = s.position_bits;
   o.normal_bits = s.normal_bits;
-  o.coefficients = DefaultCoefficientCoding();
+  o.coefficients = EncodeOptions().coefficients;
   o.coefficients.bits = s.coefficient_bits;
+  o.fit = s.fit;
   return o;
 }
 
@@ -126,11 +127,16 @@ const MeasuredSurface& ModelRun::Ours(const CorpusSize& size, const CodingSettin
   }
   const double t0 = ProcessCpuSeconds();
   // As Encode chooses (EncodeOptions::density_exponent, automatic): each
-  // candidate cost's file, the higher paper PSNR kept, ties to the first.
+  // candidate cost's file with the interpolating fit, the higher paper PSNR
+  // kept, ties to the first; then the winner alone refitted by least squares
+  // when the options' fit resolves to it.
   std::optional<MeasuredSurface> best;
+  std::vector<uint32_t> best_kept;
+  EncodeOptions best_options;
   for (double e : encode_internal::kCandidateDensityExponents) {
     EncodeOptions oe = o;
     oe.density_exponent = e;
+    oe.fit = FitMethod::kInterpolate;
     EncodeReport rep;
     auto kept = encode_internal::SelectPoints(*selection_, oe, size.points, &rep);
     if (!kept.ok()) {
@@ -139,14 +145,26 @@ const MeasuredSurface& ModelRun::Ours(const CorpusSize& size, const CodingSettin
     }
     MeasuredSurface m = EncodeSubset(row, *kept, oe, 0);
     if (!m.ok) return cache_[key] = m;
-    if (!best || m.quality.paper_psnr_db > best->quality.paper_psnr_db) best = std::move(m);
+    if (!best || m.quality.paper_psnr_db > best->quality.paper_psnr_db) {
+      best = std::move(m);
+      best_kept = std::move(*kept);
+      best_options = oe;
+    }
+  }
+  if (encode_internal::ResolvedFit(o, best_kept.size(), input_->positions.size()) !=
+      FitMethod::kInterpolate) {
+    best_options.fit = o.fit;
+    best = EncodeSubset(row, best_kept, best_options, 0);
+    if (!best->ok) return cache_[key] = *best;
   }
   best->encode_cpu_s = selection_cpu_s_ + ProcessCpuSeconds() - t0;
   return cache_[key] = std::move(*best);
 }
 
-const MeasuredSurface& ModelRun::Random(const CorpusSize& size, uint32_t seed) {
-  const std::string key = "random/" + std::to_string(size.points) + "/" + std::to_string(seed);
+const MeasuredSurface& ModelRun::Random(const CorpusSize& size, uint32_t seed,
+                                       const CodingSetting& coding) {
+  const std::string key = "random/" + coding.name + "/" + std::to_string(size.points) + "/" +
+                          std::to_string(seed);
   auto it = cache_.find(key);
   if (it != cache_.end()) return it->second;
   std::fprintf(stderr, "csrbf-bench: %s: uniform random at %u points, seed %u\n",
@@ -160,7 +178,7 @@ const MeasuredSurface& ModelRun::Random(const CorpusSize& size, uint32_t seed) {
   const double t0 = ProcessCpuSeconds();
   const std::vector<uint32_t> kept =
       RandomSubset(uint32_t(input_->positions.size()), size.points, seed);
-  return cache_[key] = EncodeSubset(std::move(row), kept, EncodeOptions(),
+  return cache_[key] = EncodeSubset(std::move(row), kept, OptionsFor(coding),
                                     selection_cpu_s_ + ProcessCpuSeconds() - t0);
 }
 

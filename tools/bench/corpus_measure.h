@@ -56,7 +56,8 @@ struct CodingSetting {
   std::string name = "defaults";
   int position_bits = EncodeOptions().position_bits;
   int normal_bits = EncodeOptions().normal_bits;
-  int coefficient_bits = DefaultCoefficientCoding().bits;  // lossy-adaptive
+  int coefficient_bits = EncodeOptions().coefficients.bits;  // lossy-adaptive; 0: by the fit
+  FitMethod fit = EncodeOptions().fit;
 };
 
 class ModelRun {
@@ -65,9 +66,10 @@ class ModelRun {
   ~ModelRun();
 
   const MeasuredSurface& Ours(const CorpusSize& size, const CodingSetting& setting = {});
-  // The subset RandomSubset(n, size.points, seed) fitted as ours are; its
-  // setting is "seed <seed>".
-  const MeasuredSurface& Random(const CorpusSize& size, uint32_t seed = 1);
+  // The subset RandomSubset(n, size.points, seed) fitted as ours are with
+  // `coding`; its setting is "seed <seed>".
+  const MeasuredSurface& Random(const CorpusSize& size, uint32_t seed = 1,
+                                const CodingSetting& coding = {});
   const MeasuredSurface& Decimated(const CorpusSize& size);
   // The Draco-mesh points: every frontier target at qp 10/12/14 and the
   // full mesh at qp 8/10/12 (quick: fewer). `note` says what is missing.

@@ -9,11 +9,14 @@
 namespace csrbf::bench {
 
 std::vector<CodingSetting> RateSettings(bool quick) {
-  if (quick) return {{"N6", 12, 6, 16}};
-  return {{"N6", 12, 6, 16}, {"C12", 12, 8, 12}};
+  const CodingSetting c12{"C12", 12, 4, 12};
+  if (quick) return {c12};
+  // The defaults before issue 17's least squares and 4-bit normals, measured
+  // in the same run for the before/after comparison.
+  return {c12, {"interpolate N8 C16", 12, 8, 16, FitMethod::kInterpolate}};
 }
 
-CodingSetting CombinedCheapSetting() { return {"V11 N6 C12", 11, 6, 12}; }
+CodingSetting CombinedCheapSetting() { return {"V11 C12", 11, 4, 12}; }
 
 ModelResults MeasureCorpusModel(const CorpusEntry& entry, const CorpusConfig& config,
                                 const std::string& work_dir, bool corpus, bool rd) {

@@ -24,13 +24,13 @@ struct ModelResults {
   std::vector<CorpusSize> sizes;          // the corpus table's
   std::vector<MeasuredSurface> corpus;    // per size: ours, uniform random per seed, quadric decimation
   std::vector<MeasuredSurface> ours;      // rd: defaults at every curve size
-  std::vector<MeasuredSurface> settings;  // rd: cheaper coding settings at the middle size
+  std::vector<MeasuredSurface> settings;  // rd: other coding settings at the middle size
   std::vector<MeasuredSurface> cheap;     // rd: the combined cheaper setting at the middle size
   std::vector<MeasuredSurface> draco;     // rd: the Draco-mesh points
   std::string draco_note;
 };
 
-// The cheaper coding settings of the rd section, and the combined one.
+// The other coding settings of the rd section, and the combined cheaper one.
 std::vector<CodingSetting> RateSettings(bool quick);
 CodingSetting CombinedCheapSetting();
 

@@ -68,14 +68,20 @@ std::string Diff(const MeasuredSurface* a, const MeasuredSurface* b) {
   return Signed(a->quality.exact.forward.rms_psnr_db - b->quality.exact.forward.rms_psnr_db);
 }
 
-// "V12 N8, lossy-adaptive 16-bit": the encoder's default coding.
+// "V12 N4, lossy-adaptive 14-bit (16 interpolating), fit automatic": the
+// encoder's default coding.
 std::string DefaultsLabel() {
   const CodingSetting d;
   // Appended piece by piece: GCC 12's -Wrestrict misfires on "V" + std::string.
   std::string label = "V";
   label += std::to_string(d.position_bits);
   label += " N" + std::to_string(d.normal_bits);
-  label += ", lossy-adaptive " + std::to_string(d.coefficient_bits) + "-bit";
+  label += ", lossy-adaptive ";
+  label += d.coefficient_bits == kCoefficientBitsByFit
+               ? std::string("14-bit (16 interpolating)")
+               : std::to_string(d.coefficient_bits) + "-bit";
+  label += ", fit ";
+  label += FitMethodName(d.fit);
   return label;
 }
 

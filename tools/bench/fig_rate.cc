@@ -43,11 +43,14 @@ Status RunRateDistortion(const Model& m, const BenchConfig& c, Report* r) {
   };
   // The library default is lossy-adaptive (README, "Coefficients: why the
   // default is lossy"); lossless PPM is the paper's choice. Both are plotted.
-  const CoefficientCoding deflt = DefaultCoefficientCoding();
+  const CoefficientCoding deflt = EncodeOptions().coefficients;
   const CoefficientCoding lossless{CoefficientMode::kLosslessPpm, 0, 1};
   const CoefficientCoding lossy{CoefficientMode::kLossyUniform, 12, 0};
-  const std::string deflt_name = "default (" + std::string(CoefficientModeName(deflt.mode)) + " " +
-                                 std::to_string(deflt.bits) + " bits)";
+  const std::string deflt_name = "default (" + std::string(CoefficientModeName(deflt.mode)) + ", " +
+                                 (deflt.bits == kCoefficientBitsByFit
+                                      ? std::string("B by the fit")
+                                      : std::to_string(deflt.bits) + " bits") +
+                                 ")";
   {
     PlotSeries s{"ours V12 N8, " + deflt_name, {}, {}};
     for (uint32_t k : counts) ours(&s, s.name, k, 12, 8, deflt, deflt_name);

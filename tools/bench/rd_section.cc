@@ -1,5 +1,5 @@
 // The `rd` section (issue 17): per model, our rate-distortion curve (the
-// defaults at several point counts and the cheaper coding settings the
+// defaults at several point counts and the other coding settings the
 // encoder's options reach today) against the Draco-mesh frontier (quadric
 // decimations and the full mesh through draco_encoder -cl 10), all on the
 // exact forward PSNR from the RMS distance; the equal-PSNR ratio table and
@@ -81,9 +81,9 @@ Status WriteRateSection(const std::vector<ModelResults>& results, Report* r) {
       "linearly in log bytes between neighbouring frontier points. Where our PSNR is below the "
       "frontier's lowest point the frontier's bytes there are at most that point's, so the "
       "ratio is a lower bound (>=). Ours: the defaults at the corpus sizes and 1,000 points (5% "
-      "of a small model), and at the middle size the cheaper settings the options reach today: "
-      "N6 (--normal-bits 6), C12 (--coef lossy-adaptive:12) and V11 N6 C12 (with --pos-bits "
-      "11). Draco's point-cloud coder is in Figure 6 (bunny run: the same subsets plus the "
+      "of a small model), and at the middle size other settings the options reach: C12 "
+      "(--coef lossy-adaptive:12), V11 C12 (with --pos-bits 11) and the previous defaults, "
+      "interpolate N8 C16 (--fit interpolate --normal-bits 8 --coef lossy-adaptive:16). Draco's point-cloud coder is in Figure 6 (bunny run: the same subsets plus the "
       "coefficients); the issue quotes no "
       "G-PCC figure, and G-PCC (TMC13) is not packaged for Debian 12. General-purpose "
       "compressors are not shown: a .csrbf through xz or zstd does not shrink (its streams are "
@@ -138,7 +138,7 @@ Status WriteRateSection(const std::vector<ModelResults>& results, Report* r) {
     plot.Add(Series("ours, defaults", m.ours, true));
     plot.Add(Series("ours, defaults (paper's PSNR)", m.ours, true, true));
     plot.Add(Series("ours, " + CombinedCheapSetting().name, m.cheap, true));
-    plot.Add(Series("ours, cheaper settings", m.settings, false));
+    plot.Add(Series("ours, other settings", m.settings, false));
     for (int qp : {10, 12, 14}) {
       std::vector<MeasuredSurface> rows;
       for (const MeasuredSurface& d : m.draco)

@@ -209,7 +209,7 @@ Status RunCoefficientCoders(const Model& m, const BenchConfig& c, Report* r) {
       {"ours: byte shuffle + zstd", {CoefficientMode::kLosslessZstd, 0, 0}, true},
       {"ours: lossy uniform 12 bits (paper)", {CoefficientMode::kLossyUniform, 12, 0}, false},
       {"ours: lossy adaptive 12 bits", {CoefficientMode::kLossyAdaptive, 12, 0}, false},
-      {"ours: lossy adaptive 16 bits (library default)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
+      {"ours: lossy adaptive 16 bits (the interpolating fit's default)", {CoefficientMode::kLossyAdaptive, 16, 0}, false},
       {"ours: predicted, 16 iterations (no values stored, spec §10.13)",
        {CoefficientMode::kPredicted, 0, 0}, false},
   };

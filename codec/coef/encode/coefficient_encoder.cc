@@ -11,10 +11,13 @@
 
 namespace csrbf {
 
-CoefficientCoding DefaultCoefficientCoding() {
-  // Chosen by measurement: BENCHMARKS.md, "Measurements behind the format",
-  // Coefficient modes (the one source of the figures).
-  return CoefficientCoding{CoefficientMode::kLossyAdaptive, 16, 0};
+CoefficientCoding DefaultCoefficientCoding(bool least_squares) {
+  // Chosen by measurement: with the least-squares fit 14 bits cost at most
+  // 0.07 dB against 16 (0.23 on spot) for 5.6-8.4% fewer bytes
+  // (BENCHMARKS.md "Least-squares coefficients"); the interpolating fit
+  // keeps 16 ("Normal bits with the interpolating default", "Defaults: least
+  // squares, 14-bit coefficients, 4-bit normals").
+  return CoefficientCoding{CoefficientMode::kLossyAdaptive, least_squares ? 14 : 16, 0};
 }
 
 int AdaptiveBitsForMaxError(std::span<const float> lambda, double max_error) {

@@ -35,12 +35,27 @@ inline constexpr int kDefaultPredictionIterations = 16;
 // every shared model (BENCHMARKS.md "Predicted coefficients").
 inline constexpr int kDefaultPredictedModeIterations = 16;
 
-// The library default, chosen by measurement (README, "Coefficients").
-CoefficientCoding DefaultCoefficientCoding();
+// EncodeOptions::coefficients may leave B of kLossyAdaptive at this value:
+// the encoder then codes at DefaultCoefficientCoding(least squares) for the
+// fit it makes (EncodeReport::coefficients says what was written). The
+// default of EncodeOptions, {kLossyAdaptive, kCoefficientBitsByFit}.
+inline constexpr int kCoefficientBitsByFit = 0;
+inline constexpr CoefficientCoding kDefaultEncoderCoefficients{CoefficientMode::kLossyAdaptive,
+                                                               kCoefficientBitsByFit, 0};
+
+// The library default for a fit, chosen by measurement: lossy-adaptive at
+// B = 14 for least-squares coefficients, B = 16 for interpolating ones
+// (whose coefficients carry the detail between the kept points: at B = 14 the
+// files of every point lose up to 9 dB, subsets up to 2.3 dB). BENCHMARKS.md
+// "Defaults: least squares, 14-bit coefficients, 4-bit normals".
+CoefficientCoding DefaultCoefficientCoding(bool least_squares);
 
 // What the encoder writes instead of kPredicted when the prediction would
 // exceed the mode's pair budget (spec §10.13): the fitted coefficients, mode 3
-// at B = 16, the default's (BENCHMARKS.md "Predicted coefficients").
+// at B = 16 (BENCHMARKS.md "Predicted coefficients"). The predicted mode
+// implies the interpolating fit, whose coefficients lose up to 2.3 dB at the
+// default's B = 14 (BENCHMARKS.md "Normal bits with the interpolating
+// default"), so 16.
 inline constexpr CoefficientCoding kPredictedModeFallback{CoefficientMode::kLossyAdaptive, 16, 0};
 
 }  // namespace csrbf

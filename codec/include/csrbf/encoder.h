@@ -145,12 +145,15 @@ struct EncodeOptions {
   // lambda itself, refuses it (kInvalidArgument). kAutomatic:
   // kLeastSquares, except kInterpolate with kPredicted coefficients or when
   // every input point is kept (the data rows would be the centers again);
-  // the report says which was used. Not the default; BENCHMARKS.md
-  // "Least-squares coefficients" compares the two on every shared model:
-  // with the default least_squares.center_weight the exact reverse error
-  // stays within 0.4 dB of the interpolating fit's or better while the
-  // forward error improves by 1.1-3.7 dB; center_weight 1 invents surface
-  // (igea at 2,000 points: reverse error 10 dB worse). With the automatic density exponent
+  // the report says which was used. kAutomatic is the default, with 4
+  // normal bits and 14-bit coefficients: BENCHMARKS.md "Defaults: least
+  // squares, 14-bit coefficients, 4-bit normals" measures it against the
+  // former interpolating defaults on every corpus model, and "Least-squares
+  // coefficients" the fit itself: with the default
+  // least_squares.center_weight the exact reverse error stays within 0.4 dB
+  // of the interpolating fit's or better while the forward error improves
+  // by 1.1-3.7 dB; center_weight 1 invents surface (igea at 2,000 points:
+  // reverse error 10 dB worse). With the automatic density exponent
   // the candidates are compared on the interpolating fit and the winner
   // alone is fitted by least squares. At most least_squares_max_points
   // input points take part (a fixed uniform random subset above that, as
@@ -160,7 +163,7 @@ struct EncodeOptions {
   // center within sigma) pair (csrbf_fit.h), about 100 MB for the bunny
   // kept to 5,000 points (36k rows, 4.0M pairs). Measured in BENCHMARKS.md,
   // "Least-squares coefficients".
-  FitMethod fit = FitMethod::kInterpolate;
+  FitMethod fit = FitMethod::kAutomatic;
   LeastSquaresOptions least_squares;
   uint32_t least_squares_max_points = 50000;
 
@@ -168,11 +171,16 @@ struct EncodeOptions {
   PositionScheme position_scheme = PositionScheme::kSet;
   int position_bits = 12;
   NormalScheme normal_scheme = NormalScheme::kPredicted;
-  int normal_bits = 8;
+  // 4: the normals only orient the off-surface points (spec §5.3); 4 bits
+  // instead of 8 save 12% of the file for at most 0.22 dB (BENCHMARKS.md
+  // "Normal bits with the interpolating default").
+  int normal_bits = 4;
   // kPredicted falls back to kPredictedModeFallback when the support has
   // more neighbour pairs than the mode allows (spec §10.13; a beta far above
   // the default); EncodeReport::coefficients says what was written.
-  CoefficientCoding coefficients = DefaultCoefficientCoding();
+  // By default lossy-adaptive with B by the fit (kCoefficientBitsByFit:
+  // 14 for least squares, 16 for interpolation).
+  CoefficientCoding coefficients = kDefaultEncoderCoefficients;
   // EncodeToTarget only: also try one position bit and two normal bits less
   // than the above, and keep whichever meets the goal best.
   bool search_bit_depths = true;
