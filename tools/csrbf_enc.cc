@@ -33,8 +33,8 @@ see "Output" for how files are written.
 
 How many points to keep (give at most one of these; default: every point of
 an input of up to 50,000 points, 50,000 of a larger one: the fit's time and
-memory grow with the points kept; 50,000 keep igea (134k points) at 86.6 dB
-in 273 KB, where all of them take 681 KB for 89.8 dB; README "Default point
+memory grow with the points kept; 50,000 keep igea (134k points) at 87.5 dB
+in 227 KB, where all of them take 595 KB for 89.8 dB; README "Default point
 count"):
   --points N          keep N points
   --ratio R           keep the fraction R (0 < R <= 1) of the input
@@ -66,17 +66,19 @@ Subsampling and reconstruction:
                       all input points, which removes scanner noise: +0.5 to
                       1.5 dB between centers on the bunny at 2k-10k points)
   --kernel K          c0 | c2 | c4 | c6 (default c2)
-  --fit F             interpolate (default: f = 0 at every kept point, the
-                      paper's fit) | least-squares (then also fit f = 0 at
-                      every input point in the least-squares sense: the
-                      surface follows all of the input; with --coef
-                      lossy-adaptive:14 --normal-bits 4, +1.1 to 3.7 dB of
-                      exact forward PSNR and 7-22% fewer bytes than the
-                      defaults on the shared models for about twice the
-                      encode time; BENCHMARKS.md "Least-squares
-                      coefficients"; not with --coef
-                      predicted) | auto (least-squares, but interpolate
-                      with --coef predicted or when every point is kept)
+  --fit F             auto (default: least-squares, but interpolate with
+                      --coef predicted or when every point is kept) |
+                      least-squares (f = 0 at every kept point and at every
+                      input point in the least-squares sense: the surface
+                      follows all of the input; with the default coding,
+                      +0.05 to 4.6 dB of exact forward PSNR and 6.5-22%
+                      fewer bytes than interpolate --normal-bits 8 --coef
+                      lossy-adaptive:16, the former defaults, on the shared
+                      models at 2k-10k points or 10-50%, for up to 1.7
+                      times the encode time; BENCHMARKS.md
+                      "Defaults: least squares, 14-bit coefficients, 4-bit
+                      normals"; not with --coef predicted) | interpolate
+                      (f = 0 exactly at every kept point, the paper's fit)
   --least-squares-weight W
                       weight of the kept points' interpolation rows against
                       the input points' rows in the least-squares fit
@@ -95,13 +97,18 @@ Input checks (what was found and done is printed, and in --json):
 
 Coding:
   --pos-bits V        bits per axis for positions, 1..24 (default 12)
-  --normal-bits N     bits per octahedral coordinate, 2..16 (default 8)
+  --normal-bits N     bits per octahedral coordinate, 2..16 (default 4: the
+                      normals only orient the off-surface points; 4 bits
+                      instead of 8 save about 12% of the file for at most
+                      0.22 dB)
   --scheme S          default | paper: 'paper' codes positions and normals
                       per coordinate in input order, as the paper does
-  --coef MODE         lossy-adaptive:B (default lossy-adaptive:16: costs at
-                      most 0.01 dB against lossless on the bunny, at about
-                      12-14 bits per coefficient instead of 21-22; figures in
-                      BENCHMARKS.md) | predicted
+  --coef MODE         lossy-adaptive:B (default: lossy-adaptive:14 with the
+                      least-squares fit, at most 0.07 dB against B = 16 on
+                      the shared models (0.23 on spot) for 5.6-8.4% fewer
+                      bytes; lossy-adaptive:16 with the interpolating fit,
+                      whose coefficients lose 0.9 to 9.4 dB at 14 with every
+                      point kept; figures in BENCHMARKS.md) | predicted
                       (no coefficients stored: the decoder computes them by
                       the short solve of spec §10.13, about 1 bit per point
                       instead of 24; decoding takes ~10 ms per 1,000 points;

@@ -146,7 +146,8 @@ struct EncodeOptions {
   // kLeastSquares, except kInterpolate with kPredicted coefficients or when
   // every input point is kept (the data rows would be the centers again);
   // the report says which was used. kAutomatic is the default, with 4
-  // normal bits and 14-bit coefficients: BENCHMARKS.md "Defaults: least
+  // normal bits and B = 14 for the least-squares coefficients (16 where it
+  // interpolates, `coefficients` below): BENCHMARKS.md "Defaults: least
   // squares, 14-bit coefficients, 4-bit normals" measures it against the
   // former interpolating defaults on every corpus model, and "Least-squares
   // coefficients" the fit itself: with the default
