@@ -84,9 +84,15 @@ def test_shared_models_round_trip(name):
     diagonal = np.linalg.norm(np.ptp(cloud.points, axis=0))
     step = half_cell_diagonal(info)
     assert nearest_distance(d.points, cloud.points).max() <= 0.01 * diagonal + step
-    # The decoded function vanishes at its centers and the quality the
-    # encoder measured is the one the README table reports for the method.
-    assert np.abs(d.values(d.points)).max() < 0.05 * d.delta
+    # The default fit is least squares over every input point with the
+    # centers' rows weighted 4 (EncodeOptions::least_squares): f vanishes at
+    # the centers in that sense, on average within a few percent of the
+    # off-surface value delta and everywhere well inside +-delta (measured:
+    # mean 0.002 to 0.031, max 0.008 to 0.27 delta); the interpolating fit is
+    # checked to vanish exactly on the sphere above. The quality the encoder
+    # measured is the one the README table reports for the method.
+    at_centers = np.abs(d.values(d.points)) / d.delta
+    assert at_centers.mean() < 0.05 and at_centers.max() < 0.5
     assert report.psnr_db > 55
 
 
