@@ -28,5 +28,7 @@ def test_metadata_stubs_and_a_round_trip():
     package = Path(csrbf.__file__).parent
     assert (package / "py.typed").exists() and (package / "_csrbf.pyi").exists()
     p, n = sphere(500)
-    d = csrbf.decode(csrbf.encode(p, n, points_kept=100))
+    # The interpolating fit vanishes at its centers (the default least-squares
+    # fit only nearly: test_roundtrip.py).
+    d = csrbf.decode(csrbf.encode(p, n, points_kept=100, fit="interpolate"))
     assert np.abs(d.values(d.points)).max() < 1e-3 * d.delta
