@@ -369,7 +369,8 @@ CSRBF_API void csrbf_mesh_free(csrbf_mesh* mesh);
 typedef struct csrbf_encode_options csrbf_encode_options;
 
 /* Defaults: every input point kept, kernel C2, 12 position bits, 4 normal
- * bits, CSRBF_COEF_LOSSY_ADAPTIVE with 14 bits, CSRBF_FIT_AUTOMATIC, PSNR
+ * bits, CSRBF_FIT_AUTOMATIC, CSRBF_COEF_LOSSY_ADAPTIVE with 14 bits where the
+ * fit is least squares and 16 where it interpolates (every point kept), PSNR
  * measured (BENCHMARKS.md, "Defaults: least squares, 14-bit coefficients,
  * 4-bit normals"). */
 CSRBF_API csrbf_status csrbf_encode_options_create(csrbf_encode_options** out);
